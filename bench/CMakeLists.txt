@@ -1,0 +1,1 @@
+# microbenchmarks: added with the performance issue

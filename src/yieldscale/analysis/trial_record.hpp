@@ -1,0 +1,27 @@
+// One stored trial, as the analysis sees it. Filled by campaign/store (SQLite) or by tests.
+// This header is the contract between the store and the analysis; keep it small.
+#pragma once
+#include <map>
+#include <string>
+
+namespace ys::analysis {
+
+enum class TrialStatus { ms, censored, failed };
+
+struct TrialRecord {
+  std::string geometry = "shear";  // "shear" | "riverbed"
+  int dim = 2;
+  int L = 10;
+  double sigma = 0.1;              // Sigma = tau/p (riverbed: Sigma')
+  int trial = 0;                   // trial index within the point
+  TrialStatus status = TrialStatus::ms;
+  // gamma_ms at MS; for a censored trial the strain reached when it was stopped (a lower bound).
+  // Riverbed: delta_ms. Failed trials carry no usable value and are only counted.
+  double gamma = 0.0;
+  // Microstructure of the final MS packing (absent keys = not measured): phi_ms, sigma_xy_over_yy,
+  // R_xy_over_yy, lambda_x, lambda_z, rho_x, rho_z, Z, Sigma_i, and the same with suffix "_initial"
+  // for the isotropic packing.
+  std::map<std::string, double> fields;
+};
+
+}  // namespace ys::analysis

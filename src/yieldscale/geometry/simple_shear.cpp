@@ -1,0 +1,123 @@
+#include "yieldscale/geometry/simple_shear.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+namespace ys::geometry {
+
+std::vector<double> grain_diameters(const Params& p, Rng& rng) {
+  const long n = p.n_grains();
+  const long n_small = std::lround(p.small_fraction * static_cast<double>(n));
+  std::vector<double> d(static_cast<std::size_t>(n), p.ratio());
+  for (long i = 0; i < n_small; ++i) d[static_cast<std::size_t>(i)] = 1.0;
+  for (std::size_t i = d.size(); i > 1; --i) std::swap(d[i - 1], d[rng.below(i)]);  // Fisher-Yates
+  return d;
+}
+
+namespace {
+double grain_volume(int dim, double diameter) {
+  return dim == 2 ? std::numbers::pi / 4.0 * diameter * diameter
+                  : std::numbers::pi / 6.0 * diameter * diameter * diameter;
+}
+}  // namespace
+
+double sparse_plate_height(const Params& p, const std::vector<double>& diameters) {
+  double v = 0.0;
+  for (double d : diameters) v += grain_volume(p.dim, d);
+  const double area = std::pow(static_cast<double>(p.L), p.dim - 1);
+  return std::ceil(v / (area * p.prep_phi)) + 2.0;
+}
+
+template <int D>
+std::vector<Vec<D>> place_sparse(const Params& p, const std::vector<double>& diameters,
+                                 double plate_y, Rng& rng) {
+  const double L = p.L;
+  std::vector<Vec<D>> placed;
+  placed.reserve(diameters.size());
+  const int n_img = D == 2 ? 3 : 9;
+  for (std::size_t i = 0; i < diameters.size(); ++i) {
+    const double r = 0.5 * diameters[i];
+    bool ok = false;
+    for (int attempt = 0; attempt < 100000 && !ok; ++attempt) {
+      Vec<D> x{};
+      x[0] = rng.uniform(0.0, L);
+      x[1] = rng.uniform(0.5 + r, plate_y - 0.5 - r);
+      if constexpr (D == 3) x[2] = rng.uniform(0.0, L);
+      ok = true;
+      for (std::size_t k = 0; k < placed.size() && ok; ++k) {
+        const double dij = r + 0.5 * diameters[k];
+        for (int c = 0; c < n_img; ++c) {
+          Vec<D> d = placed[k] - x;
+          d[0] += L * (c % 3 - 1);
+          if constexpr (D == 3) d[2] += L * (c / 3 - 1);
+          if (norm2(d) < dij * dij) {
+            ok = false;
+            break;
+          }
+        }
+      }
+      if (ok) placed.push_back(x);
+    }
+    if (!ok)
+      throw std::runtime_error(fmt::format(
+          "could not place grain {} of {} without overlap (prep_phi = {:g} too dense?)", i,
+          diameters.size(), p.prep_phi));
+  }
+  return placed;
+}
+
+template <int D>
+System<D> assemble(const Params& p, const std::vector<Vec<D>>& grains,
+                   const std::vector<double>& diameters, double plate_x, double plate_y,
+                   dynamics::Plate<D>& plate) {
+  System<D> sys;
+  sys.box.L = p.L;
+  const auto n = grains.size();
+  const double B = p.B();
+  for (std::size_t i = 0; i < n; ++i) {
+    const double d = diameters[i];
+    const double m = std::pow(d, D);  // m_i = (D_i/D)^d
+    const double b = p.drag_scaling == "mass" ? B * m : p.drag_scaling == "diameter" ? B * d : B;
+    Vec<D> x = grains[i];
+    sys.box.wrap(x);
+    sys.add(x, d, m, b, Kind::grain);
+  }
+  sys.n_grains = n;
+  const int nz = D == 3 ? p.L : 1;
+  auto lattice_layer = [&](double y, double xoff, Kind k) {
+    for (int iz = 0; iz < nz; ++iz)
+      for (int ix = 0; ix < p.L; ++ix) {
+        Vec<D> x{};
+        x[0] = ix + 0.5 + xoff;
+        x[1] = y;
+        if constexpr (D == 3) x[2] = iz + 0.5;
+        sys.box.wrap(x);
+        sys.add(x, 1.0, 1.0, B, k);
+      }
+  };
+  sys.wall_begin = sys.size();
+  lattice_layer(0.0, 0.0, Kind::wall);
+  sys.plate_begin = sys.size();
+  lattice_layer(plate_y, plate_x, Kind::plate);
+  const double n_plate = static_cast<double>(sys.n_plate());
+  plate = dynamics::Plate<D>{};
+  plate.x[0] = plate_x;
+  plate.x[1] = plate_y;
+  plate.mass = n_plate;      // M = m L^(d-1)
+  plate.drag = B * n_plate;  // B_plate = B L^(d-1)
+  return sys;
+}
+
+template std::vector<Vec<2>> place_sparse<2>(const Params&, const std::vector<double>&, double,
+                                             Rng&);
+template std::vector<Vec<3>> place_sparse<3>(const Params&, const std::vector<double>&, double,
+                                             Rng&);
+template System<2> assemble<2>(const Params&, const std::vector<Vec<2>>&,
+                               const std::vector<double>&, double, double, dynamics::Plate<2>&);
+template System<3> assemble<3>(const Params&, const std::vector<Vec<3>>&,
+                               const std::vector<double>&, double, double, dynamics::Plate<3>&);
+
+}  // namespace ys::geometry

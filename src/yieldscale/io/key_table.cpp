@@ -1,0 +1,236 @@
+#include "yieldscale/io/key_table.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <sstream>
+
+#include <fmt/format.h>
+#include <toml++/toml.h>
+
+#include "yieldscale/io/suggest.hpp"
+
+namespace ys::io {
+namespace {
+
+std::string fmt_num(double x) { return fmt::format("{:g}", x); }
+
+template <class T>
+KeySpec real_key(std::string name, T Params::*m, double lo, double hi, bool lo_open, bool hi_open,
+                 std::string doc, bool physics = true) {
+  std::string allowed = fmt::format("real, {} {} {} {} {}", fmt_num(lo), lo_open ? "<" : "<=", name,
+                                    hi_open ? "<" : "<=", fmt_num(hi));
+  return KeySpec{name, "real", allowed, std::move(doc), physics,
+                 [=](Params& p, const Value& v) {
+                   double x;
+                   if (auto* d = std::get_if<double>(&v)) x = *d;
+                   else if (auto* i = std::get_if<long long>(&v)) x = static_cast<double>(*i);
+                   else return false;
+                   if (!std::isfinite(x) || (lo_open ? x <= lo : x < lo) || (hi_open ? x >= hi : x > hi))
+                     return false;
+                   p.*m = x;
+                   return true;
+                 },
+                 [=](const Params& p) { return Value{static_cast<double>(p.*m)}; }};
+}
+
+template <class T>
+KeySpec int_key(std::string name, T Params::*m, long long lo, long long hi, std::string doc,
+                bool physics = true) {
+  std::string allowed = fmt::format("integer, {} <= {} <= {}", lo, name, hi);
+  return KeySpec{name, "integer", allowed, std::move(doc), physics,
+                 [=](Params& p, const Value& v) {
+                   auto* i = std::get_if<long long>(&v);
+                   if (!i || *i < lo || *i > hi) return false;
+                   p.*m = static_cast<T>(*i);
+                   return true;
+                 },
+                 [=](const Params& p) { return Value{static_cast<long long>(p.*m)}; }};
+}
+
+KeySpec choice_key(std::string name, std::string Params::*m, std::vector<std::string> choices,
+                   std::string doc) {
+  std::string allowed = "one of";
+  for (const auto& c : choices) allowed += " '" + c + "'";
+  return KeySpec{name, "string", allowed, std::move(doc), true,
+                 [=](Params& p, const Value& v) {
+                   auto* s = std::get_if<std::string>(&v);
+                   if (!s) return false;
+                   for (const auto& c : choices)
+                     if (c == *s) {
+                       p.*m = *s;
+                       return true;
+                     }
+                   return false;
+                 },
+                 [=](const Params& p) { return Value{p.*m}; }};
+}
+
+std::vector<KeySpec> make_keys() {
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  std::vector<KeySpec> k;
+  k.push_back(choice_key("geometry", &Params::geometry, {"shear"},
+                         "system geometry: 'shear' = stress-controlled simple shear"));
+  k.push_back(int_key("dim", &Params::dim, 2, 3, "spatial dimension"));
+  k.push_back(int_key("L", &Params::L, 2, 4096, "box edge in small diameters, N = L^dim grains"));
+  k.push_back(real_key("sigma", &Params::sigma, 0.0, 10.0, false, false, "Sigma = tau/p"));
+  k.push_back(real_key("kappa", &Params::kappa, 0.0, inf, true, true, "K/(p D^(d-1)) [1000]"));
+  k.push_back(real_key("Gamma", &Params::Gamma, 0.0, inf, true, true, "B/sqrt(m p D^(d-2)) [5]"));
+  k.push_back(real_key("size_ratio", &Params::size_ratio, 0.0, 10.0, false, false,
+                       "D_large/D_small; 0 = paper's (1.4 in 2D, 1.2 in 3D)"));
+  k.push_back(real_key("small_fraction", &Params::small_fraction, 0.0, 1.0, false, false,
+                       "number fraction of small grains [2/3]"));
+  k.push_back(choice_key("drag_scaling", &Params::drag_scaling, {"uniform", "diameter", "mass"},
+                         "B_i = B x (1 | D_i/D | m_i/m)"));
+  k.push_back(real_key("f_tol", &Params::f_tol, 0.0, 1.0, true, true,
+                       "MS tolerance on every net force, units p D^(d-1)"));
+  k.push_back(real_key("dt_frac", &Params::dt_frac, 0.0, 0.2, true, false,
+                       "time step as a fraction of t_c = pi sqrt(m_eff/K)"));
+  k.push_back(real_key("gamma_max", &Params::gamma_max, 0.0, inf, true, true,
+                       "shear strain at which a trial is censored [10]"));
+  k.push_back(real_key("t_max", &Params::t_max, 0.0, inf, true, true,
+                       "simulated time per stage at which a trial is censored"));
+  k.push_back(int_key("seed", &Params::seed, 0, std::numeric_limits<long long>::max(),
+                      "random seed (with dim, L, trial it fixes the initial packing)", false));
+  k.push_back(int_key("trial", &Params::trial, 0, std::numeric_limits<int>::max(),
+                      "trial index within a (Sigma, L) point", false));
+  k.push_back(real_key("skin", &Params::skin, 0.0, 0.5, true, false,
+                       "Verlet-list skin, units D (numerics only, results are exact)"));
+  k.push_back(real_key("prep_phi", &Params::prep_phi, 0.0, 0.5, true, false,
+                       "packing fraction of the sparse random start of the preparation"));
+  return k;
+}
+
+[[noreturn]] void unknown_key(const std::string& key, const std::string& where) {
+  throw ConfigError(fmt::format("{}: unknown key '{}' (did you mean '{}'?)", where, key,
+                                closest(key, param_key_names())));
+}
+
+std::string show(const Value& v) {
+  if (auto* s = std::get_if<std::string>(&v)) return "'" + *s + "'";
+  if (auto* d = std::get_if<double>(&v)) return fmt_num(*d);
+  return std::to_string(std::get<long long>(v));
+}
+
+}  // namespace
+
+const std::vector<KeySpec>& param_keys() {
+  static const std::vector<KeySpec> keys = make_keys();
+  return keys;
+}
+
+std::vector<std::string> param_key_names() {
+  std::vector<std::string> n;
+  for (const auto& k : param_keys()) n.push_back(k.name);
+  return n;
+}
+
+const KeySpec* find_param_key(const std::string& name) {
+  for (const auto& k : param_keys())
+    if (k.name == name) return &k;
+  return nullptr;
+}
+
+void set_param(Params& p, const std::string& key, const Value& v, const std::string& where) {
+  const KeySpec* spec = find_param_key(key);
+  if (!spec) unknown_key(key, where);
+  if (!spec->set(p, v))
+    throw ConfigError(fmt::format("{}: key '{}' = {} is not allowed (allowed: {})", where, key,
+                                  show(v), spec->allowed));
+}
+
+void set_param_text(Params& p, const std::string& key, const std::string& text,
+                    const std::string& where) {
+  const KeySpec* spec = find_param_key(key);
+  if (!spec) unknown_key(key, where);
+  Value v = text;
+  if (spec->type != "string") {
+    std::size_t used = 0;
+    bool ok = !text.empty();
+    try {
+      if (spec->type == "integer") {
+        v = std::stoll(text, &used);
+      } else {
+        v = std::stod(text, &used);
+      }
+    } catch (const std::exception&) {
+      ok = false;
+    }
+    if (!ok || used != text.size())
+      throw ConfigError(fmt::format("{}: key '{}' = '{}' is not a {} (allowed: {})", where, key,
+                                    text, spec->type, spec->allowed));
+  }
+  set_param(p, key, v, where);
+}
+
+void apply_toml(Params& p, const toml::table& t, const std::string& where,
+                const std::vector<std::string>& skip) {
+  for (const auto& [k, node] : t) {
+    const std::string key(k.str());
+    if (std::find(skip.begin(), skip.end(), key) != skip.end()) continue;
+    const KeySpec* spec = find_param_key(key);
+    if (!spec) unknown_key(key, where);
+    Value v;
+    if (auto i = node.value_exact<long long>()) v = *i;
+    else if (auto d = node.value_exact<double>()) v = *d;
+    else if (auto s = node.value_exact<std::string>()) v = *s;
+    else
+      throw ConfigError(fmt::format("{}: key '{}' has the wrong type (allowed: {})", where, key,
+                                    spec->allowed));
+    if (spec->type == "integer" && !std::holds_alternative<long long>(v))
+      throw ConfigError(fmt::format("{}: key '{}' = {} is not an integer (allowed: {})", where,
+                                    key, show(v), spec->allowed));
+    set_param(p, key, v, where);
+  }
+}
+
+Params load_params_file(const std::string& path, Params base) {
+  std::ifstream in(path);
+  if (!in) throw ConfigError(fmt::format("{}: cannot read the configuration file", path));
+  toml::table t;
+  try {
+    t = toml::parse(in, path);
+  } catch (const toml::parse_error& e) {
+    throw ConfigError(fmt::format("{}:{}: TOML syntax error: {}", path,
+                                  e.source().begin.line, e.description()));
+  }
+  apply_toml(base, t, path);
+  validate(base, path);
+  return base;
+}
+
+void validate(const Params& p, const std::string& where) {
+  const double contact_max = p.ratio() > 1.0 ? p.ratio() : 1.0;
+  if (p.L <= contact_max + p.skin)
+    throw ConfigError(fmt::format(
+        "{}: key 'L' = {} is too small for the contact range {:g} + skin {:g} (allowed: L > {:g})",
+        where, p.L, contact_max, p.skin, contact_max + p.skin));
+}
+
+nlohmann::json params_to_json(const Params& p) {
+  nlohmann::json j;
+  for (const auto& k : param_keys()) {
+    const Value v = k.get(p);
+    std::visit([&](const auto& x) { j[k.name] = x; }, v);
+  }
+  j["size_ratio"] = p.ratio();
+  j["dt"] = p.dt();
+  j["t_c"] = p.t_c();
+  j["p"] = 1.0;
+  j["N"] = p.n_grains();
+  return j;
+}
+
+std::string describe_keys() {
+  std::ostringstream os;
+  const Params def;
+  for (const auto& k : param_keys()) {
+    std::string d;
+    std::visit([&](const auto& x) { d = fmt::format("{}", x); }, k.get(def));
+    os << fmt::format("  {:<15} {:<8} default {:<10} {}  ({})\n", k.name, k.type, d, k.doc,
+                      k.allowed);
+  }
+  return os.str();
+}
+
+}  // namespace ys::io

@@ -1,0 +1,46 @@
+// Every physical and numerical parameter of one trial, with the paper's defaults (PROTOCOL.md),
+// in the simulation units p = D = m = 1 (so K = kappa, B = Gamma). Set through the key table
+// (io/key_table.hpp) from TOML or the command line; never filled field by field by callers that
+// skip validation.
+#pragma once
+#include <cmath>
+#include <cstdint>
+#include <numbers>
+#include <string>
+
+namespace ys {
+
+struct Params {
+  std::string geometry = "shear";       // "shear" (simple shear, 2D/3D)
+  int dim = 2;                          // 2 or 3
+  int L = 10;                           // box edge in small diameters; N = L^d grains
+  double sigma = 0.1;                   // Sigma = tau/p
+  double kappa = 1000.0;                // K / (p D^(d-1))
+  double Gamma = 5.0;                   // B / sqrt(m p D^(d-2))
+  double size_ratio = 0.0;              // D_large/D_small; 0 = the paper's (1.4 in 2D, 1.2 in 3D)
+  double small_fraction = 2.0 / 3.0;    // number fraction of small grains
+  std::string drag_scaling = "uniform"; // uniform | diameter | mass : B_i = B * (1 | D_i | m_i)
+  double f_tol = 1e-6;                  // MS tolerance on net forces, units p D^(d-1)
+  double dt_frac = 0.05;                // dt = dt_frac * t_c, t_c = pi sqrt(m_eff/K), small pair
+  double gamma_max = 10.0;              // censor the shear stage at this strain
+  double t_max = 1e6;                   // censor any stage at this simulated time
+  std::uint64_t seed = 1;               // campaign seed
+  int trial = 0;                        // trial index: with (seed, dim, L) fixes the packing
+  double skin = 0.15;                   // Verlet skin, units D
+  double prep_phi = 0.25;               // packing fraction of the sparse random start
+
+  // Derived quantities (p = 1, D = 1, m = 1).
+  double K() const { return kappa; }
+  double B() const { return Gamma; }
+  double ratio() const { return size_ratio > 0.0 ? size_ratio : (dim == 2 ? 1.4 : 1.2); }
+  // Binary collision time of two small grains, m_eff = m/2 (PROTOCOL.md "Integration").
+  double t_c() const { return std::numbers::pi * std::sqrt(0.5 / K()); }
+  double dt() const { return dt_frac * t_c(); }
+  long n_grains() const {
+    long n = 1;
+    for (int a = 0; a < dim; ++a) n *= L;
+    return n;
+  }
+};
+
+}  // namespace ys

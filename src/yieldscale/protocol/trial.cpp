@@ -1,0 +1,140 @@
+#include "yieldscale/protocol/trial.hpp"
+
+#include <chrono>
+
+#include "yieldscale/core/rng.hpp"
+#include "yieldscale/geometry/simple_shear.hpp"
+#include "yieldscale/io/key_table.hpp"
+#include "yieldscale/version.hpp"
+
+namespace ys::protocol {
+namespace {
+
+template <int D>
+std::function<void(const ShearSim<D>&, double)> stage_progress(const Progress& progress,
+                                                              const std::string& stage) {
+  if (!progress) return {};
+  return [progress, stage](const ShearSim<D>& sim, double strain) {
+    progress(stage, sim.time(), strain, sim.grain_residual(), sim.plate_residual());
+  };
+}
+
+template <int D>
+std::vector<Vec<D>> unpack(const Packing& k) {
+  std::vector<Vec<D>> x(k.n_grains());
+  for (std::size_t i = 0; i < x.size(); ++i)
+    for (int a = 0; a < D; ++a) x[i][a] = k.pos[i * D + a];
+  return x;
+}
+
+template <int D>
+Packing prepare_d(const Params& p, const Progress& progress) {
+  Rng rng(mix_seed({p.seed, static_cast<std::uint64_t>(D), static_cast<std::uint64_t>(p.L),
+                    static_cast<std::uint64_t>(p.trial)}));
+  const auto diameters = geometry::grain_diameters(p, rng);
+  const double h0 = geometry::sparse_plate_height(p, diameters);
+  const auto grains = geometry::place_sparse<D>(p, diameters, h0, rng);
+  dynamics::Plate<D> plate;
+  System<D> sys = geometry::assemble<D>(p, grains, diameters, 0.0, h0, plate);
+  plate.set_load(0.0, 1.0, static_cast<double>(sys.n_plate()));
+  ShearSim<D> sim(p, std::move(sys), plate);
+  const StageLimits lim{p.f_tol, p.t_max, std::numeric_limits<double>::infinity()};
+  Packing k;
+  k.dim = D;
+  k.L = p.L;
+  k.prep = run_to_ms<D>(sim, lim, {}, stage_progress<D>(progress, "prepare"));
+  const auto& s = sim.system();
+  k.diameter = diameters;
+  k.pos.resize(s.n_grains * D);
+  for (std::size_t i = 0; i < s.n_grains; ++i) {
+    Vec<D> x = s.pos[i];
+    s.box.wrap(x);
+    for (int a = 0; a < D; ++a) k.pos[i * D + a] = x[a];
+  }
+  k.plate_x = sim.plate().x[0];
+  k.plate_y = sim.plate().x[1];
+  return k;
+}
+
+template <int D>
+TrialResult shear_d(const Params& p, const Packing& k, const Progress& progress) {
+  TrialResult r;
+  r.params = p;
+  r.prep = k.prep;
+  r.y_initial = k.plate_y;
+  if (k.prep.outcome != Outcome::ms) {
+    r.outcome = k.prep.outcome;
+    r.reason = "preparation: " + k.prep.reason;
+    return r;
+  }
+  dynamics::Plate<D> plate;
+  System<D> sys = geometry::assemble<D>(p, unpack<D>(k), k.diameter, k.plate_x, k.plate_y, plate);
+  const double area = static_cast<double>(sys.n_plate());
+  plate.set_load(p.sigma * 1.0, 1.0, area);
+  ShearSim<D> sim(p, std::move(sys), plate);
+  const double x0 = k.plate_x, y0 = k.plate_y;
+  auto strain = [x0, y0](const ShearSim<D>& s) {
+    return (s.plate().x[0] - x0) / (0.5 * (y0 + s.plate().x[1]));
+  };
+  const StageLimits lim{p.f_tol, p.t_max, p.gamma_max};
+  r.shear = run_to_ms<D>(sim, lim, strain, stage_progress<D>(progress, "shear"));
+  r.outcome = r.shear.outcome;
+  r.reason = r.shear.reason;
+  r.y_final = sim.plate().x[1];
+  r.plate_dx = sim.plate().x[0] - x0;
+  r.gamma_ms = strain(sim);
+  return r;
+}
+
+}  // namespace
+
+Packing prepare(const Params& p, const Progress& progress) {
+  return p.dim == 2 ? prepare_d<2>(p, progress) : prepare_d<3>(p, progress);
+}
+
+TrialResult shear(const Params& p, const Packing& packing, const Progress& progress) {
+  const auto t0 = std::chrono::steady_clock::now();
+  TrialResult r = p.dim == 2 ? shear_d<2>(p, packing, progress) : shear_d<3>(p, packing, progress);
+  r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() +
+             packing.prep.wall_s;
+  return r;
+}
+
+TrialResult run_trial(const Params& p, const Progress& progress) {
+  return shear(p, prepare(p, progress), progress);
+}
+
+nlohmann::json to_json(const StageResult& s) {
+  return {{"outcome", to_string(s.outcome)}, {"reason", s.reason},
+          {"steps", s.steps},                {"time", s.time},
+          {"grain_residual", s.grain_residual}, {"plate_residual", s.plate_residual},
+          {"neighbor_builds", s.neighbor_builds}, {"wall_s", s.wall_s},
+          {"max_inertial", s.max_inertial},  {"mean_inertial", s.mean_inertial}};
+}
+
+nlohmann::json to_json(const TrialResult& r) {
+  nlohmann::json j;
+  j["version"] = version_string();
+  j["status"] = to_string(r.outcome);
+  j["censored"] = r.censored();
+  j["reason"] = r.reason;
+  j["gamma_ms"] = r.gamma_ms;
+  j["y_initial"] = r.y_initial;
+  j["y_final"] = r.y_final;
+  j["plate_dx"] = r.plate_dx;
+  j["max_grain_force"] = r.shear.steps > 0 || r.outcome == Outcome::ms ? r.shear.grain_residual
+                                                                        : r.prep.grain_residual;
+  j["max_plate_force"] = r.shear.steps > 0 || r.outcome == Outcome::ms ? r.shear.plate_residual
+                                                                        : r.prep.plate_residual;
+  j["prepare"] = to_json(r.prep);
+  j["shear"] = to_json(r.shear);
+  j["wall_s"] = r.wall_s;
+  if (!r.micro_initial.is_null()) j["micro_initial"] = r.micro_initial;
+  if (!r.micro_final.is_null()) j["micro_final"] = r.micro_final;
+  j["params"] = io::params_to_json(r.params);
+  return j;
+}
+
+std::string version_string() { return std::string("yieldscale ") + YS_VERSION + " (" + YS_GIT + ")"; }
+
+}  // namespace ys::protocol

@@ -1,0 +1,55 @@
+// One trial of the simple-shear protocol (PROTOCOL.md "Protocol (one trial)"):
+//   1. prepare(): sparse random grains, plate load p only, integrate to MS -> Packing;
+//      depends only on (seed, dim, L, trial) and the physics keys, so it serves every Sigma.
+//   2. shear(): from a Packing (velocities zeroed), apply tau = Sigma p, integrate to MS again.
+//   3. gamma_ms = plate x displacement / ((y_initial + y_final)/2).
+#pragma once
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "yieldscale/io/params.hpp"
+#include "yieldscale/protocol/stage.hpp"
+
+namespace ys::protocol {
+
+// A stored MS packing: enough to rebuild the system exactly (wall and plate lattices are implied).
+struct Packing {
+  int dim = 2;
+  int L = 0;
+  std::vector<double> pos;       // grain centres, dim per grain, wrapped into the box
+  std::vector<double> diameter;  // per grain
+  double plate_x = 0.0;          // plate lattice offset along x (unwrapped)
+  double plate_y = 0.0;          // plate height above the wall
+  StageResult prep;              // how the preparation went
+
+  std::size_t n_grains() const { return diameter.size(); }
+};
+
+struct TrialResult {
+  Params params;
+  Outcome outcome = Outcome::failed;
+  std::string reason;
+  double gamma_ms = 0.0;  // at MS; for censored trials the strain reached (lower bound)
+  double y_initial = 0.0, y_final = 0.0, plate_dx = 0.0;
+  StageResult prep, shear;
+  double wall_s = 0.0;
+  nlohmann::json micro_initial, micro_final;  // microstructure of the two MS packings (if measured)
+
+  bool censored() const { return outcome == Outcome::censored; }
+};
+
+using Progress = std::function<void(const std::string& stage, double time, double strain,
+                                    double grain_residual, double plate_residual)>;
+
+Packing prepare(const Params& p, const Progress& progress = {});
+TrialResult shear(const Params& p, const Packing& packing, const Progress& progress = {});
+TrialResult run_trial(const Params& p, const Progress& progress = {});
+
+nlohmann::json to_json(const StageResult& s);
+nlohmann::json to_json(const TrialResult& r);
+std::string version_string();
+
+}  // namespace ys::protocol

@@ -13,6 +13,20 @@ target_include_directories(ys_engine PUBLIC ${PROJECT_SOURCE_DIR}/src
 target_link_libraries(ys_engine PUBLIC fmt::fmt nlohmann_json::nlohmann_json
   tomlplusplus::tomlplusplus PRIVATE ys_warnings)
 
-add_executable(yieldscale cli/main.cpp cli/key_args.cpp cli/trial_command.cpp)
+# Optional rooms with their own CMakeLists (each defines a library the executable links).
+foreach(room measure campaign analysis)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${room}/CMakeLists.txt)
+    add_subdirectory(${room})
+  endif()
+endforeach()
+
+# Every cli/*.cpp is part of the executable; subcommands register themselves.
+file(GLOB YS_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
+add_executable(yieldscale ${YS_CLI_SOURCES})
 target_link_libraries(yieldscale PRIVATE ys_engine ys_warnings)
+foreach(lib ys_measure ys_campaign ys_analysis)
+  if(TARGET ${lib})
+    target_link_libraries(yieldscale PRIVATE ${lib})
+  endif()
+endforeach()
 set_target_properties(yieldscale PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

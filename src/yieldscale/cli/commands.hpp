@@ -1,19 +1,19 @@
-// Subcommands of the yieldscale executable. Each is thin: parse, call the library, print.
-// Exit codes: 0 success, 1 runtime failure, 2 bad input (configuration, arguments, files).
+// Shared helpers of the subcommands (each subcommand lives in cli/<name>_command.cpp and registers
+// itself in command_registry.hpp).
 #pragma once
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace ys::cli {
 
-int trial_command(const std::vector<std::string>& args);
-
-// Parses "--key value" / "--key=value" pairs and an optional positional TOML file into Params
-// overrides; shared by the subcommands that take trial parameters.
+// Parses "--key value" / "--key=value" pairs and an optional positional TOML file. Keys of the
+// parameter table go to `keys`; names in flag_options (take a value) and bool_options (no value)
+// go to `options`; anything else is an error naming the closest valid option.
 struct KeyArgs {
   std::string config_file;
   std::vector<std::pair<std::string, std::string>> keys;
-  std::vector<std::pair<std::string, std::string>> options;  // non-parameter flags
+  std::vector<std::pair<std::string, std::string>> options;
 };
 KeyArgs parse_key_args(const std::vector<std::string>& args,
                        const std::vector<std::string>& flag_options,

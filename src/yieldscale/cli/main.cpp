@@ -1,21 +1,20 @@
-// The yieldscale executable: dispatches to one file per subcommand.
-#include <cstdio>
+// The yieldscale executable: dispatches to the registered subcommands (cli/*_command.cpp).
 #include <exception>
 #include <iostream>
 #include <string>
 #include <vector>
 
-#include "yieldscale/cli/commands.hpp"
+#include "yieldscale/cli/command_registry.hpp"
 #include "yieldscale/io/key_table.hpp"
+#include "yieldscale/io/suggest.hpp"
 #include "yieldscale/protocol/trial.hpp"
 
 namespace {
 void usage() {
-  std::cout << ys::protocol::version_string() << "\n"
-            << "usage: yieldscale <command> [args]\n"
-               "  trial [config.toml] [--key value ...]   one trial, JSON result on stdout\n"
-               "  keys                                    the configuration reference\n"
-               "  version                                 print the version\n";
+  std::cout << ys::protocol::version_string() << "\nusage: yieldscale <command> [args]\n";
+  for (const auto& [name, cmd] : ys::cli::command_registry())
+    std::cout << "  " << name << " " << cmd.summary << "\n";
+  std::cout << "  keys      the configuration reference\n  version   print the version\n";
 }
 }  // namespace
 
@@ -28,7 +27,6 @@ int main(int argc, char** argv) {
   const std::string cmd = args[0];
   args.erase(args.begin());
   try {
-    if (cmd == "trial") return ys::cli::trial_command(args);
     if (cmd == "keys") {
       std::cout << ys::io::describe_keys();
       return 0;
@@ -37,8 +35,16 @@ int main(int argc, char** argv) {
       std::cout << ys::protocol::version_string() << "\n";
       return 0;
     }
-    std::cerr << "error: unknown command '" << cmd << "' (commands: trial, keys, version)\n";
-    return 2;
+    const auto& reg = ys::cli::command_registry();
+    const auto it = reg.find(cmd);
+    if (it == reg.end()) {
+      std::vector<std::string> names{"keys", "version"};
+      for (const auto& [n, c] : reg) names.push_back(n);
+      std::cerr << "error: unknown command '" << cmd << "' (did you mean '"
+                << ys::io::closest(cmd, names) << "'?)\n";
+      return 2;
+    }
+    return it->second.run(args);
   } catch (const ys::io::ConfigError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 2;

@@ -6,11 +6,13 @@
 
 #include <fmt/format.h>
 
+#include "yieldscale/cli/command_registry.hpp"
 #include "yieldscale/cli/commands.hpp"
 #include "yieldscale/io/key_table.hpp"
 #include "yieldscale/protocol/trial.hpp"
 
 namespace ys::cli {
+namespace {
 
 int trial_command(const std::vector<std::string>& args) {
   const KeyArgs ka = parse_key_args(args, {"output"}, {"quiet", "help"});
@@ -51,4 +53,8 @@ int trial_command(const std::vector<std::string>& args) {
   return r.outcome == protocol::Outcome::failed ? 1 : 0;
 }
 
+const RegisterCommand reg("trial", "[config.toml] [--key value ...]  one trial, JSON result on stdout",
+                          trial_command);
+
+}  // namespace
 }  // namespace ys::cli

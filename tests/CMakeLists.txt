@@ -1,9 +1,21 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# Engine unit and physics tests (fast; the default label).
+# Engine unit and physics tests (fast; label engine).
 add_executable(test_engine
+  contact/test_linear_spring.cpp
   neighbor/test_neighbor_list.cpp
+  dynamics/test_energy.cpp
+  protocol/test_trial.cpp
 )
 target_link_libraries(test_engine PRIVATE ys_engine GTest::gtest_main)
 gtest_discover_tests(test_engine PROPERTIES LABELS engine DISCOVERY_TIMEOUT 60)
+
+add_test(NAME cli.bad_input COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input.sh $<TARGET_FILE:yieldscale>)
+set_tests_properties(cli.bad_input PROPERTIES LABELS cli)
+
+foreach(room measure campaign analysis report)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${room}/CMakeLists.txt)
+    add_subdirectory(${room})
+  endif()
+endforeach()

@@ -72,7 +72,7 @@ std::vector<Vec<D>> place_sparse(const Params& p, const std::vector<double>& dia
 template <int D>
 System<D> assemble(const Params& p, const std::vector<Vec<D>>& grains,
                    const std::vector<double>& diameters, double plate_x, double plate_y,
-                   dynamics::Plate<D>& plate) {
+                   dynamics::Plate<D>& plate, double plate_z) {
   System<D> sys;
   sys.box.L = p.L;
   const auto n = grains.size();
@@ -87,25 +87,26 @@ System<D> assemble(const Params& p, const std::vector<Vec<D>>& grains,
   }
   sys.n_grains = n;
   const int nz = D == 3 ? p.L : 1;
-  auto lattice_layer = [&](double y, double xoff, Kind k) {
+  auto lattice_layer = [&](double y, double xoff, double zoff, Kind k) {
     for (int iz = 0; iz < nz; ++iz)
       for (int ix = 0; ix < p.L; ++ix) {
         Vec<D> x{};
         x[0] = ix + 0.5 + xoff;
         x[1] = y;
-        if constexpr (D == 3) x[2] = iz + 0.5;
+        if constexpr (D == 3) x[2] = iz + 0.5 + zoff;
         sys.box.wrap(x);
         sys.add(x, 1.0, 1.0, B, k);
       }
   };
   sys.wall_begin = sys.size();
-  lattice_layer(0.0, 0.0, Kind::wall);
+  lattice_layer(0.0, 0.0, 0.0, Kind::wall);
   sys.plate_begin = sys.size();
-  lattice_layer(plate_y, plate_x, Kind::plate);
+  lattice_layer(plate_y, plate_x, plate_z, Kind::plate);
   const double n_plate = static_cast<double>(sys.n_plate());
   plate = dynamics::Plate<D>{};
   plate.x[0] = plate_x;
   plate.x[1] = plate_y;
+  if constexpr (D == 3) plate.x[2] = plate_z;
   plate.mass = n_plate;      // M = m L^(d-1)
   plate.drag = B * n_plate;  // B_plate = B L^(d-1)
   return sys;
@@ -116,8 +117,10 @@ template std::vector<Vec<2>> place_sparse<2>(const Params&, const std::vector<do
 template std::vector<Vec<3>> place_sparse<3>(const Params&, const std::vector<double>&, double,
                                              Rng&);
 template System<2> assemble<2>(const Params&, const std::vector<Vec<2>>&,
-                               const std::vector<double>&, double, double, dynamics::Plate<2>&);
+                               const std::vector<double>&, double, double, dynamics::Plate<2>&,
+                               double);
 template System<3> assemble<3>(const Params&, const std::vector<Vec<3>>&,
-                               const std::vector<double>&, double, double, dynamics::Plate<3>&);
+                               const std::vector<double>&, double, double, dynamics::Plate<3>&,
+                               double);
 
 }  // namespace ys::geometry

@@ -23,11 +23,11 @@ std::vector<Vec<D>> place_sparse(const Params& p, const std::vector<double>& dia
 double sparse_plate_height(const Params& p, const std::vector<double>& diameters);
 
 // Grains, wall and plate assembled into one System; the plate's rigid-body state is returned in
-// `plate` (at rest, no load). plate_x shifts the plate lattice along x.
+// `plate` (at rest, no load). plate_x (and plate_z in 3D) shift the plate lattice.
 template <int D>
 System<D> assemble(const Params& p, const std::vector<Vec<D>>& grains,
                    const std::vector<double>& diameters, double plate_x, double plate_y,
-                   dynamics::Plate<D>& plate);
+                   dynamics::Plate<D>& plate, double plate_z = 0.0);
 
 extern template std::vector<Vec<2>> place_sparse<2>(const Params&, const std::vector<double>&,
                                                     double, Rng&);
@@ -35,9 +35,9 @@ extern template std::vector<Vec<3>> place_sparse<3>(const Params&, const std::ve
                                                     double, Rng&);
 extern template System<2> assemble<2>(const Params&, const std::vector<Vec<2>>&,
                                       const std::vector<double>&, double, double,
-                                      dynamics::Plate<2>&);
+                                      dynamics::Plate<2>&, double);
 extern template System<3> assemble<3>(const Params&, const std::vector<Vec<3>>&,
                                       const std::vector<double>&, double, double,
-                                      dynamics::Plate<3>&);
+                                      dynamics::Plate<3>&, double);
 
 }  // namespace ys::geometry

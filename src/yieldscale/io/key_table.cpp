@@ -157,8 +157,8 @@ void set_param_text(Params& p, const std::string& key, const std::string& text,
       ok = false;
     }
     if (!ok || used != text.size())
-      throw ConfigError(fmt::format("{}: key '{}' = '{}' is not a {} (allowed: {})", where, key,
-                                    text, spec->type, spec->allowed));
+      throw ConfigError(fmt::format("{}: key '{}' = '{}' is not {} (allowed: {})", where, key,
+                                    text, spec->type == "integer" ? "an integer" : "a real number", spec->allowed));
   }
   set_param(p, key, v, where);
 }

@@ -53,6 +53,7 @@ Packing prepare_d(const Params& p, const Progress& progress) {
   }
   k.plate_x = sim.plate().x[0];
   k.plate_y = sim.plate().x[1];
+  if constexpr (D == 3) k.plate_z = sim.plate().x[2];
   return k;
 }
 
@@ -67,15 +68,9 @@ TrialResult shear_d(const Params& p, const Packing& k, const Progress& progress)
     r.reason = "preparation: " + k.prep.reason;
     return r;
   }
-  dynamics::Plate<D> plate;
-  System<D> sys = geometry::assemble<D>(p, unpack<D>(k), k.diameter, k.plate_x, k.plate_y, plate);
-  const double area = static_cast<double>(sys.n_plate());
-  plate.set_load(p.sigma * 1.0, 1.0, area);
-  ShearSim<D> sim(p, std::move(sys), plate);
+  ShearSim<D> sim = make_sim<D>(p, k, p.sigma);
   const double x0 = k.plate_x, y0 = k.plate_y;
-  auto strain = [x0, y0](const ShearSim<D>& s) {
-    return (s.plate().x[0] - x0) / (0.5 * (y0 + s.plate().x[1]));
-  };
+  auto strain = [x0, y0](const ShearSim<D>& s) { return plate_strain(s, x0, y0); };
   const StageLimits lim{p.f_tol, p.t_max, p.gamma_max};
   r.shear = run_to_ms<D>(sim, lim, strain, stage_progress<D>(progress, "shear"));
   r.outcome = r.shear.outcome;
@@ -87,6 +82,17 @@ TrialResult shear_d(const Params& p, const Packing& k, const Progress& progress)
 }
 
 }  // namespace
+
+template <int D>
+ShearSim<D> make_sim(const Params& p, const Packing& k, double sigma) {
+  dynamics::Plate<D> plate;
+  System<D> sys =
+      geometry::assemble<D>(p, unpack<D>(k), k.diameter, k.plate_x, k.plate_y, plate, k.plate_z);
+  plate.set_load(sigma * 1.0, 1.0, static_cast<double>(sys.n_plate()));  // tau = Sigma p, p = 1
+  return ShearSim<D>(p, std::move(sys), plate);
+}
+template ShearSim<2> make_sim<2>(const Params&, const Packing&, double);
+template ShearSim<3> make_sim<3>(const Params&, const Packing&, double);
 
 Packing prepare(const Params& p, const Progress& progress) {
   return p.dim == 2 ? prepare_d<2>(p, progress) : prepare_d<3>(p, progress);

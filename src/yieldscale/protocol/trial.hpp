@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "yieldscale/io/params.hpp"
+#include "yieldscale/protocol/shear_sim.hpp"
 #include "yieldscale/protocol/stage.hpp"
 
 namespace ys::protocol {
@@ -23,6 +24,7 @@ struct Packing {
   std::vector<double> diameter;  // per grain
   double plate_x = 0.0;          // plate lattice offset along x (unwrapped)
   double plate_y = 0.0;          // plate height above the wall
+  double plate_z = 0.0;          // plate lattice offset along z (3D; the plate translates freely)
   StageResult prep;              // how the preparation went
 
   std::size_t n_grains() const { return diameter.size(); }
@@ -45,6 +47,19 @@ using Progress = std::function<void(const std::string& stage, double time, doubl
                                     double grain_residual, double plate_residual)>;
 
 Packing prepare(const Params& p, const Progress& progress = {});
+
+// The live simulation of a packing under Sigma = sigma (velocities zero, plate load
+// (sigma p, -p) per area): what shear() integrates; tests and measurements use it directly.
+template <int D>
+ShearSim<D> make_sim(const Params& p, const Packing& packing, double sigma);
+extern template ShearSim<2> make_sim<2>(const Params&, const Packing&, double);
+extern template ShearSim<3> make_sim<3>(const Params&, const Packing&, double);
+
+// Shear strain of the plate relative to a start (x0, y0): dx / ((y0 + y)/2) (PROTOCOL.md step 3).
+template <int D>
+double plate_strain(const ShearSim<D>& sim, double x0, double y0) {
+  return (sim.plate().x[0] - x0) / (0.5 * (y0 + sim.plate().x[1]));
+}
 TrialResult shear(const Params& p, const Packing& packing, const Progress& progress = {});
 TrialResult run_trial(const Params& p, const Progress& progress = {});
 

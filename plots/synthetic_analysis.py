@@ -1,0 +1,169 @@
+#!/usr/bin/python3
+"""Write a synthetic analysis.json (docs/analysis-json.md, schema 1) for tests and for
+developing the report figures.
+
+2D simple shear, 4 sizes, 8 Sigma values. Arrest strains are exponential with the mean of the
+paper's scaling form (Eq. 1 / Eq. B1 of Clark et al.):
+    <g>^-1 = L^(-beta/nu) G((Sigma - Sigma_c) L^(1/nu)),  log G = cubic,
+with the 2D values Sigma_c = 0.11, nu = 1.84, beta/nu = 0.57 (App. B), censored at
+gamma_max = 10. Microstructure follows Figs. 5-6 (phi_J - phi_ms ~ L^(-1/nu_J), nu_J = 0.8;
+sigma_xy/sigma_yy = -Sigma; R_xy/R_yy = -0.33 Sigma). The fss block is not a real fit: its
+scan entries are the true values perturbed by their quoted errors, and "best" carries the
+true cubic, so a drawn collapse must pass through the data.
+
+usage: synthetic_analysis.py OUT_DIR [--seed N]   (writes OUT_DIR/analysis.json)
+"""
+import argparse
+import json
+import os
+
+import numpy as np
+
+SIZES = [8, 12, 20, 32]
+SIGMAS = [0.06, 0.08, 0.09, 0.10, 0.12, 0.13, 0.14, 0.16]
+SIGMA_C, NU, BETA_OVER_NU = 0.11, 1.84, 0.57
+POLY = [0.8, -4.0, -3.0, 5.0]
+GAMMA_MAX = 10.0
+N_TRIALS = 80
+PHI_J, NU_J = 0.842, 0.8
+REFERENCE = {"shear2": {"sigma_c": [0.11, 0.01], "nu": [1.84, 0.3], "beta_over_nu": [0.57, 0.06]},
+             "shear3": {"sigma_c": [0.109, 0.005], "nu": [1.7, 0.5], "beta_over_nu": [0.57, 0.07]},
+             "riverbed2": {"sigma_c": [0.41, 0.015], "nu": [1.75, 0.1], "beta_over_nu": [1.7, 0.2]}}
+
+
+def true_mean(L, sigma):
+    x = (sigma - SIGMA_C) * L ** (1 / NU)
+    return L ** BETA_OVER_NU / np.exp(np.polyval(POLY[::-1], x))
+
+
+def kaplan_meier(values, censored):
+    """KM step function (t, S) at the event times, median and restricted mean."""
+    order = np.argsort(values, kind="stable")
+    v, c = values[order], censored[order]
+    t, S, s, at_risk = [], [], 1.0, len(v)
+    for time in np.unique(v):
+        here = v == time
+        events = int(np.sum(here & ~c))
+        if events:
+            s *= 1 - events / at_risk
+            t.append(float(time))
+            S.append(s)
+        at_risk -= int(np.sum(here))
+    median = next((ti for ti, si in zip(t, S) if si <= 0.5), None)
+    edges = np.concatenate([[0.0], t, [v[-1]]])
+    levels = np.concatenate([[1.0], S])
+    return t, S, median, float(np.sum(levels * np.diff(edges)))
+
+
+def ks_exponential(values, rng, n_boot=100):
+    """KS distance to the fitted exponential, p-value by parametric (Lilliefors) bootstrap."""
+    def distance(x):
+        x = np.sort(x)
+        cdf = 1 - np.exp(-x / x.mean())
+        i = np.arange(1, len(x) + 1)
+        return float(max(np.max(i / len(x) - cdf), np.max(cdf - (i - 1) / len(x))))
+    d = distance(values)
+    boot = [distance(rng.exponential(1.0, len(values))) for _ in range(n_boot)]
+    return {"statistic": d, "p_value": float(np.mean(np.array(boot) >= d)),
+            "test": "KS (Lilliefors-corrected by parametric bootstrap)"}
+
+
+def field(mean, sem, n):
+    return {"mean": float(mean), "sem": float(sem), "n": int(n)}
+
+
+def micro(rng, L, sigma, n):
+    lam = 0.1 / np.sqrt(L) + 0.8 * max(sigma - SIGMA_C, 0.0) + rng.normal(0, 0.003)
+    rho = 0.6 * lam + rng.normal(0, 0.003)
+    phi = PHI_J - 0.15 * L ** (-1 / NU_J) + 0.002 * sigma + rng.normal(0, 0.0003)
+    return {"phi_ms": field(phi, 0.0004, n),
+            "sigma_xy_over_yy": field(-sigma + rng.normal(0, 0.001), 0.001, n),
+            "R_xy_over_yy": field(-0.33 * sigma + rng.normal(0, 0.002), 0.002, n),
+            "lambda_x": field(lam, 0.004, n), "rho_x": field(rho, 0.004, n),
+            "Z": field(4.0 + 0.3 / L + rng.normal(0, 0.01), 0.01, n),
+            "Sigma_i": field(np.sqrt(4 * sigma ** 2 + lam ** 2) / (2 + lam), 0.002, n)}
+
+
+def make_point(rng, L, sigma):
+    g = rng.exponential(true_mean(L, sigma), N_TRIALS)
+    censored = g >= GAMMA_MAX
+    g = np.minimum(g, GAMMA_MAX)
+    n_ms = int(np.sum(~censored))
+    t, S, median, rmean = kaplan_meier(g, censored)
+    mle = float(g.sum() / n_ms)
+    return {"geometry": "shear", "dim": 2, "L": L, "sigma": sigma,
+            "n": N_TRIALS, "n_ms": n_ms, "n_censored": int(censored.sum()), "n_failed": 0,
+            "mean": float(g.mean()), "sem": float(g.std(ddof=1) / np.sqrt(N_TRIALS)),
+            "mean_mle": mle, "sem_mle": mle / np.sqrt(n_ms),
+            "median_km": median, "rmean_km": rmean,
+            "exp_gof": ks_exponential(g[~censored], rng),
+            "gammas": [float(v) for v in g], "censored": [bool(c) for c in censored],
+            "km": {"t": t, "S": S}, "micro": micro(rng, L, sigma, n_ms)}
+
+
+def scan_entry(rng, x_max, L_min):
+    n_points = sum(1 for L in SIZES for s in SIGMAS
+                   if L >= L_min and abs(s - SIGMA_C) / SIGMA_C < x_max)
+    dof = n_points - 7
+    if dof < 1:
+        return None
+    errs = {"sigma_c": 0.004, "nu": 0.25, "beta_over_nu": 0.05}
+    truth = {"sigma_c": SIGMA_C, "nu": NU, "beta_over_nu": BETA_OVER_NU}
+    entry = {"x_max": x_max, "L_min": L_min, "n_points": n_points, "n_params": 7, "dof": dof}
+    for k, e in errs.items():
+        entry[k] = float(truth[k] + rng.normal(0, e / 2))
+        entry[k + "_err"] = e * (1 + 0.3 * L_min / SIZES[-1])
+    chi2n = float((1.1 if x_max < 0.3 else 3.2) * rng.uniform(0.8, 1.2))
+    entry.update(chi2=chi2n * dof, chi2_per_n=chi2n, poly=list(POLY), converged=True,
+                 good=chi2n < 2.5)
+    return entry
+
+
+def make_fss(rng):
+    scan = [e for x_max in (0.1, 0.15, 0.2, 0.3) for L_min in SIZES[:3]
+            if (e := scan_entry(rng, x_max, L_min))]
+    best = dict(next(e for e in scan if e["x_max"] == 0.2 and e["L_min"] == SIZES[0]))
+    best.update(sigma_c=SIGMA_C, nu=NU, beta_over_nu=BETA_OVER_NU)
+    good = [e for e in scan if e["good"]]
+    summary = {"n_good_fits": len(good),
+               "rule": "scatter over good fits (chi2/n < 2.5) plus one standard deviation, as in the paper"}
+    for k in ("sigma_c", "nu", "beta_over_nu"):
+        vals = [e[k] for e in good]
+        summary[k] = best[k]
+        summary[k + "_err"] = float((max(vals) - min(vals)) / 2 + np.mean([e[k + "_err"] for e in good]))
+    return {"geometry": "shear", "dim": 2, "estimator": "mean_mle", "scan": scan, "best": best,
+            "summary": summary,
+            "bootstrap": {"n_resamples": 200, "level": 0.68,
+                          "sigma_c": [0.106, 0.114], "nu": [1.6, 2.1], "beta_over_nu": [0.53, 0.61]},
+            "hh_quality": {"sigma_c": 0.112, "nu": 1.75, "beta_over_nu": 0.56, "S": 1.1,
+                           "sigma_c_err": 0.005, "nu_err": 0.2, "beta_over_nu_err": 0.04}}
+
+
+def make_nu_j(points):
+    phi = {L: [p["micro"]["phi_ms"]["mean"] for p in points if p["L"] == L] for L in SIZES}
+    return {"geometry": "shear", "dim": 2, "phi_J": PHI_J, "phi_J_fitted": True, "nu_J": NU_J,
+            "nu_J_err": 0.1, "L": SIZES, "phi_ms": [float(np.mean(phi[L])) for L in SIZES],
+            "phi_ms_sem": [float(np.std(phi[L], ddof=1) / np.sqrt(len(phi[L]))) for L in SIZES]}
+
+
+def make_analysis(seed=20240601):
+    rng = np.random.default_rng(seed)
+    points = [make_point(rng, L, s) for L in SIZES for s in SIGMAS]
+    return {"schema": 1, "version": "yieldscale synthetic (plots/synthetic_analysis.py)",
+            "source": f"synthetic, seed {seed}", "observable": "gamma_ms", "points": points,
+            "fss": [make_fss(rng)], "nu_J": [make_nu_j(points)], "reference": REFERENCE,
+            "warnings": ["synthetic data from a known scaling form, not a simulation"]}
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("out_dir")
+    parser.add_argument("--seed", type=int, default=20240601)
+    args = parser.parse_args()
+    os.makedirs(args.out_dir, exist_ok=True)
+    with open(os.path.join(args.out_dir, "analysis.json"), "w") as f:
+        json.dump(make_analysis(args.seed), f, indent=1)
+
+
+if __name__ == "__main__":
+    main()

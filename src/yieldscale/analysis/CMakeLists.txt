@@ -1,0 +1,25 @@
+# Ensemble analysis and finite-size scaling (PROTOCOL.md "Ensemble analysis").
+add_library(ys_analysis STATIC
+  analyze.cpp
+  bootstrap.cpp
+  collapse_quality.cpp
+  ensemble_stats.cpp
+  estimator.cpp
+  exponential_gof.cpp
+  fss_entry.cpp
+  fss_scan.cpp
+  kaplan_meier.cpp
+  lm_fit.cpp
+  micro.cpp
+  nu_j.cpp
+  points.cpp
+  scaling_fit.cpp
+  write_analysis.cpp)
+target_compile_features(ys_analysis PUBLIC cxx_std_20)
+target_include_directories(ys_analysis PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(ys_analysis
+  PUBLIC nlohmann_json::nlohmann_json GSL::gsl
+  PRIVATE fmt::fmt ys_warnings)
+# "version" in analysis.json; YS_GIT_DESCRIBE comes from the top-level CMakeLists.txt.
+set(YS_ANALYSIS_VERSION "yieldscale ${PROJECT_VERSION} (git ${YS_GIT_DESCRIBE})")
+target_compile_definitions(ys_analysis PRIVATE "YS_ANALYSIS_VERSION=\"${YS_ANALYSIS_VERSION}\"")

@@ -1,0 +1,33 @@
+// `yieldscale analyze`: per-point ensemble statistics, finite-size-scaling fits, and the
+// analysis.json contract (docs/analysis-json.md; PROTOCOL.md "Ensemble analysis").
+#pragma once
+#include <cstdint>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "yieldscale/analysis/trial_record.hpp"
+
+namespace ys::analysis {
+
+struct AnalysisOptions {
+  std::string source = "<memory>";     // written to "source" and used in error messages
+  std::string estimator = "mean_mle";  // "mean_mle" | "mean" | "rmean_km"
+  std::vector<double> x_max{0.1, 0.15, 0.2, 0.3};
+  int min_trials = 2;  // fewer trials: warning, excluded from fits
+  int bootstrap_resamples = 200;
+  int gof_resamples = 200;        // parametric bootstrap of the exponential KS test
+  double good_chi2_max = 2.5;     // a "good" fit has chi2/n below this (paper App. B)
+  std::uint64_t seed = 20240601;  // every resampling stream derives from it
+  // phi_J for the nu_J fit, keyed by geometry + dim ("shear3"); a key not here is fitted.
+  std::map<std::string, double> phi_J{{"shear3", 0.643}};
+};
+
+// Throws std::runtime_error("no trials in <source>") for empty input and for a bad option.
+nlohmann::json analyze(const std::vector<TrialRecord>& records, const AnalysisOptions& opt);
+
+// Writes out_dir/analysis.json, out_dir/points.csv, out_dir/fss_scan.csv (creates out_dir).
+void write_analysis(const nlohmann::json& analysis, const std::string& out_dir);
+
+}  // namespace ys::analysis

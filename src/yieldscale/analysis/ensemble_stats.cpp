@@ -1,0 +1,46 @@
+#include "yieldscale/analysis/ensemble_stats.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace ys::analysis {
+
+MeanSem mean_sem(const std::vector<double>& values) {
+  MeanSem r;
+  r.n = static_cast<int>(values.size());
+  if (values.empty()) return r;
+  double sum = 0.0;
+  for (double v : values) sum += v;
+  r.mean = sum / r.n;
+  if (r.n < 2) return r;
+  double ss = 0.0;
+  for (double v : values) ss += (v - r.mean) * (v - r.mean);
+  r.sem = std::sqrt(ss / (r.n - 1)) / std::sqrt(static_cast<double>(r.n));
+  return r;
+}
+
+MeanSem exponential_mle(const std::vector<double>& values, const std::vector<bool>& censored) {
+  if (values.size() != censored.size()) {
+    throw std::invalid_argument("exponential_mle: values and censored flags differ in length");
+  }
+  MeanSem r;
+  double sum = 0.0;
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    sum += values[i];
+    if (!censored[i]) ++r.n;
+  }
+  if (r.n == 0) return r;
+  r.mean = sum / r.n;
+  r.sem = r.mean / std::sqrt(static_cast<double>(r.n));
+  return r;
+}
+
+double median(std::vector<double> values) {
+  if (values.empty()) return kNaN;
+  std::sort(values.begin(), values.end());
+  const std::size_t n = values.size();
+  return n % 2 == 1 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+}
+
+}  // namespace ys::analysis

@@ -1,0 +1,88 @@
+#include "yieldscale/analysis/lm_fit.hpp"
+
+#include <gsl/gsl_blas.h>
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_multifit_nlinear.h>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace ys::analysis {
+
+namespace {
+
+struct Problem {
+  const ResidualFn* fn;
+  std::vector<double> p;
+  std::vector<double> r;
+};
+
+int gsl_residuals(const gsl_vector* x, void* data, gsl_vector* f) {
+  auto* pr = static_cast<Problem*>(data);
+  for (std::size_t k = 0; k < pr->p.size(); ++k) pr->p[k] = gsl_vector_get(x, k);
+  (*pr->fn)(pr->p, pr->r);
+  for (std::size_t i = 0; i < pr->r.size(); ++i) {
+    if (!std::isfinite(pr->r[i])) return GSL_EDOM;
+    gsl_vector_set(f, i, pr->r[i]);
+  }
+  return GSL_SUCCESS;
+}
+
+}  // namespace
+
+LmResult lm_fit(std::size_t n, const std::vector<double>& p0, const ResidualFn& residuals,
+                int max_iterations) {
+  const std::size_t np = p0.size();
+  if (n <= np) throw std::invalid_argument("lm_fit: need more residuals than parameters");
+  // The analysis reports failures through LmResult; GSL must not abort the process.
+  gsl_set_error_handler_off();
+
+  Problem pr{&residuals, p0, std::vector<double>(n)};
+  gsl_multifit_nlinear_fdf fdf;
+  fdf.f = gsl_residuals;
+  fdf.df = nullptr;
+  fdf.fvv = nullptr;
+  fdf.n = n;
+  fdf.p = np;
+  fdf.params = &pr;
+  gsl_multifit_nlinear_parameters params = gsl_multifit_nlinear_default_parameters();
+  params.trs = gsl_multifit_nlinear_trs_lm;
+  params.fdtype = GSL_MULTIFIT_NLINEAR_CTRDIFF;
+  gsl_multifit_nlinear_workspace* w =
+      gsl_multifit_nlinear_alloc(gsl_multifit_nlinear_trust, &params, n, np);
+  gsl_vector* x = gsl_vector_alloc(np);
+  gsl_matrix* cov = gsl_matrix_alloc(np, np);
+  for (std::size_t k = 0; k < np; ++k) gsl_vector_set(x, k, p0[k]);
+
+  LmResult res;
+  res.p = p0;
+  res.err.assign(np, std::nan(""));
+  int info = 0;
+  int status = gsl_multifit_nlinear_init(x, &fdf, w);
+  if (status == GSL_SUCCESS) {
+    status = gsl_multifit_nlinear_driver(static_cast<std::size_t>(max_iterations), 1e-10, 1e-10,
+                                         0.0, nullptr, nullptr, &info, w);
+  }
+  if (status == GSL_SUCCESS) {
+    const gsl_vector* pos = gsl_multifit_nlinear_position(w);
+    const gsl_vector* f = gsl_multifit_nlinear_residual(w);
+    gsl_blas_ddot(f, f, &res.chi2);
+    gsl_multifit_nlinear_covar(gsl_multifit_nlinear_jac(w), 0.0, cov);
+    const double dof = static_cast<double>(n - np);
+    const double scale = std::max(1.0, res.chi2 / dof);
+    bool finite = std::isfinite(res.chi2);
+    for (std::size_t k = 0; k < np; ++k) {
+      res.p[k] = gsl_vector_get(pos, k);
+      res.err[k] = std::sqrt(gsl_matrix_get(cov, k, k) * scale);
+      finite = finite && std::isfinite(res.p[k]) && std::isfinite(res.err[k]);
+    }
+    res.converged = finite;
+  }
+  gsl_matrix_free(cov);
+  gsl_vector_free(x);
+  gsl_multifit_nlinear_free(w);
+  return res;
+}
+
+}  // namespace ys::analysis

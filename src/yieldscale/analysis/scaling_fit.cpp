@@ -1,0 +1,140 @@
+#include "yieldscale/analysis/scaling_fit.hpp"
+
+#include <gsl/gsl_multifit.h>
+
+#include <cmath>
+#include <set>
+
+#include "yieldscale/analysis/lm_fit.hpp"
+
+namespace ys::analysis {
+
+namespace {
+
+double scaled_x(double sigma_c, double nu, int L, double sigma) {
+  return (sigma - sigma_c) * std::pow(static_cast<double>(L), 1.0 / nu);
+}
+
+double poly(const std::array<double, 4>& a, double x) {
+  return a[0] + x * (a[1] + x * (a[2] + x * a[3]));
+}
+
+std::size_t n_sizes(const std::vector<ScalingPoint>& pts) {
+  std::set<int> sizes;
+  for (const auto& q : pts) sizes.insert(q.L);
+  return sizes.size();
+}
+
+// Weighted linear fit of y_i against (-log L, 1, x, x^2, x^3) for fixed (Sigma_c, nu).
+bool linear_fit(const std::vector<ScalingPoint>& pts, double sigma_c, double nu, ScalingParams& out,
+                double& chi2) {
+  const std::size_t n = pts.size();
+  gsl_matrix* X = gsl_matrix_alloc(n, 5);
+  gsl_vector* y = gsl_vector_alloc(n);
+  gsl_vector* w = gsl_vector_alloc(n);
+  gsl_vector* c = gsl_vector_alloc(5);
+  gsl_matrix* cov = gsl_matrix_alloc(5, 5);
+  gsl_multifit_linear_workspace* ws = gsl_multifit_linear_alloc(n, 5);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double x = scaled_x(sigma_c, nu, pts[i].L, pts[i].sigma);
+    gsl_matrix_set(X, i, 0, -std::log(static_cast<double>(pts[i].L)));
+    gsl_matrix_set(X, i, 1, 1.0);
+    gsl_matrix_set(X, i, 2, x);
+    gsl_matrix_set(X, i, 3, x * x);
+    gsl_matrix_set(X, i, 4, x * x * x);
+    gsl_vector_set(y, i, pts[i].y);
+    gsl_vector_set(w, i, 1.0 / (pts[i].e * pts[i].e));
+  }
+  const int status = gsl_multifit_wlinear(X, w, y, c, cov, &chi2, ws);
+  out.sigma_c = sigma_c;
+  out.nu = nu;
+  out.beta_over_nu = gsl_vector_get(c, 0);
+  for (std::size_t k = 0; k < 4; ++k) out.poly[k] = gsl_vector_get(c, k + 1);
+  gsl_multifit_linear_free(ws);
+  gsl_matrix_free(cov);
+  gsl_vector_free(c);
+  gsl_vector_free(w);
+  gsl_vector_free(y);
+  gsl_matrix_free(X);
+  return status == 0 && std::isfinite(chi2);
+}
+
+}  // namespace
+
+bool make_scaling_point(int L, double sigma, const MeanSem& m, ScalingPoint& out) {
+  if (!(m.mean > 0.0) || !std::isfinite(m.mean) || !(m.sem > 0.0) || !std::isfinite(m.sem)) {
+    return false;
+  }
+  out = {L, sigma, -std::log(m.mean), m.sem / m.mean};
+  return true;
+}
+
+double scaling_model(const ScalingParams& p, int L, double sigma) {
+  return -p.beta_over_nu * std::log(static_cast<double>(L)) +
+         poly(p.poly, scaled_x(p.sigma_c, p.nu, L, sigma));
+}
+
+double scaling_chi2(const std::vector<ScalingPoint>& pts, const ScalingParams& p) {
+  double chi2 = 0.0;
+  for (const auto& q : pts) {
+    const double r = (q.y - scaling_model(p, q.L, q.sigma)) / q.e;
+    chi2 += r * r;
+  }
+  return chi2;
+}
+
+double reduced_chi2(double chi2, int n_points, int n_params) {
+  const int dof = n_points - n_params;
+  return dof >= 1 ? chi2 / dof : kNaN;
+}
+
+ScalingParams grid_start(const std::vector<ScalingPoint>& pts, const GridOptions& g) {
+  ScalingParams best;
+  if (pts.size() < 6 || n_sizes(pts) < 2) return best;
+  gsl_set_error_handler_off();
+  double lo = pts[0].sigma, hi = pts[0].sigma;
+  for (const auto& q : pts) {
+    lo = std::min(lo, q.sigma);
+    hi = std::max(hi, q.sigma);
+  }
+  double best_chi2 = INFINITY;
+  for (int i = 0; i < g.n_sigma_c; ++i) {
+    const double sc = g.n_sigma_c > 1 ? lo + (hi - lo) * i / (g.n_sigma_c - 1) : 0.5 * (lo + hi);
+    for (int j = 0; j < g.n_nu; ++j) {
+      const double nu = g.nu_min * std::pow(g.nu_max / g.nu_min, j / std::max(1.0, g.n_nu - 1.0));
+      ScalingParams p;
+      double chi2 = 0.0;
+      if (linear_fit(pts, sc, nu, p, chi2) && chi2 < best_chi2) {
+        best_chi2 = chi2;
+        best = p;
+      }
+    }
+  }
+  return best;
+}
+
+ScalingFit fit_scaling(const std::vector<ScalingPoint>& pts, const ScalingParams& start) {
+  ScalingFit fit;
+  fit.n_points = static_cast<int>(pts.size());
+  fit.dof = fit.n_points - kScalingParams;
+  if (fit.dof < 1 || n_sizes(pts) < 2 || !std::isfinite(start.sigma_c)) return fit;
+  const std::vector<double> p0{start.sigma_c, start.nu,      start.beta_over_nu, start.poly[0],
+                               start.poly[1], start.poly[2], start.poly[3]};
+  auto unpack = [](const std::vector<double>& v) {
+    return ScalingParams{v[0], v[1], v[2], {v[3], v[4], v[5], v[6]}};
+  };
+  const ResidualFn residuals = [&](const std::vector<double>& v, std::vector<double>& r) {
+    const ScalingParams p = unpack(v);
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+      r[i] = (pts[i].y - scaling_model(p, pts[i].L, pts[i].sigma)) / pts[i].e;
+    }
+  };
+  const LmResult lm = lm_fit(pts.size(), p0, residuals);
+  fit.p = unpack(lm.p);
+  fit.err = unpack(lm.err);
+  fit.chi2 = lm.chi2;
+  fit.converged = lm.converged && fit.p.nu > 0.0;
+  return fit;
+}
+
+}  // namespace ys::analysis

@@ -1,0 +1,69 @@
+// Finite-size-scaling fit of the per-point means (PROTOCOL.md "Ensemble analysis", paper
+// App. B): <g>^-1 = L^(-beta/nu) G(x), x = (Sigma - Sigma_c) L^(1/nu), with
+// log(<g>^-1 L^(beta/nu)) = a0 + a1 x + a2 x^2 + a3 x^3. (The appendix prints L^(-1/nu) in
+// x; the main-text form (1) and docs/analysis-json.md give L^(+1/nu), which is used here.)
+// Data y_i = log(<g>_i^-1), error e_i = sem_i/mean_i (propagated to the log).
+#pragma once
+#include <array>
+#include <cstddef>
+#include <vector>
+
+#include "yieldscale/analysis/ensemble_stats.hpp"
+
+namespace ys::analysis {
+
+struct ScalingPoint {
+  int L;
+  double sigma;
+  double y;  // log(1/mean)
+  double e;  // sem/mean
+};
+
+// From a per-point mean and its standard error; false when the mean or sem is unusable.
+bool make_scaling_point(int L, double sigma, const MeanSem& m, ScalingPoint& out);
+
+struct ScalingParams {
+  double sigma_c = kNaN;
+  double nu = kNaN;
+  double beta_over_nu = kNaN;
+  std::array<double, 4> poly{kNaN, kNaN, kNaN, kNaN};
+};
+
+inline constexpr int kScalingParams = 7;  // Sigma_c, nu, beta/nu, a0..a3
+
+struct ScalingFit {
+  ScalingParams p;
+  ScalingParams err;  // one standard deviation, see lm_fit.hpp for the covariance scaling
+  double chi2 = kNaN;
+  int n_points = 0;
+  int dof = 0;  // n = points - params
+  bool converged = false;
+};
+
+// Model value log(<g>^-1) = -beta/nu log L + poly(x).
+double scaling_model(const ScalingParams& p, int L, double sigma);
+
+// chi2 = sum ((y_i - model_i)/e_i)^2.
+double scaling_chi2(const std::vector<ScalingPoint>& pts, const ScalingParams& p);
+
+// chi2/n with n = n_points - n_params; NaN when n < 1.
+double reduced_chi2(double chi2, int n_points, int n_params);
+
+// Start values: for fixed (Sigma_c, nu) the model is linear in (beta/nu, a0..a3), so every grid
+// node is solved exactly by weighted linear least squares; this is the paper's cubic fit with a
+// continuous search over beta/nu. Grid: Sigma_c over [min, max] of the data's Sigma, nu
+// log-spaced over [nu_min, nu_max]. Returns the node with the smallest chi2 (NaN if none).
+struct GridOptions {
+  int n_sigma_c = 31;
+  int n_nu = 25;
+  double nu_min = 0.6;
+  double nu_max = 4.0;
+};
+ScalingParams grid_start(const std::vector<ScalingPoint>& pts, const GridOptions& g = {});
+
+// Levenberg-Marquardt on all 7 parameters from `start`. Needs >= 8 points (dof >= 1) and >= 2
+// sizes; otherwise returns converged = false without fitting. A fit whose nu is not positive
+// is reported as not converged.
+ScalingFit fit_scaling(const std::vector<ScalingPoint>& pts, const ScalingParams& start);
+
+}  // namespace ys::analysis

@@ -1,0 +1,10 @@
+include(GoogleTest)
+add_executable(test_analysis
+  test_analyze.cpp
+  test_collapse_quality.cpp
+  test_ensemble_stats.cpp
+  test_fss_scan.cpp
+  test_kaplan_meier.cpp
+  test_scaling_fit.cpp)
+target_link_libraries(test_analysis PRIVATE ys_analysis GTest::gtest_main ys_warnings)
+gtest_discover_tests(test_analysis PROPERTIES LABELS analysis)

@@ -1,0 +1,77 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "yieldscale/analysis/ensemble_stats.hpp"
+#include "yieldscale/analysis/exponential_gof.hpp"
+#include "yieldscale/analysis/rng.hpp"
+
+namespace ys::analysis {
+namespace {
+
+TEST(EnsembleStats, MeanSemMedian) {
+  const MeanSem m = mean_sem({1, 2, 3, 4});
+  EXPECT_DOUBLE_EQ(m.mean, 2.5);
+  EXPECT_NEAR(m.sem, std::sqrt(5.0 / 3.0) / 2.0, 1e-15);
+  EXPECT_TRUE(std::isnan(mean_sem({1.0}).sem));
+  EXPECT_DOUBLE_EQ(median({3, 1, 2}), 2.0);
+  EXPECT_DOUBLE_EQ(median({4, 1, 2, 3}), 2.5);
+}
+
+TEST(EnsembleStats, MleFormula) {
+  // sum = 1 + 2 + 10 + 10 = 23, n_ms = 2.
+  const MeanSem m = exponential_mle({1, 2, 10, 10}, {false, false, true, true});
+  EXPECT_DOUBLE_EQ(m.mean, 11.5);
+  EXPECT_DOUBLE_EQ(m.sem, 11.5 / std::sqrt(2.0));
+  EXPECT_EQ(m.n, 2);
+  EXPECT_TRUE(std::isnan(exponential_mle({10}, {true}).mean));
+}
+
+// Exponential samples of mean 1 censored at 2 (13.5% censored): the censored MLE recovers the
+// mean; the naive mean of min(g, 2) is biased to E[min(g, 2)] = 1 - e^-2 = 0.865.
+TEST(EnsembleStats, CensoredMleRecoversMeanNaiveIsBiasedLow) {
+  Rng rng(7);
+  const int draws = 400, n = 200;
+  double sum_mle = 0, sum2_mle = 0, sum_naive = 0;
+  int within = 0;
+  for (int d = 0; d < draws; ++d) {
+    std::vector<double> g(n);
+    std::vector<bool> c(n);
+    for (int i = 0; i < n; ++i) {
+      const double x = rng.exponential(1.0);
+      c[i] = x >= 2.0;
+      g[i] = std::min(x, 2.0);
+    }
+    const MeanSem m = exponential_mle(g, c);
+    sum_mle += m.mean;
+    sum2_mle += m.mean * m.mean;
+    sum_naive += mean_sem(g).mean;
+    within += std::abs(m.mean - 1.0) < 3.0 * m.sem ? 1 : 0;
+  }
+  const double avg = sum_mle / draws;
+  const double se_avg = std::sqrt((sum2_mle / draws - avg * avg) / draws);
+  EXPECT_NEAR(avg, 1.0, 3.0 * se_avg);
+  EXPECT_GE(within, static_cast<int>(0.98 * draws));
+  const double naive = sum_naive / draws;
+  EXPECT_NEAR(naive, 1.0 - std::exp(-2.0), 0.01);
+  EXPECT_LT(naive, 0.9);
+}
+
+TEST(ExponentialGof, AcceptsExponentialRejectsUniform) {
+  Rng rng(11);
+  std::vector<double> e(300), u(300);
+  for (auto& x : e) x = rng.exponential(2.0);
+  for (auto& x : u) x = 0.5 + rng.uniform();
+  const std::vector<bool> none(300, false);
+  const GofResult ge = exponential_gof(e, none, 200, 1);
+  const GofResult gu = exponential_gof(u, none, 200, 1);
+  EXPECT_GT(ge.p_value, 0.01);
+  EXPECT_LT(ge.statistic, 0.1);
+  EXPECT_LT(gu.p_value, 0.01);
+  EXPECT_GT(gu.statistic, 0.2);
+  // Reproducible from the seed.
+  EXPECT_EQ(exponential_gof(e, none, 200, 1).p_value, ge.p_value);
+}
+
+}  // namespace
+}  // namespace ys::analysis

@@ -1,0 +1,52 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "yieldscale/analysis/kaplan_meier.hpp"
+
+namespace ys::analysis {
+namespace {
+
+// Hand-computed: values 1, 2+, 3, 3, 4+, 5 (+ = censored).
+// t=1: 6 at risk, 1 event -> S = 5/6; t=3: 4 at risk, 2 events -> S = 5/12; t=5: S = 0.
+TEST(KaplanMeier, HandComputedExample) {
+  const KaplanMeier km = kaplan_meier({3, 1, 5, 2, 4, 3}, {false, false, false, true, true, false});
+  ASSERT_EQ(km.t.size(), 4u);
+  EXPECT_DOUBLE_EQ(km.t[0], 0.0);
+  EXPECT_DOUBLE_EQ(km.t[1], 1.0);
+  EXPECT_DOUBLE_EQ(km.t[2], 3.0);
+  EXPECT_DOUBLE_EQ(km.t[3], 5.0);
+  EXPECT_DOUBLE_EQ(km.S[0], 1.0);
+  EXPECT_NEAR(km.S[1], 5.0 / 6.0, 1e-15);
+  EXPECT_NEAR(km.S[2], 5.0 / 12.0, 1e-15);
+  EXPECT_NEAR(km.S[3], 0.0, 1e-15);
+  EXPECT_DOUBLE_EQ(km.median, 3.0);
+  // Area: 1*1 + (5/6)*2 + (5/12)*2 = 3.5.
+  EXPECT_NEAR(km.rmean, 3.5, 1e-12);
+  // Var = 2.5^2 * 1/(6*5) + (5/6)^2 * 2/(4*2) = 0.2083333 + 0.1736111.
+  EXPECT_NEAR(km.rmean_sem, std::sqrt(6.25 / 30.0 + 25.0 / 36.0 / 4.0), 1e-12);
+}
+
+TEST(KaplanMeier, CensoredTailAndMissingMedian) {
+  // 2, 4+: S drops to 1/2 at t=2 and stays there up to the censored 4.
+  const KaplanMeier km = kaplan_meier({2, 4}, {false, true});
+  ASSERT_EQ(km.t.size(), 3u);
+  EXPECT_DOUBLE_EQ(km.t[2], 4.0);
+  EXPECT_DOUBLE_EQ(km.S[2], 0.5);
+  EXPECT_DOUBLE_EQ(km.median, 2.0);
+  EXPECT_DOUBLE_EQ(km.rmean, 3.0);
+  // 1, 5+, 6+: S = 2/3 never reaches 1/2.
+  const KaplanMeier km2 = kaplan_meier({1, 5, 6}, {false, true, true});
+  EXPECT_TRUE(std::isnan(km2.median));
+  EXPECT_NEAR(km2.rmean, 1.0 + 5.0 * 2.0 / 3.0, 1e-12);
+}
+
+TEST(KaplanMeier, NoCensoringIsEmpiricalCdf) {
+  const KaplanMeier km = kaplan_meier({4, 1, 2, 3}, {false, false, false, false});
+  EXPECT_NEAR(km.S[2], 0.5, 1e-15);
+  EXPECT_DOUBLE_EQ(km.median, 2.0);
+  EXPECT_NEAR(km.rmean, 2.5, 1e-12);  // the plain mean
+}
+
+}  // namespace
+}  // namespace ys::analysis

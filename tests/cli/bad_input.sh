@@ -1,0 +1,37 @@
+#!/bin/bash
+# Bad input gets exit code 2 and one clear error line naming the key, value and allowed range.
+# usage: bad_input.sh path/to/yieldscale
+set -u
+ys=$1
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+fails=0
+check() {  # expected-substring, args...
+  local want=$1; shift
+  local err rc
+  err=$("$ys" "$@" 2>&1 >/dev/null); rc=$?
+  if [ $rc -ne 2 ] || [[ "$err" != *"$want"* ]]; then
+    echo "FAIL: yieldscale $* -> rc=$rc, stderr: $err (wanted rc=2 and '$want')"; fails=$((fails+1))
+  else
+    echo "ok: $* -> $err"
+  fi
+}
+check "key 'L' = 1 is not allowed (allowed: integer, 2 <= L <= 4096)" trial --L 1
+check "key 'sigma' = -0.1 is not allowed (allowed: real, 0 <= sigma <= 10)" trial --sigma -0.1
+check "key 'kappa' = 0 is not allowed (allowed: real, 0 < kappa" trial --kappa 0
+check "key 'dim' = 4 is not allowed" trial --dim 4
+check "unknown option '--sigam' (did you mean '--sigma'?)" trial --sigam 0.1
+check "key 'L' = 'ten' is not an integer (allowed" trial --L ten
+check "nosuch.toml: cannot read the configuration file" trial nosuch.toml
+printf 'sigma = 0.1\nkapa = 100\n' > "$tmp/typo.toml"
+check "typo.toml: unknown key 'kapa' (did you mean 'kappa'?)" trial "$tmp/typo.toml"
+printf 'L = 10.5\n' > "$tmp/type.toml"
+check "key 'L' = 10.5 is not an integer" trial "$tmp/type.toml"
+printf 'sigma = "high"\n' > "$tmp/str.toml"
+check "key 'sigma' = 'high' is not allowed (allowed: real" trial "$tmp/str.toml"
+printf 'sigma = [0.1\n' > "$tmp/syntax.toml"
+check "TOML syntax error" trial "$tmp/syntax.toml"
+check "drag_scaling' = 'volume' is not allowed (allowed: one of 'uniform' 'diameter' 'mass')" trial --drag_scaling volume
+check "unknown command 'trail' (did you mean 'trial'?)" trail
+echo "$(( 13 - fails )) passed, $fails failed"
+[ $fails -eq 0 ]

@@ -1,0 +1,135 @@
+#!/usr/bin/python3
+"""The report (plots/make_report.py) from the synthetic analysis.json of
+plots/synthetic_analysis.py: every expected figure of the paper's numbering is drawn with data,
+the html is self-contained and shows the reference values, a null fss summary skips the
+collapses with a reason, and bad input or a failing figure exits non-zero without index.html.
+
+Run: /usr/bin/python3 tests/report/test_report.py   (YS_PLOTS_DIR overrides the plots folder)
+"""
+import copy
+import json
+import os
+import pathlib
+import subprocess
+import sys
+import tempfile
+import unittest
+
+PLOTS = pathlib.Path(os.environ.get("YS_PLOTS_DIR",
+                                    pathlib.Path(__file__).resolve().parents[2] / "plots"))
+KEY = "shear2d"
+EXPECTED = ["fig2a", "fig2b", "km", "fig3a", "fig3b", "fig7", "fig8", "fig10", "fig5a", "fig5b", "fig6"]
+COLLAPSES = ["fig3b", "fig7", "fig10"]
+
+
+def run(script, *args):
+    return subprocess.run([sys.executable, str(PLOTS / script), *map(str, args)],
+                          capture_output=True, text=True, timeout=120)
+
+
+def write_analysis(folder, analysis):
+    folder.mkdir(parents=True, exist_ok=True)
+    (folder / "analysis.json").write_text(json.dumps(analysis))
+
+
+class ReportTest(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.tmp = tempfile.TemporaryDirectory()
+        cls.root = pathlib.Path(cls.tmp.name)
+        gen = run("synthetic_analysis.py", cls.root / "synthetic")
+        assert gen.returncode == 0, gen.stderr
+        cls.analysis = json.loads((cls.root / "synthetic" / "analysis.json").read_text())
+        cls.full = run("make_report.py", cls.root / "synthetic", "-o", cls.root / "full")
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.tmp.cleanup()
+
+    def manifest(self, out):
+        return json.loads((self.root / out / "manifest.json").read_text())
+
+    def test_full_report_builds(self):
+        self.assertEqual(self.full.returncode, 0, self.full.stderr)
+        manifest = self.manifest("full")
+        self.assertTrue(manifest["complete"])
+        self.assertEqual(manifest["skipped"], [])
+        drawn = {f["name"]: f for f in manifest["figures"]}
+        for fig in EXPECTED:
+            with self.subTest(figure=fig):
+                entry = drawn[f"{fig}_{KEY}"]
+                self.assertGreater(entry["n_data_points"], 0)
+                self.assertGreater(entry["n_artists_with_data"], 0)
+                for ext, magic in (("png", b"\x89PNG"), ("pdf", b"%PDF")):
+                    path = self.root / "full" / "figures" / f"{fig}_{KEY}.{ext}"
+                    self.assertIn(f"figures/{fig}_{KEY}.{ext}", entry["files"])
+                    self.assertTrue(path.read_bytes().startswith(magic), path)
+
+    def test_html_is_self_contained_with_references(self):
+        html = (self.root / "full" / "index.html").read_text()
+        for fig in EXPECTED:
+            self.assertIn(f'<figure id="{fig}_{KEY}"><img alt="{fig}_{KEY}" src="data:image/png;base64,', html)
+        for value, err in self.analysis["reference"]["shear2"].values():
+            self.assertIn(f"{value:g} &plusmn; {err:g}", html)
+        self.assertIn(self.analysis["version"], html)
+        self.assertIn(self.analysis["warnings"][0], html)
+        self.assertIn('class="warnings"', html)
+        for section in ("Houdayer-Hartmann", "bootstrap", "FSS scan", "KM median", "GOF p"):
+            self.assertIn(section, html)
+        self.assertNotIn('src="figures/', html)
+        self.assertNotIn("<link", html)
+
+    def test_null_summary_skips_collapses(self):
+        analysis = copy.deepcopy(self.analysis)
+        analysis["fss"][0]["summary"] = None
+        write_analysis(self.root / "nullfss", analysis)
+        result = run("make_report.py", self.root / "nullfss", "-o", self.root / "nullfss_out")
+        self.assertEqual(result.returncode, 0, result.stderr)
+        manifest = self.manifest("nullfss_out")
+        self.assertTrue(manifest["complete"])
+        skipped = {s["name"]: s["reason"] for s in manifest["skipped"]}
+        drawn = {f["name"] for f in manifest["figures"]}
+        for fig in COLLAPSES:
+            self.assertIn("summary", skipped[f"{fig}_{KEY}"])
+            self.assertNotIn(f"{fig}_{KEY}", drawn)
+            self.assertFalse((self.root / "nullfss_out" / "figures" / f"{fig}_{KEY}.png").exists())
+        self.assertIn(f"fig3a_{KEY}", drawn)
+        html = (self.root / "nullfss_out" / "index.html").read_text()
+        self.assertIn("fss summary is null", html)
+
+    def assert_fails_cleanly(self, folder, out, needle):
+        (self.root / out).mkdir(parents=True, exist_ok=True)
+        (self.root / out / "index.html").write_text("stale report from an earlier run")
+        result = run("make_report.py", self.root / folder, "-o", self.root / out)
+        self.assertNotEqual(result.returncode, 0)
+        self.assertIn(needle, result.stderr)
+        self.assertFalse((self.root / out / "index.html").exists())
+        self.assertFalse(self.manifest(out)["complete"])
+
+    def test_missing_analysis_fails(self):
+        (self.root / "empty").mkdir()
+        self.assert_fails_cleanly("empty", "empty_out", "cannot read")
+
+    def test_garbled_analysis_fails(self):
+        (self.root / "garbled").mkdir()
+        (self.root / "garbled" / "analysis.json").write_text('{"schema": 1, "points": [')
+        self.assert_fails_cleanly("garbled", "garbled_out", "not valid analysis JSON")
+
+    def test_point_without_size_fails(self):
+        analysis = copy.deepcopy(self.analysis)
+        del analysis["points"][3]["L"]
+        write_analysis(self.root / "nosize", analysis)
+        self.assert_fails_cleanly("nosize", "nosize_out", 'points[3] lacks a valid "L"')
+
+    def test_failing_figure_leaves_no_index(self):
+        analysis = copy.deepcopy(self.analysis)
+        for p in analysis["points"]:
+            p["gammas"] = ["not a number"] * len(p["gammas"])
+        write_analysis(self.root / "badgammas", analysis)
+        self.assert_fails_cleanly("badgammas", "badgammas_out", f"figure fig2a_{KEY} failed")
+        failed = {f["name"] for f in self.manifest("badgammas_out")["failed"]}
+        self.assertIn(f"fig2a_{KEY}", failed)
+
+
+if __name__ == "__main__":
+    unittest.main(verbosity=2)

@@ -15,7 +15,7 @@ add_test(NAME cli.bad_input COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input.sh
 set_tests_properties(cli.bad_input PROPERTIES LABELS cli)
 
 foreach(room measure campaign analysis report)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${room}/CMakeLists.txt)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${room}/CMakeLists.txt AND NOT room IN_LIST YS_SKIP_ROOMS)
     add_subdirectory(${room})
   endif()
 endforeach()

@@ -1,21 +1,29 @@
-# The yieldscale library: one static library per data-flow room would be overkill at this size;
-# the engine is one library (ys_engine) and the rooms are folders. See ARCHITECTURE.md.
+# The engine library: core, contact, neighbor, dynamics, geometry, protocol, measure and io in one
+# static library (ys_engine); the rooms are folders (ARCHITECTURE.md). campaign/ and analysis/
+# are libraries of their own.
 configure_file(version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/yieldscale/version.hpp @ONLY)
 
 add_library(ys_engine STATIC
   neighbor/cell_list.cpp
   geometry/simple_shear.cpp
   protocol/trial.cpp
+  measure/contacts_rattlers.cpp
+  measure/stress_fabric.cpp
+  measure/packing_fraction.cpp
+  measure/microstructure.cpp
   io/key_table.cpp
+  io/snapshot_extxyz.cpp
+  io/snapshot_lammps.cpp
 )
+add_library(ys_measure ALIAS ys_engine)
 target_include_directories(ys_engine PUBLIC ${PROJECT_SOURCE_DIR}/src
   ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(ys_engine PUBLIC fmt::fmt nlohmann_json::nlohmann_json
   tomlplusplus::tomlplusplus PRIVATE ys_warnings)
 
 # Optional rooms with their own CMakeLists (each defines a library the executable links).
-foreach(room measure campaign analysis)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${room}/CMakeLists.txt)
+foreach(room campaign analysis)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${room}/CMakeLists.txt AND NOT room IN_LIST YS_SKIP_ROOMS)
     add_subdirectory(${room})
   endif()
 endforeach()
@@ -24,7 +32,7 @@ endforeach()
 file(GLOB YS_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(yieldscale ${YS_CLI_SOURCES})
 target_link_libraries(yieldscale PRIVATE ys_engine ys_warnings)
-foreach(lib ys_measure ys_campaign ys_analysis)
+foreach(lib ys_campaign ys_analysis)
   if(TARGET ${lib})
     target_link_libraries(yieldscale PRIVATE ${lib})
   endif()

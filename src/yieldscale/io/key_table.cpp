@@ -95,7 +95,7 @@ std::vector<KeySpec> make_keys() {
   k.push_back(int_key("trial", &Params::trial, 0, std::numeric_limits<int>::max(),
                       "trial index within a (Sigma, L) point", false));
   k.push_back(real_key("skin", &Params::skin, 0.0, 0.5, true, false,
-                       "Verlet-list skin, units D (numerics only, results are exact)"));
+                       "Verlet-list skin, units D (numerics: changes summation order only)"));
   k.push_back(real_key("prep_phi", &Params::prep_phi, 0.0, 0.5, true, false,
                        "packing fraction of the sparse random start of the preparation"));
   return k;

@@ -38,11 +38,14 @@ struct StageLimits {
 };
 
 // strain(sim) returns the current strain for censoring (0 in the preparation);
-// progress(sim, strain) is called about every 2 s of wall time (may be empty).
+// progress(sim, strain) is called about every 2 s of wall time (may be empty);
+// every(sim) is called after every `every_steps` steps (snapshots; may be empty).
 template <int D>
 StageResult run_to_ms(ShearSim<D>& sim, const StageLimits& lim,
                       const std::function<double(const ShearSim<D>&)>& strain,
-                      const std::function<void(const ShearSim<D>&, double)>& progress = {}) {
+                      const std::function<void(const ShearSim<D>&, double)>& progress = {},
+                      const std::function<void(const ShearSim<D>&)>& every = {},
+                      long every_steps = 0) {
   using clock = std::chrono::steady_clock;
   const auto t0 = clock::now();
   auto last_report = t0;
@@ -81,6 +84,7 @@ StageResult run_to_ms(ShearSim<D>& sim, const StageLimits& lim,
     const double inertial = std::abs(sim.plate().v[0]) / (0.5 * (h0 + sim.plate().x[1]));
     inertial_sum += inertial;
     if (inertial > r.max_inertial) r.max_inertial = inertial;
+    if (every && every_steps > 0 && sim.steps() % every_steps == 0) every(sim);
     if (progress && (sim.steps() & 1023) == 0) {
       const auto now = clock::now();
       if (now - last_report > std::chrono::seconds(2)) {

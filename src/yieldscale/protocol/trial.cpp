@@ -5,6 +5,9 @@
 #include "yieldscale/core/rng.hpp"
 #include "yieldscale/geometry/simple_shear.hpp"
 #include "yieldscale/io/key_table.hpp"
+#include "yieldscale/io/snapshot_extxyz.hpp"
+#include "yieldscale/io/snapshot_lammps.hpp"
+#include "yieldscale/measure/microstructure.hpp"
 #include "yieldscale/version.hpp"
 
 namespace ys::protocol {
@@ -58,7 +61,14 @@ Packing prepare_d(const Params& p, const Progress& progress) {
 }
 
 template <int D>
-TrialResult shear_d(const Params& p, const Packing& k, const Progress& progress) {
+void write_snapshot(const std::string& stem, const ShearSim<D>& sim, const Params& p,
+                    const std::string& outcome) {
+  io::write_extxyz<D>(stem + ".extxyz", sim.system(), sim.plate(), p, outcome);
+  io::write_lammps_data<D>(stem + ".data", sim.system(), sim.plate());
+}
+
+template <int D>
+TrialResult shear_d(const Params& p, const Packing& k, const TrialOptions& opt) {
   TrialResult r;
   r.params = p;
   r.prep = k.prep;
@@ -69,15 +79,30 @@ TrialResult shear_d(const Params& p, const Packing& k, const Progress& progress)
     return r;
   }
   ShearSim<D> sim = make_sim<D>(p, k, p.sigma);
+  const std::string stem = opt.snapshot_dir.empty() ? "" : snapshot_stem(p, opt.snapshot_dir);
+  if (opt.measure) r.micro_initial = measure::measure_packing<D>(sim.system(), sim.plate(), p);
+  if (!stem.empty()) {
+    io::write_extxyz(stem + "_initial.extxyz", k, p);
+    io::write_lammps_data(stem + "_initial.data", k, p);
+  }
   const double x0 = k.plate_x, y0 = k.plate_y;
   auto strain = [x0, y0](const ShearSim<D>& s) { return plate_strain(s, x0, y0); };
+  std::function<void(const ShearSim<D>&)> every;
+  if (!stem.empty() && opt.snapshot_every > 0)
+    every = [&](const ShearSim<D>& s) {
+      write_snapshot<D>(fmt::format("{}_step{:09d}", stem, s.steps()), s, p, "running");
+    };
   const StageLimits lim{p.f_tol, p.t_max, p.gamma_max};
-  r.shear = run_to_ms<D>(sim, lim, strain, stage_progress<D>(progress, "shear"));
+  r.shear = run_to_ms<D>(sim, lim, strain, stage_progress<D>(opt.progress, "shear"), every,
+                         opt.snapshot_every);
   r.outcome = r.shear.outcome;
   r.reason = r.shear.reason;
   r.y_final = sim.plate().x[1];
   r.plate_dx = sim.plate().x[0] - x0;
   r.gamma_ms = strain(sim);
+  if (opt.measure && r.outcome == Outcome::ms)
+    r.micro_final = measure::measure_packing<D>(sim.system(), sim.plate(), p);
+  if (!stem.empty()) write_snapshot<D>(stem + "_final", sim, p, to_string(r.outcome));
   return r;
 }
 
@@ -99,8 +124,17 @@ Packing prepare(const Params& p, const Progress& progress) {
 }
 
 TrialResult shear(const Params& p, const Packing& packing, const Progress& progress) {
+  TrialOptions opt;
+  opt.progress = progress;
+  return shear(p, packing, opt);
+}
+
+TrialResult shear(const Params& p, const Packing& packing, const TrialOptions& opt) {
+  if (packing.dim != p.dim || packing.L != p.L)
+    throw io::ConfigError(fmt::format("packing (dim {}, L {}) does not match the parameters "
+                                      "(dim {}, L {})", packing.dim, packing.L, p.dim, p.L));
   const auto t0 = std::chrono::steady_clock::now();
-  TrialResult r = p.dim == 2 ? shear_d<2>(p, packing, progress) : shear_d<3>(p, packing, progress);
+  TrialResult r = p.dim == 2 ? shear_d<2>(p, packing, opt) : shear_d<3>(p, packing, opt);
   r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() +
              packing.prep.wall_s;
   return r;
@@ -108,6 +142,14 @@ TrialResult shear(const Params& p, const Packing& packing, const Progress& progr
 
 TrialResult run_trial(const Params& p, const Progress& progress) {
   return shear(p, prepare(p, progress), progress);
+}
+
+TrialResult run_trial(const Params& p, const TrialOptions& opt) {
+  return shear(p, prepare(p, opt.progress), opt);
+}
+
+std::string snapshot_stem(const Params& p, const std::string& dir) {
+  return fmt::format("{}/{}d_L{}_seed{}_trial{}_S{:g}", dir, p.dim, p.L, p.seed, p.trial, p.sigma);
 }
 
 nlohmann::json to_json(const StageResult& s) {

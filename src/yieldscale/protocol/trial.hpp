@@ -46,6 +46,16 @@ struct TrialResult {
 using Progress = std::function<void(const std::string& stage, double time, double strain,
                                     double grain_residual, double plate_residual)>;
 
+// What a trial does besides integrating: progress reports, microstructure of the initial and
+// final MS packings (on by default), snapshots (extended XYZ + LAMMPS data) of the initial and
+// final packings into snapshot_dir and, if snapshot_every > 0, every that many shear steps.
+struct TrialOptions {
+  Progress progress;
+  bool measure = true;
+  std::string snapshot_dir;
+  long snapshot_every = 0;
+};
+
 Packing prepare(const Params& p, const Progress& progress = {});
 
 // The live simulation of a packing under Sigma = sigma (velocities zero, plate load
@@ -60,8 +70,12 @@ template <int D>
 double plate_strain(const ShearSim<D>& sim, double x0, double y0) {
   return (sim.plate().x[0] - x0) / (0.5 * (y0 + sim.plate().x[1]));
 }
+TrialResult shear(const Params& p, const Packing& packing, const TrialOptions& opt);
 TrialResult shear(const Params& p, const Packing& packing, const Progress& progress = {});
+TrialResult run_trial(const Params& p, const TrialOptions& opt);
 TrialResult run_trial(const Params& p, const Progress& progress = {});
+// Snapshot file stem of a trial: DIR/<dim>d_L<L>_seed<seed>_trial<t>_S<sigma>.
+std::string snapshot_stem(const Params& p, const std::string& dir);
 
 nlohmann::json to_json(const StageResult& s);
 nlohmann::json to_json(const TrialResult& r);

@@ -1,0 +1,24 @@
+// The analysis and report steps shared by `analyze`, `report` and `demo`.
+#pragma once
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "yieldscale/analysis/analyze.hpp"
+
+namespace ys::cli {
+
+// Analyses the database into out_dir (ConfigError for a missing/empty database or a bad fit input).
+std::string run_analysis(const std::string& db, const std::string& out_dir,
+                         const analysis::AnalysisOptions& opt);
+// Draws the figures and the HTML page of an analysis directory into report_dir (plots/make_report.py
+// with Debian's /usr/bin/python3). Returns the exit status of the report script.
+int run_report(const std::string& analysis_dir, const std::string& report_dir);
+
+analysis::AnalysisOptions analysis_options(const std::vector<std::pair<std::string, std::string>>& opts);
+std::pair<std::string, std::vector<std::pair<std::string, std::string>>> parse_db_args(
+    const std::vector<std::string>& args, const std::string& usage);
+std::string option_or(const std::vector<std::pair<std::string, std::string>>& opts,
+                      const std::string& key, const std::string& fallback);
+
+}  // namespace ys::cli

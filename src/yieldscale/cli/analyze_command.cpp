@@ -1,0 +1,95 @@
+// yieldscale analyze campaign.db [-o DIR] [--estimator E] [--bootstrap N]: ensemble statistics
+// and scaling fits of a campaign database into DIR (analysis.json, points.csv, fss_scan.csv).
+#include <filesystem>
+#include <iostream>
+
+#include "yieldscale/analysis/analyze.hpp"
+#include "yieldscale/campaign/store.hpp"
+#include "yieldscale/cli/analysis_steps.hpp"
+#include "yieldscale/cli/command_registry.hpp"
+#include "yieldscale/io/key_table.hpp"
+
+namespace ys::cli {
+
+std::string run_analysis(const std::string& db, const std::string& out_dir,
+                         const analysis::AnalysisOptions& base) {
+  if (!std::filesystem::exists(db))
+    throw io::ConfigError(db + ": no such campaign database");
+  const auto records = campaign::load_trial_records(db);
+  if (records.empty()) throw io::ConfigError(db + ": the campaign database holds no trials yet");
+  analysis::AnalysisOptions opt = base;
+  opt.source = db;
+  nlohmann::json result;
+  try {
+    result = analysis::analyze(records, opt);
+  } catch (const std::runtime_error& e) {
+    throw io::ConfigError(std::string("analyze: ") + e.what());
+  }
+  analysis::write_analysis(result, out_dir);
+  return out_dir;
+}
+
+analysis::AnalysisOptions analysis_options(const std::vector<std::pair<std::string, std::string>>& opts) {
+  analysis::AnalysisOptions o;
+  for (const auto& [k, v] : opts) {
+    if (k == "estimator") {
+      if (v != "mean_mle" && v != "mean" && v != "rmean_km")
+        throw io::ConfigError("--estimator '" + v + "' is not allowed (allowed: mean_mle, mean, rmean_km)");
+      o.estimator = v;
+    } else if (k == "bootstrap") {
+      try {
+        o.bootstrap_resamples = std::stoi(v);
+      } catch (const std::exception&) {
+        o.bootstrap_resamples = -1;
+      }
+      if (o.bootstrap_resamples < 0 || o.bootstrap_resamples > 100000)
+        throw io::ConfigError("--bootstrap '" + v + "' is not allowed (allowed: integer 0..100000)");
+    }
+  }
+  return o;
+}
+
+std::pair<std::string, std::vector<std::pair<std::string, std::string>>> parse_db_args(
+    const std::vector<std::string>& args, const std::string& usage) {
+  std::string db;
+  std::vector<std::pair<std::string, std::string>> opts;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    if (a == "-o" || a == "--output" || a == "--estimator" || a == "--bootstrap") {
+      if (i + 1 >= args.size()) throw io::ConfigError("option '" + a + "' needs a value");
+      opts.emplace_back(a == "-o" || a == "--output" ? "output" : a.substr(2), args[++i]);
+    } else if (a.rfind("-", 0) == 0) {
+      throw io::ConfigError("unknown option '" + a + "' (usage: " + usage + ")");
+    } else if (db.empty()) {
+      db = a;
+    } else {
+      throw io::ConfigError("more than one database given ('" + db + "', '" + a + "')");
+    }
+  }
+  if (db.empty()) throw io::ConfigError("no campaign database given (usage: " + usage + ")");
+  return {db, opts};
+}
+
+std::string option_or(const std::vector<std::pair<std::string, std::string>>& opts,
+                      const std::string& key, const std::string& fallback) {
+  for (const auto& [k, v] : opts)
+    if (k == key) return v;
+  return fallback;
+}
+
+namespace {
+
+int analyze_command(const std::vector<std::string>& args) {
+  const std::string usage = "yieldscale analyze campaign.db [-o DIR] [--estimator mean_mle|mean|rmean_km] [--bootstrap N]";
+  const auto [db, opts] = parse_db_args(args, usage);
+  const std::string out = option_or(opts, "output", std::filesystem::path(db).replace_extension("").string() + "_analysis");
+  run_analysis(db, out, analysis_options(opts));
+  std::cerr << "analysis written to " << out << "/analysis.json (points.csv, fss_scan.csv)\n";
+  return 0;
+}
+
+const RegisterCommand reg("analyze", "campaign.db [-o DIR]  ensemble statistics and scaling fits",
+                          analyze_command);
+
+}  // namespace
+}  // namespace ys::cli

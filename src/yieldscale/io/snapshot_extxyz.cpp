@@ -1,0 +1,257 @@
+#include "yieldscale/io/snapshot_extxyz.hpp"
+
+#include <cerrno>
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "yieldscale/io/snapshot_common.hpp"
+#include "yieldscale/measure/contacts_rattlers.hpp"
+
+namespace ys::io {
+namespace {
+
+using snapshot_detail::real;
+
+constexpr const char* kProperties =
+    "species:S:1:radius:R:1:pos:R:3:velo:R:3:force:R:3:kind:I:1";
+
+std::string params_fields(const Params& p) {
+  std::string s;
+  const nlohmann::json j = params_to_json(p);
+  for (const auto& [key, v] : j.items()) {
+    if (key == "dim" || key == "L") continue;  // written from the packing itself
+    s += ' ';
+    s += key;
+    s += '=';
+    if (v.is_string()) {
+      const std::string str = v.get<std::string>();
+      if (str.find_first_of("\"\n") != std::string::npos)
+        throw ConfigError(fmt::format("snapshot: parameter {} = '{}' cannot be written", key, str));
+      s += '"' + str + '"';
+    } else if (v.is_number_integer()) {
+      s += std::to_string(v.get<long long>());
+    } else if (v.is_number()) {
+      s += real(v.get<double>());
+    } else {
+      s += '"' + v.dump() + '"';
+    }
+  }
+  return s;
+}
+
+template <int D>
+std::string render(const System<D>& sys, const dynamics::Plate<D>& plate, const Params& p,
+                   const std::string& outcome, const std::vector<Vec<D>>& force) {
+  const double L = sys.box.L;
+  const double Ly = plate.x[1] + 1.0;
+  const double Lz = D == 3 ? L : 1.0;
+  double dmin = 0.0;
+  for (std::size_t i = 0; i < sys.n_grains; ++i)
+    dmin = i == 0 ? sys.diameter[i] : std::min(dmin, sys.diameter[i]);
+  std::string out = fmt::format("{}\n", sys.size());
+  out += fmt::format(
+      "Lattice=\"{} 0 0 0 {} 0 0 0 {}\" Properties={} pbc=\"T F T\" dim={} L={} plate_x={} "
+      "plate_y={} plate_z={} outcome={} n_grains={}",
+      real(L), real(Ly), real(Lz), kProperties, D, real(L), real(plate.x[0]), real(plate.x[1]),
+      real(D == 3 ? plate.x[D - 1] : 0.0), outcome, sys.n_grains);
+  out += params_fields(p);
+  out += '\n';
+  for (std::size_t i = 0; i < sys.size(); ++i) {
+    Vec<D> x = sys.pos[i];
+    sys.box.wrap(x);
+    const Kind k = sys.kind[i];
+    const char* species = k == Kind::wall    ? "wall"
+                          : k == Kind::plate ? "plate"
+                          : sys.diameter[i] > dmin ? "large"
+                                                   : "small";
+    auto v3 = [](const Vec<D>& v) {
+      return fmt::format("{} {} {}", real(v[0]), real(v[1]), D == 3 ? real(v[D == 3 ? 2 : 0]) : "0");
+    };
+    out += fmt::format("{} {} {} {} {} {}\n", species, real(0.5 * sys.diameter[i]), v3(x),
+                       v3(sys.vel[i]), v3(force[i]), static_cast<int>(k));
+  }
+  return out;
+}
+
+[[noreturn]] void fail(const std::string& path, std::size_t line, const std::string& what) {
+  throw ConfigError(fmt::format("{}:{}: {}", path, line, what));
+}
+
+// key=value tokens of the comment line; values may be "quoted".
+std::map<std::string, std::string> parse_comment(const std::string& s, const std::string& path) {
+  std::map<std::string, std::string> kv;
+  std::size_t i = 0;
+  while (i < s.size()) {
+    while (i < s.size() && (s[i] == ' ' || s[i] == '\t' || s[i] == '\r')) ++i;
+    if (i >= s.size()) break;
+    const std::size_t k0 = i;
+    while (i < s.size() && s[i] != '=' && s[i] != ' ' && s[i] != '\t') ++i;
+    if (i >= s.size() || s[i] != '=')
+      fail(path, 2, fmt::format("comment field '{}' is not key=value", s.substr(k0, i - k0)));
+    const std::string key = s.substr(k0, i - k0);
+    ++i;
+    std::string val;
+    if (i < s.size() && s[i] == '"') {
+      const std::size_t e = s.find('"', i + 1);
+      if (e == std::string::npos) fail(path, 2, fmt::format("unterminated quote in '{}'", key));
+      val = s.substr(i + 1, e - i - 1);
+      i = e + 1;
+    } else {
+      const std::size_t v0 = i;
+      while (i < s.size() && s[i] != ' ' && s[i] != '\t' && s[i] != '\r') ++i;
+      val = s.substr(v0, i - v0);
+    }
+    if (key.empty()) fail(path, 2, "empty key in comment line");
+    kv[key] = val;
+  }
+  return kv;
+}
+
+double to_double(const std::string& tok, const std::string& path, std::size_t line,
+                 const std::string& what) {
+  if (tok.empty()) fail(path, line, fmt::format("missing {}", what));
+  char* end = nullptr;
+  errno = 0;
+  const double v = std::strtod(tok.c_str(), &end);
+  if (end != tok.c_str() + tok.size() || errno == ERANGE)
+    fail(path, line, fmt::format("{} '{}' is not a number", what, tok));
+  return v;
+}
+
+long to_long(const std::string& tok, const std::string& path, std::size_t line,
+             const std::string& what) {
+  char* end = nullptr;
+  errno = 0;
+  const long v = std::strtol(tok.c_str(), &end, 10);
+  if (tok.empty() || end != tok.c_str() + tok.size() || errno == ERANGE)
+    fail(path, line, fmt::format("{} '{}' is not an integer", what, tok));
+  return v;
+}
+
+}  // namespace
+
+template <int D>
+void write_extxyz(const std::string& path, const System<D>& sys, const dynamics::Plate<D>& plate,
+                  const Params& p, const std::string& outcome) {
+  snapshot_detail::write_text(path, render(sys, plate, p, outcome, sys.force));
+}
+
+void write_extxyz(const std::string& path, const protocol::Packing& k, const Params& p) {
+  auto go = [&]<int D>() {
+    dynamics::Plate<D> plate;
+    System<D> sys = snapshot_detail::assemble_packing<D>(k, p, plate);
+    std::vector<Vec<D>> f(sys.size());
+    const auto c = measure::find_contacts(sys, p.K());
+    for (const auto* set : {&c.grain, &c.wall, &c.plate})
+      for (const auto& q : *set) {
+        f[q.j] += q.f;
+        f[q.i] -= q.f;
+      }
+    snapshot_detail::write_text(path, render(sys, plate, p, to_string(k.prep.outcome), f));
+  };
+  if (k.dim == 2)
+    go.template operator()<2>();
+  else if (k.dim == 3)
+    go.template operator()<3>();
+  else
+    throw ConfigError(fmt::format("snapshot '{}': dim {} is not 2 or 3", path, k.dim));
+}
+
+protocol::Packing read_snapshot(const std::string& path, nlohmann::json* params) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ConfigError(fmt::format("cannot open snapshot '{}'", path));
+  std::string line;
+  if (!std::getline(in, line)) fail(path, 1, "empty file (expected the particle count)");
+  const long n = to_long(line.substr(0, line.find_last_not_of(" \t\r") + 1), path, 1,
+                         "particle count");
+  if (n < 0) fail(path, 1, "negative particle count");
+  if (!std::getline(in, line)) fail(path, 2, "missing comment line");
+  const auto kv = parse_comment(line, path);
+  auto need = [&](const char* key) -> const std::string& {
+    const auto it = kv.find(key);
+    if (it == kv.end()) fail(path, 2, fmt::format("comment line lacks '{}'", key));
+    return it->second;
+  };
+  if (need("Properties") != kProperties)
+    fail(path, 2, fmt::format("Properties={} (expected {})", need("Properties"), kProperties));
+  protocol::Packing k;
+  k.dim = static_cast<int>(to_long(need("dim"), path, 2, "dim"));
+  if (k.dim != 2 && k.dim != 3) fail(path, 2, fmt::format("dim {} is not 2 or 3", k.dim));
+  const double Lreal = to_double(need("L"), path, 2, "L");
+  k.L = static_cast<int>(Lreal);
+  if (static_cast<double>(k.L) != Lreal || k.L <= 0)
+    fail(path, 2, fmt::format("L {} is not a positive integer", need("L")));
+  k.plate_x = to_double(need("plate_x"), path, 2, "plate_x");
+  k.plate_y = to_double(need("plate_y"), path, 2, "plate_y");
+  if (const auto it = kv.find("plate_z"); it != kv.end())
+    k.plate_z = to_double(it->second, path, 2, "plate_z");  // 3D plate offset along z
+  k.prep.outcome = protocol::Outcome::ms;
+  if (const auto it = kv.find("outcome"); it != kv.end()) {
+    if (it->second == "ms") k.prep.outcome = protocol::Outcome::ms;
+    else if (it->second == "censored") k.prep.outcome = protocol::Outcome::censored;
+    else if (it->second == "failed") k.prep.outcome = protocol::Outcome::failed;
+    else if (it->second == "running") {  // a snapshot taken during a stage: not an MS packing
+      k.prep.outcome = protocol::Outcome::censored;
+      k.prep.reason = "snapshot taken during a stage, not at an MS packing";
+    } else
+      fail(path, 2, fmt::format("outcome '{}' is not ms, censored, failed or running", it->second));
+  }
+  for (long i = 0; i < n; ++i) {
+    const std::size_t ln = static_cast<std::size_t>(i) + 3;
+    if (!std::getline(in, line))
+      fail(path, ln, fmt::format("file ends after {} of {} particle lines", i, n));
+    std::istringstream ls(line);
+    std::vector<std::string> t;
+    for (std::string w; ls >> w;) t.push_back(w);
+    if (t.size() != 12)
+      fail(path, ln, fmt::format("{} columns (expected 12: species radius pos*3 velo*3 force*3 kind)",
+                                 t.size()));
+    const long kind = to_long(t[11], path, ln, "kind");
+    if (kind < 0 || kind > 2) fail(path, ln, fmt::format("kind {} is not 0, 1 or 2", kind));
+    const double radius = to_double(t[1], path, ln, "radius");
+    if (!(radius > 0.0)) fail(path, ln, fmt::format("radius {} is not positive", t[1]));
+    std::array<double, 3> x{};
+    for (int a = 0; a < 3; ++a) x[a] = to_double(t[2 + a], path, ln, "position");
+    for (int a = 5; a < 11; ++a) (void)to_double(t[a], path, ln, "velocity/force");
+    if (kind != 0) continue;
+    for (int a = 0; a < k.dim; ++a) k.pos.push_back(x[a]);
+    k.diameter.push_back(2.0 * radius);
+  }
+  if (std::getline(in, line) && line.find_first_not_of(" \t\r") != std::string::npos)
+    fail(path, static_cast<std::size_t>(n) + 3, "extra content after the particle lines");
+  if (const auto it = kv.find("n_grains"); it != kv.end()) {
+    const long ng = to_long(it->second, path, 2, "n_grains");
+    if (ng != static_cast<long>(k.n_grains()))
+      fail(path, 2, fmt::format("n_grains={} but the file holds {} grains", ng, k.n_grains()));
+  }
+  if (params) {
+    nlohmann::json j;
+    for (const auto& [key, val] : kv) {
+      if (key == "Lattice" || key == "Properties" || key == "pbc" || key == "plate_x" ||
+          key == "plate_y" || key == "plate_z" || key == "outcome" || key == "n_grains")
+        continue;
+      char* end = nullptr;
+      const long long iv = std::strtoll(val.c_str(), &end, 10);
+      if (!val.empty() && end == val.c_str() + val.size()) {
+        j[key] = iv;
+        continue;
+      }
+      const double dv = std::strtod(val.c_str(), &end);
+      if (!val.empty() && end == val.c_str() + val.size())
+        j[key] = dv;
+      else
+        j[key] = val;
+    }
+    *params = j;
+  }
+  return k;
+}
+
+template void write_extxyz<2>(const std::string&, const System<2>&, const dynamics::Plate<2>&,
+                              const Params&, const std::string&);
+template void write_extxyz<3>(const std::string&, const System<3>&, const dynamics::Plate<3>&,
+                              const Params&, const std::string&);
+
+}  // namespace ys::io

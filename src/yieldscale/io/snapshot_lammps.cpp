@@ -1,0 +1,61 @@
+#include "yieldscale/io/snapshot_lammps.hpp"
+
+#include <numbers>
+
+#include "yieldscale/io/snapshot_common.hpp"
+#include "yieldscale/measure/packing_fraction.hpp"
+
+namespace ys::io {
+
+template <int D>
+void write_lammps_data(const std::string& path, const System<D>& sys,
+                       const dynamics::Plate<D>& plate) {
+  using snapshot_detail::real;
+  const double L = sys.box.L;
+  double dmin = 0.0;
+  for (std::size_t i = 0; i < sys.n_grains; ++i)
+    dmin = i == 0 ? sys.diameter[i] : std::min(dmin, sys.diameter[i]);
+  std::string out = fmt::format(
+      "LAMMPS data file (yieldscale snapshot, dim {}, L {}, plate_x {}, plate_y {}; atom_style "
+      "sphere)\n\n{} atoms\n4 atom types\n\n",
+      D, real(L), real(plate.x[0]), real(plate.x[1]), sys.size());
+  out += fmt::format("0 {} xlo xhi\n{} {} ylo yhi\n", real(L), real(-1.0), real(plate.x[1] + 1.0));
+  out += D == 3 ? fmt::format("0 {} zlo zhi\n", real(L)) : std::string("-0.5 0.5 zlo zhi\n");
+  out += "\nAtoms # sphere\n\n";
+  for (std::size_t i = 0; i < sys.size(); ++i) {
+    Vec<D> x = sys.pos[i];
+    sys.box.wrap(x);
+    const double d = sys.diameter[i];
+    const int type = sys.kind[i] == Kind::wall    ? 3
+                     : sys.kind[i] == Kind::plate ? 4
+                     : d > dmin                   ? 2
+                                                  : 1;
+    const double density = sys.mass[i] / measure::sphere_volume(D, d);
+    out += fmt::format("{} {} {} {} {} {} {}\n", i + 1, type, real(d), real(density), real(x[0]),
+                       real(x[1]), D == 3 ? real(x[D == 3 ? 2 : 0]) : std::string("0"));
+  }
+  out += "\nVelocities\n\n";
+  for (std::size_t i = 0; i < sys.size(); ++i) {
+    const Vec<D>& v = sys.vel[i];
+    out += fmt::format("{} {} {} {} 0 0 0\n", i + 1, real(v[0]), real(v[1]),
+                       D == 3 ? real(v[D == 3 ? 2 : 0]) : std::string("0"));
+  }
+  snapshot_detail::write_text(path, out);
+}
+
+void write_lammps_data(const std::string& path, const protocol::Packing& k, const Params& p) {
+  if (k.dim == 2) {
+    dynamics::Plate<2> plate;
+    write_lammps_data<2>(path, snapshot_detail::assemble_packing<2>(k, p, plate), plate);
+  } else if (k.dim == 3) {
+    dynamics::Plate<3> plate;
+    write_lammps_data<3>(path, snapshot_detail::assemble_packing<3>(k, p, plate), plate);
+  } else {
+    throw ConfigError(fmt::format("LAMMPS data '{}': dim {} is not 2 or 3", path, k.dim));
+  }
+}
+
+template void write_lammps_data<2>(const std::string&, const System<2>&, const dynamics::Plate<2>&);
+template void write_lammps_data<3>(const std::string&, const System<3>&, const dynamics::Plate<3>&);
+
+}  // namespace ys::io

@@ -1,0 +1,31 @@
+// LAMMPS data file of a packing (read_data; atom_style sphere: id type diameter density x y z),
+// for cross-checks and for running the same packing in LAMMPS (shared/bench/lammps).
+//   types: 1 small grain, 2 large grain (diameter > the smallest grain diameter), 3 wall, 4 plate;
+//   density = m / v_d(D) with m = D^d (v_d the sphere volume; in 2D LAMMPS reads the density of
+//   atom_style sphere as mass per area), so the LAMMPS masses equal the engine's.
+//   box: x in [0, L], y in [-1, plate_y + 1] (use boundary p f p), z in [0, L] (3D) or
+//   [-0.5, 0.5] (2D, every z = 0). A Velocities section follows (id vx vy vz 0 0 0).
+// Atom id = engine index + 1. Reals with %.17g. A trivial text format: plain C++.
+#pragma once
+#include <string>
+
+#include "yieldscale/core/system.hpp"
+#include "yieldscale/dynamics/plate.hpp"
+#include "yieldscale/io/params.hpp"
+#include "yieldscale/protocol/trial.hpp"
+
+namespace ys::io {
+
+template <int D>
+void write_lammps_data(const std::string& path, const System<D>& sys,
+                       const dynamics::Plate<D>& plate);
+
+// A stored Packing, assembled with geometry::assemble (velocities zero).
+void write_lammps_data(const std::string& path, const protocol::Packing& k, const Params& p);
+
+extern template void write_lammps_data<2>(const std::string&, const System<2>&,
+                                          const dynamics::Plate<2>&);
+extern template void write_lammps_data<3>(const std::string&, const System<3>&,
+                                          const dynamics::Plate<3>&);
+
+}  // namespace ys::io

@@ -1,0 +1,224 @@
+// Snapshot round trips (extxyz: write, read, write again -> identical bytes; the Packing read
+// back equals the written one bitwise), malformed-file errors, and the LAMMPS data layout.
+#include <gtest/gtest.h>
+
+#include <bit>
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+#include <sstream>
+
+#include "yieldscale/io/key_table.hpp"
+#include "yieldscale/io/snapshot_extxyz.hpp"
+#include "yieldscale/io/snapshot_lammps.hpp"
+
+namespace ys {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+fs::path tmp(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / "ys_test_snapshot";
+  fs::create_directories(d);
+  return d / name;
+}
+
+// A Packing with full-mantissa coordinates (not representable in few digits).
+protocol::Packing random_packing(int dim, int L, std::uint64_t seed) {
+  std::uint64_t st = seed;
+  auto u = [&]() {
+    st = st * 6364136223846793005ULL + 1442695040888963407ULL;
+    return static_cast<double>(st >> 11) / 9007199254740992.0;
+  };
+  protocol::Packing k;
+  k.dim = dim;
+  k.L = L;
+  const int n = dim == 2 ? L * L : L * L * L;
+  for (int i = 0; i < n; ++i) {
+    for (int a = 0; a < dim; ++a) k.pos.push_back(a == 1 ? 0.5 + 6.0 * u() : L * u());
+    k.diameter.push_back(u() < 2.0 / 3.0 ? 1.0 : (dim == 2 ? 1.4 : 1.2));
+  }
+  k.plate_x = 3.0 * u() - 1.0;
+  k.plate_y = 7.0 + u();
+  k.prep.outcome = protocol::Outcome::ms;
+  return k;
+}
+
+Params params_for(int dim, int L) {
+  Params p;
+  p.dim = dim;
+  p.L = L;
+  p.sigma = 0.0875;
+  p.drag_scaling = "mass";
+  return p;
+}
+
+bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (std::bit_cast<std::uint64_t>(a[i]) != std::bit_cast<std::uint64_t>(b[i])) return false;
+  return true;
+}
+
+void round_trip(int dim, int L) {
+  const auto k = random_packing(dim, L, 42u + static_cast<std::uint64_t>(dim));
+  const Params p = params_for(dim, L);
+  const fs::path f1 = tmp(fmt::format("rt{}d_1.extxyz", dim));
+  const fs::path f2 = tmp(fmt::format("rt{}d_2.extxyz", dim));
+  io::write_extxyz(f1.string(), k, p);
+  nlohmann::json params;
+  const auto back = io::read_snapshot(f1.string(), &params);
+  EXPECT_EQ(back.dim, k.dim);
+  EXPECT_EQ(back.L, k.L);
+  EXPECT_TRUE(same_bits(back.pos, k.pos));
+  EXPECT_TRUE(same_bits(back.diameter, k.diameter));
+  EXPECT_EQ(std::bit_cast<std::uint64_t>(back.plate_x), std::bit_cast<std::uint64_t>(k.plate_x));
+  EXPECT_EQ(std::bit_cast<std::uint64_t>(back.plate_y), std::bit_cast<std::uint64_t>(k.plate_y));
+  EXPECT_EQ(back.prep.outcome, protocol::Outcome::ms);
+  EXPECT_DOUBLE_EQ(params["sigma"].get<double>(), 0.0875);
+  EXPECT_EQ(params["drag_scaling"].get<std::string>(), "mass");
+  EXPECT_EQ(params["dim"].get<int>(), dim);
+  io::write_extxyz(f2.string(), back, p);
+  EXPECT_EQ(slurp(f1), slurp(f2));
+  // Header as OVITO expects.
+  std::istringstream in(slurp(f1));
+  std::string l1, l2, first;
+  std::getline(in, l1);
+  std::getline(in, l2);
+  std::getline(in, first);
+  EXPECT_EQ(std::stol(l1), static_cast<long>(k.n_grains()) + (dim == 2 ? L : L * L) * 2);
+  EXPECT_NE(l2.find("Properties=species:S:1:radius:R:1:pos:R:3:velo:R:3:force:R:3:kind:I:1"),
+            std::string::npos);
+  EXPECT_NE(l2.find("pbc=\"T F T\""), std::string::npos);
+  const std::string lat = fmt::format("Lattice=\"{} 0 0 0 {:.17g} 0 0 0 {}\"", L, k.plate_y + 1.0,
+                                      dim == 3 ? L : 1);
+  EXPECT_NE(l2.find(lat), std::string::npos) << l2;
+  if (dim == 2) {  // z column is 0
+    std::istringstream ls(first);
+    std::string w[12];
+    for (auto& x : w) ls >> x;
+    EXPECT_EQ(w[4], "0");
+    EXPECT_EQ(w[11], "0");
+  }
+}
+
+TEST(Snapshot, RoundTrip2D) { round_trip(2, 6); }
+TEST(Snapshot, RoundTrip3D) { round_trip(3, 4); }
+
+// The force column of a Packing snapshot holds the contact forces (Newton's third law: sum 0).
+TEST(Snapshot, ForceColumnSumsToZero) {
+  auto k = random_packing(2, 6, 7);
+  const fs::path f = tmp("forces.extxyz");
+  io::write_extxyz(f.string(), k, params_for(2, 6));
+  std::istringstream in(slurp(f));
+  std::string line;
+  std::getline(in, line);
+  std::getline(in, line);
+  double fx = 0, fy = 0, fmax = 0;
+  while (std::getline(in, line)) {
+    std::istringstream ls(line);
+    std::string s;
+    double v[11];
+    ls >> s;
+    for (double& x : v) ls >> x;
+    fx += v[7];
+    fy += v[8];
+    fmax = std::max(fmax, std::abs(v[7]));
+  }
+  EXPECT_GT(fmax, 1.0);  // random packing overlaps
+  EXPECT_NEAR(fx, 0.0, 1e-9 * fmax * 100);
+  EXPECT_NEAR(fy, 0.0, 1e-9 * fmax * 100);
+}
+
+void expect_error(const std::string& text, const std::string& needle) {
+  const fs::path f = tmp("bad.extxyz");
+  {
+    std::ofstream out(f, std::ios::binary);
+    out << text;
+  }
+  try {
+    (void)io::read_snapshot(f.string());
+    ADD_FAILURE() << "no error for: " << needle;
+  } catch (const io::ConfigError& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find(f.string()), std::string::npos) << msg;
+    EXPECT_NE(msg.find(needle), std::string::npos) << msg;
+  }
+}
+
+TEST(Snapshot, MalformedFilesNameFileAndLine) {
+  const auto k = random_packing(2, 6, 9);
+  const fs::path f = tmp("good.extxyz");
+  io::write_extxyz(f.string(), k, params_for(2, 6));
+  const std::string good = slurp(f);
+  const auto nl1 = good.find('\n'), nl2 = good.find('\n', nl1 + 1), nl3 = good.find('\n', nl2 + 1);
+  const std::string header = good.substr(0, nl2 + 1);
+  expect_error("", ":1: empty file");
+  expect_error("abc\n", ":1: particle count 'abc'");
+  expect_error(good.substr(0, nl3 + 1), ":4: file ends after 1 of");
+  // Line 3 with a broken number.
+  std::string bad = good;
+  const auto p3 = bad.find(' ', nl2 + 1);
+  bad.replace(p3 + 1, 1, "x");
+  expect_error(bad, ":3: radius");
+  std::string noplate = good;
+  noplate.replace(noplate.find("plate_y="), 8, "plate_q=");
+  expect_error(noplate, ":2: comment line lacks 'plate_y'");
+  std::string props = good;
+  props.replace(props.find("kind:I:1"), 8, "kind:R:1");
+  expect_error(props, ":2: Properties=");
+  std::string cols = header + "small 0.5 1 2 0\n";
+  expect_error(cols, ":3: 5 columns");
+  try {
+    (void)io::read_snapshot(tmp("does_not_exist.extxyz").string());
+    ADD_FAILURE();
+  } catch (const io::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("does_not_exist"), std::string::npos);
+  }
+}
+
+TEST(Snapshot, LammpsDataLayout) {
+  const auto k = random_packing(2, 6, 11);
+  const fs::path f = tmp("pk.data");
+  io::write_lammps_data(f.string(), k, params_for(2, 6));
+  const std::string t = slurp(f);
+  EXPECT_NE(t.find("\n48 atoms\n4 atom types\n"), std::string::npos);  // 36 grains + 6 + 6
+  EXPECT_NE(t.find("\n0 6 xlo xhi\n-1 "), std::string::npos);
+  EXPECT_NE(t.find("\n-0.5 0.5 zlo zhi\n"), std::string::npos);
+  std::istringstream in(t.substr(t.find("Atoms # sphere")));
+  std::string line;
+  std::getline(in, line);
+  std::getline(in, line);
+  int counts[5] = {0, 0, 0, 0, 0};
+  for (std::size_t i = 0; i < k.n_grains() + 12; ++i) {
+    std::getline(in, line);
+    std::istringstream ls(line);
+    long id;
+    int type;
+    double d, rho, x, y, z;
+    ls >> id >> type >> d >> rho >> x >> y >> z;
+    ASSERT_TRUE(ls) << line;
+    EXPECT_EQ(id, static_cast<long>(i) + 1);
+    ++counts[type];
+    // mass = rho * pi d^2 / 4 = d^2  (2D area density)
+    EXPECT_NEAR(rho * std::numbers::pi / 4.0 * d * d, d * d, 1e-14);
+    EXPECT_EQ(z, 0.0);
+    if (type == 2) { EXPECT_EQ(d, 1.4); }
+    if (type == 3) { EXPECT_EQ(y, 0.0); }
+    if (type == 4) { EXPECT_EQ(y, k.plate_y); }
+  }
+  EXPECT_EQ(counts[3], 6);
+  EXPECT_EQ(counts[4], 6);
+  EXPECT_EQ(counts[1] + counts[2], 36);
+}
+
+}  // namespace
+}  // namespace ys

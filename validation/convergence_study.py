@@ -1,0 +1,105 @@
+#!/usr/bin/python3
+"""Convergence study of PROTOCOL.md: ensemble mean gamma_ms (with standard error) for one 2D
+(Sigma, L) near Sigma_c at f_tol = 1e-5 .. 1e-8 and at dt and dt/2.
+
+    validation/convergence_study.py [--ys build/yieldscale] [--trials 60] [--jobs 2]
+
+Prints a markdown table and writes it with the raw results to --out (default
+validation/results/convergence_<dim>d_L<L>_S<sigma>.{md,json}). Trials are independent, so they
+run in parallel with --jobs; each setting uses the same trial indices (packings differ between
+settings because the preparation's MS tolerance and dt differ too: compare ensembles, not trials).
+"""
+import argparse
+import json
+import math
+import os
+import subprocess
+import sys
+import time
+from concurrent.futures import ThreadPoolExecutor
+
+
+def run_one(ys, dim, L, sigma, trial, f_tol, dt_frac, seed):
+    cmd = [ys, "trial", "--quiet", "--dim", str(dim), "--L", str(L), "--sigma", str(sigma),
+           "--trial", str(trial), "--f_tol", repr(f_tol), "--dt_frac", repr(dt_frac),
+           "--seed", str(seed)]
+    out = subprocess.run(cmd, capture_output=True, text=True)
+    if out.returncode not in (0, 1):
+        raise RuntimeError(f"{' '.join(cmd)} failed: {out.stderr.strip()}")
+    return json.loads(out.stdout)
+
+
+def summarize(results):
+    g = [r["gamma_ms"] for r in results if r["status"] != "failed"]
+    n_ms = sum(r["status"] == "ms" for r in results)
+    n_c = sum(r["status"] == "censored" for r in results)
+    n_f = sum(r["status"] == "failed" for r in results)
+    n = len(g)
+    mean = sum(g) / n
+    sd = math.sqrt(sum((x - mean) ** 2 for x in g) / (n - 1)) if n > 1 else float("nan")
+    mle = sum(g) / n_ms if n_ms else float("nan")  # exponential ML mean with censoring
+    return {"n": n, "n_ms": n_ms, "n_censored": n_c, "n_failed": n_f, "mean": mean,
+            "sem": sd / math.sqrt(n), "mean_mle": mle, "sem_mle": mle / math.sqrt(max(n_ms, 1)),
+            "wall_s_per_trial": sum(r["wall_s"] for r in results) / len(results),
+            "steps_per_trial": sum(r["prepare"]["steps"] + r["shear"]["steps"] for r in results)
+            / len(results)}
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
+    ap.add_argument("--ys", default="build/yieldscale")
+    ap.add_argument("--dim", type=int, default=2)
+    ap.add_argument("--L", type=int, default=10)
+    ap.add_argument("--sigma", type=float, default=0.1)
+    ap.add_argument("--trials", type=int, default=60)
+    ap.add_argument("--seed", type=int, default=1)
+    ap.add_argument("--jobs", type=int, default=os.cpu_count())
+    ap.add_argument("--ftols", default="1e-5,1e-6,1e-7,1e-8")
+    ap.add_argument("--dt-frac", type=float, default=0.05)
+    ap.add_argument("--half-dt-ftol", type=float, default=1e-6,
+                    help="f_tol at which the dt/2 ensemble is run")
+    ap.add_argument("--out", default=None)
+    a = ap.parse_args()
+    settings = [(float(f), a.dt_frac) for f in a.ftols.split(",")]
+    settings.append((a.half_dt_ftol, a.dt_frac / 2))
+    rows, raw = [], {}
+    t0 = time.time()
+    total = len(settings) * a.trials
+    done = 0
+    with ThreadPoolExecutor(max_workers=a.jobs) as pool:
+        for f_tol, dt_frac in settings:
+            futs = [pool.submit(run_one, a.ys, a.dim, a.L, a.sigma, t, f_tol, dt_frac, a.seed)
+                    for t in range(a.trials)]
+            res = []
+            for fu in futs:
+                res.append(fu.result())
+                done += 1
+                el = time.time() - t0
+                print(f"\r{done}/{total} trials, {60 * done / el:.1f}/min, "
+                      f"{el / done * (total - done):.0f} s left   ", end="", file=sys.stderr)
+            s = summarize(res)
+            s.update({"f_tol": f_tol, "dt_frac": dt_frac})
+            rows.append(s)
+            raw[f"{f_tol:g}_{dt_frac:g}"] = res
+    print(file=sys.stderr)
+    lines = [f"Convergence study: dim {a.dim}, L {a.L}, Sigma {a.sigma}, {a.trials} trials per "
+             f"setting, seed {a.seed} ({time.time() - t0:.0f} s wall, {a.jobs} jobs)", "",
+             "| f_tol | dt/t_c | n (MS, censored, failed) | mean gamma_ms +- se | MLE mean +- se | "
+             "steps/trial | wall s/trial |", "|---|---|---|---|---|---|---|"]
+    for s in rows:
+        lines.append(f"| {s['f_tol']:g} | {s['dt_frac']:g} | {s['n']} ({s['n_ms']}, "
+                     f"{s['n_censored']}, {s['n_failed']}) | {s['mean']:.4f} +- {s['sem']:.4f} | "
+                     f"{s['mean_mle']:.4f} +- {s['sem_mle']:.4f} | {s['steps_per_trial']:.3g} | "
+                     f"{s['wall_s_per_trial']:.2f} |")
+    text = "\n".join(lines)
+    print(text)
+    out = a.out or f"validation/results/convergence_{a.dim}d_L{a.L}_S{a.sigma:g}"
+    os.makedirs(os.path.dirname(out), exist_ok=True)
+    with open(out + ".md", "w") as fh:
+        fh.write(text + "\n")
+    with open(out + ".json", "w") as fh:
+        json.dump({"rows": rows, "raw": raw}, fh)
+
+
+if __name__ == "__main__":
+    main()

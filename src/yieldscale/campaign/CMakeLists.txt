@@ -1,0 +1,21 @@
+# The campaign room: grids of trials in one SQLite database, run by threads or MPI ranks.
+add_library(ys_campaign STATIC
+  campaign_spec.cpp
+  packing_blob.cpp
+  progress.cpp
+  report.cpp
+  run_campaign.cpp
+  sqlite_db.cpp
+  store.cpp
+  thread_runner.cpp
+  trial_records.cpp
+  work_plan.cpp)
+target_link_libraries(ys_campaign PUBLIC ys_engine SQLite::SQLite3 PRIVATE ys_warnings)
+find_package(Threads REQUIRED)
+target_link_libraries(ys_campaign PUBLIC Threads::Threads)
+# MPI is optional: without it `campaign run` is the thread runner and everything else works.
+if(MPI_CXX_FOUND)
+  target_sources(ys_campaign PRIVATE mpi_runner.cpp)
+  target_link_libraries(ys_campaign PUBLIC MPI::MPI_CXX)
+  target_compile_definitions(ys_campaign PRIVATE YS_HAVE_MPI)
+endif()

@@ -1,0 +1,178 @@
+#include "yieldscale/campaign/mpi_runner.hpp"
+
+#include <chrono>
+#include <cstdlib>
+#include <cstring>
+#include <iostream>
+#include <thread>
+
+#include <mpi.h>
+
+#include "yieldscale/campaign/packing_blob.hpp"
+#include "yieldscale/campaign/progress.hpp"
+#include "yieldscale/campaign/thread_runner.hpp"
+#include "yieldscale/campaign/work_plan.hpp"
+#include "yieldscale/io/key_table.hpp"
+
+namespace ys::campaign {
+namespace {
+
+enum Tag : int { kReady = 1, kTask, kStop, kPacking, kResult };
+using Bytes = std::vector<std::uint8_t>;
+
+// A message: u32 length of a JSON header, the header text, then an optional blob.
+Bytes pack(const nlohmann::json& header, const Bytes& blob = {}) {
+  const std::string h = header.dump();
+  const auto n = static_cast<std::uint32_t>(h.size());
+  Bytes out(4 + h.size());
+  std::memcpy(out.data(), &n, 4);
+  std::memcpy(out.data() + 4, h.data(), h.size());
+  out.insert(out.end(), blob.begin(), blob.end());
+  return out;
+}
+
+std::pair<nlohmann::json, Bytes> unpack(const Bytes& m) {
+  std::uint32_t n = 0;
+  std::memcpy(&n, m.data(), 4);
+  return {nlohmann::json::parse(m.begin() + 4, m.begin() + 4 + n), Bytes(m.begin() + 4 + n, m.end())};
+}
+
+void send(const Bytes& m, int dest, int tag) {
+  MPI_Send(m.data(), static_cast<int>(m.size()), MPI_BYTE, dest, tag, MPI_COMM_WORLD);
+}
+
+// Polls with a 1 ms sleep instead of MPI_Probe: OpenMPI's blocking calls spin, and rank 0 (which
+// only coordinates) would take a whole core from the workers. Trials take far longer than 1 ms.
+Bytes recv(int& source, int& tag) {
+  MPI_Status st;
+  for (int ready = 0;;) {
+    MPI_Iprobe(source, tag, MPI_COMM_WORLD, &ready, &st);
+    if (ready) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  int n = 0;
+  MPI_Get_count(&st, MPI_BYTE, &n);
+  Bytes m(static_cast<std::size_t>(n));
+  MPI_Recv(m.data(), n, MPI_BYTE, st.MPI_SOURCE, st.MPI_TAG, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+  source = st.MPI_SOURCE;
+  tag = st.MPI_TAG;
+  return m;
+}
+
+struct MpiSession {  // MPI_Finalize on every exit path, exceptions included
+  MpiSession() { MPI_Init(nullptr, nullptr); }
+  ~MpiSession() { MPI_Finalize(); }
+};
+
+void worker(const CampaignSpec& spec) {
+  const TaskSinks sinks{
+      [](int L, int trial, const Bytes& blob, const nlohmann::json& prep) {
+        send(pack({{"L", L}, {"trial", trial}, {"prep", prep}}, blob), 0, kPacking);
+      },
+      [](const nlohmann::json& result) { send(pack(result), 0, kResult); }};
+  for (;;) {
+    send({}, 0, kReady);
+    int source = 0, tag = MPI_ANY_TAG;
+    const Bytes m = recv(source, tag);
+    if (tag == kStop) return;
+    const auto [h, blob] = unpack(m);
+    const PackingTask task{h.at("L").get<int>(), h.at("trial").get<int>(),
+                           h.at("sigmas").get<std::vector<double>>(), !blob.empty()};
+    std::optional<protocol::Packing> stored;
+    if (task.stored) stored = decode_packing(blob, h.at("prep"));
+    execute_task(spec, task, stored ? &*stored : nullptr, sinks);
+  }
+}
+
+RunSummary coordinator(Store& store, const std::vector<PackingTask>& tasks, int n_workers,
+                       RunSummary s, ProgressMeter& progress) {
+  std::size_t next = 0;
+  for (int active = n_workers; active > 0;) {
+    int source = MPI_ANY_SOURCE, tag = MPI_ANY_TAG;
+    const Bytes m = recv(source, tag);
+    if (tag == kPacking) {
+      const auto [h, blob] = unpack(m);
+      store.put_packing(h.at("L").get<int>(), h.at("trial").get<int>(), blob, h.at("prep"));
+      ++s.prepared;
+    } else if (tag == kResult) {
+      const auto [result, none] = unpack(m);
+      store.put_result(result);
+      progress.add(result.at("status").get<std::string>());
+    } else if (next < tasks.size()) {  // kReady
+      const PackingTask& t = tasks[next++];
+      nlohmann::json h{{"L", t.L}, {"trial", t.trial}, {"sigmas", t.sigmas}};
+      Bytes blob;
+      if (t.stored) {
+        const auto k = store.load_packing(t.L, t.trial);
+        blob = encode_packing(*k);
+        h["prep"] = protocol::to_json(k->prep);
+        ++s.reused;
+      }
+      send(pack(h, blob), source, kTask);
+    } else {
+      send({}, source, kStop);
+      --active;
+    }
+  }
+  return s;
+}
+
+}  // namespace
+
+bool mpi_launched() {
+  for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMI_RANK", "PMIX_RANK"})
+    if (std::getenv(v)) return true;
+  return false;
+}
+
+RunSummary run_mpi(const CampaignSpec& spec, const RunOptions& opts) {
+  const MpiSession session;
+  int rank = 0, size = 1;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  MPI_Comm_size(MPI_COMM_WORLD, &size);
+  const auto t0 = std::chrono::steady_clock::now();
+  // Rank 0 checks the database; a refusal stops every rank (exit code 2 everywhere).
+  std::unique_ptr<Store> store;
+  std::string error;
+  if (rank == 0) try {
+      store = open_for_run(spec);
+    } catch (const io::ConfigError& e) {
+      error = e.what();
+    }
+  int failed = error.empty() ? 0 : 1;
+  MPI_Bcast(&failed, 1, MPI_INT, 0, MPI_COMM_WORLD);
+  if (failed) throw io::ConfigError(rank == 0 ? error : "rank 0 refused the campaign (see above)");
+  RunSummary s;
+  if (rank != 0) {
+    try {
+      worker(spec);
+    } catch (const std::exception& e) {
+      std::cerr << "error: rank " << rank << ": " << e.what() << "\n";
+      MPI_Abort(MPI_COMM_WORLD, 1);
+    }
+    return s;
+  }
+  const auto tasks = plan_work(spec, store->done_trials(), store->stored_packings());
+  s.total = spec.total_trials();
+  s.stored_before = s.total - pending_trials(tasks);
+  ProgressMeter progress(s.stored_before, s.total, opts.progress);
+  try {
+    if (size == 1) {
+      const PoolCounts c = run_threads(spec, *store, tasks, opts.jobs, progress);
+      s.prepared = c.prepared;
+      s.reused = c.reused;
+    } else {
+      s = coordinator(*store, tasks, size - 1, s, progress);
+    }
+  } catch (const std::exception& e) {  // the workers would wait for rank 0 forever
+    std::cerr << "error: rank 0: " << e.what() << "\n";
+    MPI_Abort(MPI_COMM_WORLD, 1);
+  }
+  if (s.ran = progress.ran(); s.ran > 0) progress.finish();
+  s.store_s = store->write_seconds();
+  s.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::cerr << summary_line(s) << "\n";
+  return s;
+}
+
+}  // namespace ys::campaign

@@ -1,0 +1,76 @@
+#include "yieldscale/campaign/run_campaign.hpp"
+
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+
+#include <fmt/format.h>
+
+#include "yieldscale/campaign/progress.hpp"
+#include "yieldscale/campaign/thread_runner.hpp"
+#include "yieldscale/campaign/work_plan.hpp"
+#include "yieldscale/io/key_table.hpp"
+#ifdef YS_HAVE_MPI
+#include "yieldscale/campaign/mpi_runner.hpp"
+#endif
+
+namespace ys::campaign {
+
+std::unique_ptr<Store> open_for_run(const CampaignSpec& spec) {
+  if (!std::filesystem::exists(spec.db_path)) {
+    auto store = Store::create(spec.db_path, spec.config(), spec.name);
+    store->set_meta("grid", spec.grid().dump());
+    return store;
+  }
+  {
+    const auto ro = Store::open(spec.db_path, true);
+    const std::string diff = config_difference(ro->config(), spec.config());
+    if (!diff.empty())
+      throw io::ConfigError(fmt::format(
+          "{}: refusing to change the physics of campaign database '{}': {} (a new physics "
+          "needs a new database: set key 'db')",
+          spec.source, spec.db_path, diff));
+    const std::string version = ro->meta("code_version");
+    if (version != protocol::version_string())
+      std::cerr << fmt::format("warning: {} was started by {}, this is {}; results are bitwise "
+                               "reproducible only within one build\n",
+                               spec.db_path, version, protocol::version_string());
+  }
+  auto store = Store::open(spec.db_path, false);
+  store->set_meta("grid", spec.grid().dump());
+  return store;
+}
+
+std::string summary_line(const RunSummary& s) {
+  const double per_hour = s.wall_s > 0.0 ? 3600.0 * static_cast<double>(s.ran) / s.wall_s : 0.0;
+  const double store_ms = s.ran > 0 ? 1e3 * s.store_s / static_cast<double>(s.ran) : 0.0;
+  return fmt::format("campaign: ran {} trials ({} packings prepared, {} reused) in {:.2f} s, "
+                     "{:.0f} trials/hour, store {:.3f} ms/trial; {}/{} trials stored",
+                     s.ran, s.prepared, s.reused, s.wall_s, per_hour, store_ms,
+                     s.stored_before + s.ran, s.total);
+}
+
+RunSummary run_campaign(const std::string& campaign_file, const RunOptions& opts) {
+  const CampaignSpec spec = load_campaign(campaign_file);  // every input error before any DB
+#ifdef YS_HAVE_MPI
+  if (mpi_launched()) return run_mpi(spec, opts);
+#endif
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto store = open_for_run(spec);
+  const auto done = store->done_trials();
+  const auto tasks = plan_work(spec, done, store->stored_packings());
+  RunSummary s;
+  s.total = spec.total_trials();
+  s.stored_before = s.total - pending_trials(tasks);
+  ProgressMeter progress(s.stored_before, s.total, opts.progress);
+  const PoolCounts c = run_threads(spec, *store, tasks, opts.jobs, progress);
+  if (s.ran = progress.ran(); s.ran > 0) progress.finish();
+  s.prepared = c.prepared;
+  s.reused = c.reused;
+  s.store_s = store->write_seconds();
+  s.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::cerr << summary_line(s) << "\n";
+  return s;
+}
+
+}  // namespace ys::campaign

@@ -1,0 +1,56 @@
+// load_trial_records (declared in store.hpp): the campaign database as the analysis sees it.
+#include <fmt/format.h>
+
+#include "yieldscale/campaign/store.hpp"
+#include "yieldscale/io/key_table.hpp"
+
+namespace ys::campaign {
+namespace {
+
+void add_scalars(const nlohmann::json& obj, const std::string& suffix,
+                 std::map<std::string, double>& fields) {
+  if (!obj.is_object()) return;
+  for (const auto& [k, v] : obj.items())
+    if (v.is_number()) fields[k + suffix] = v.get<double>();
+}
+
+analysis::TrialStatus status_of(const std::string& s) {
+  return s == "ms" ? analysis::TrialStatus::ms
+         : s == "censored" ? analysis::TrialStatus::censored
+                           : analysis::TrialStatus::failed;
+}
+
+}  // namespace
+
+std::vector<analysis::TrialRecord> load_trial_records(const std::string& db_path) {
+  const auto store = Store::open(db_path, true);
+  const nlohmann::json config = store->config();
+  const std::string geometry = config.value("geometry", std::string("shear"));
+  std::vector<analysis::TrialRecord> out;
+  Stmt q(store->db(),
+         "SELECT dim, L, sigma, trial, status, gamma_ms, result FROM trials "
+         "ORDER BY L, sigma, trial");
+  while (q.step()) {
+    analysis::TrialRecord r;
+    r.geometry = geometry;
+    r.dim = static_cast<int>(q.column_int(0));
+    r.L = static_cast<int>(q.column_int(1));
+    r.sigma = q.column_double(2);
+    r.trial = static_cast<int>(q.column_int(3));
+    r.status = status_of(q.column_text(4));
+    r.gamma = q.column_double(5);
+    nlohmann::json result;
+    try {
+      result = nlohmann::json::parse(q.column_text(6));
+    } catch (const nlohmann::json::exception& e) {
+      throw io::ConfigError(fmt::format("{}: trial (L {}, sigma {}, trial {}) has a corrupt "
+                                        "result: {}", db_path, r.L, r.sigma, r.trial, e.what()));
+    }
+    add_scalars(result.value("micro_final", nlohmann::json()), "", r.fields);
+    add_scalars(result.value("micro_initial", nlohmann::json()), "_initial", r.fields);
+    out.push_back(std::move(r));
+  }
+  return out;
+}
+
+}  // namespace ys::campaign

@@ -1,0 +1,75 @@
+// yieldscale demo [-o DIR] [--jobs N] [--print-config]: the main job of the README. Runs the
+// embedded default 2D campaign (sized for about 15 minutes on 2 cores), analyses it and writes
+// the report, printing where it is. Rerunning resumes: finished trials are not redone.
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include "yieldscale/campaign/run_campaign.hpp"
+#include "yieldscale/cli/analysis_steps.hpp"
+#include "yieldscale/cli/command_registry.hpp"
+#include "yieldscale/io/key_table.hpp"
+
+namespace ys::cli {
+namespace {
+
+// The default campaign: 2D simple shear around Sigma_c ~ 0.11 at the small sizes a laptop affords.
+// gamma_max is lowered from the paper's 10 to keep the flowing (censored) trials above Sigma_c
+// affordable; the censoring-aware estimator accounts for them.
+constexpr const char* kDefaultCampaign = R"(# yieldscale default campaign (embedded; `yieldscale demo --print-config`)
+name = "default-2d"
+dim = 2
+L = [6, 8, 10, 12]
+sigma = [0.06, 0.08, 0.10, 0.12, 0.14]
+trials = 30
+seed = 1
+gamma_max = 3.0
+)";
+
+int demo_command(const std::vector<std::string>& args) {
+  std::string out = "yieldscale-demo";
+  int jobs = 0;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    if (args[i] == "--print-config") {
+      std::cout << kDefaultCampaign;
+      return 0;
+    }
+    if ((args[i] == "-o" || args[i] == "--output" || args[i] == "--jobs") && i + 1 < args.size()) {
+      if (args[i] == "--jobs") {
+        try {
+          jobs = std::stoi(args[++i]);
+        } catch (const std::exception&) {
+          throw io::ConfigError("--jobs '" + args[i] + "' is not an integer");
+        }
+      } else {
+        out = args[++i];
+      }
+      continue;
+    }
+    throw io::ConfigError("demo: unknown or incomplete option '" + args[i] +
+                          "' (usage: yieldscale demo [-o DIR] [--jobs N] [--print-config])");
+  }
+  std::filesystem::create_directories(out);
+  const std::string toml = out + "/campaign.toml";
+  {
+    std::ofstream f(toml);
+    if (!f) throw io::ConfigError("demo: cannot write " + toml);
+    f << kDefaultCampaign;
+  }
+  std::cerr << "[1/3] campaign " << toml << " -> " << out << "/campaign.db\n";
+  campaign::RunOptions ro;
+  ro.jobs = jobs;
+  campaign::run_campaign(toml, ro);
+  std::cerr << "[2/3] analysis -> " << out << "/report/analysis\n";
+  run_analysis(out + "/campaign.db", out + "/report/analysis", analysis::AnalysisOptions{});
+  std::cerr << "[3/3] report -> " << out << "/report/index.html\n";
+  const int rc = run_report(out + "/report/analysis", out + "/report");
+  if (rc == 0) std::cerr << "done: open " << out << "/report/index.html\n";
+  return rc;
+}
+
+const RegisterCommand reg("demo", "[-o DIR] [--jobs N]  the default 2D campaign, analysis and report",
+                          demo_command);
+
+}  // namespace
+}  // namespace ys::cli

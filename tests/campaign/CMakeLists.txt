@@ -1,0 +1,19 @@
+# Campaign room tests (label campaign; the MPI one also label mpi). Tiny 2D trials, < 90 s total.
+add_library(ys_campaign_test_util STATIC campaign_test_util.cpp)
+target_link_libraries(ys_campaign_test_util PUBLIC ys_campaign PRIVATE ys_warnings)
+target_compile_definitions(ys_campaign_test_util PRIVATE YS_EXE="$<TARGET_FILE:yieldscale>")
+
+add_executable(test_campaign test_campaign_spec.cpp test_store.cpp test_runs.cpp)
+target_link_libraries(test_campaign PRIVATE ys_campaign_test_util GTest::gtest_main ys_warnings)
+add_dependencies(test_campaign yieldscale)
+gtest_discover_tests(test_campaign PROPERTIES LABELS campaign DISCOVERY_TIMEOUT 60)
+
+if(MPI_CXX_FOUND AND MPIEXEC_EXECUTABLE)
+  add_executable(test_campaign_mpi test_mpi.cpp)
+  target_link_libraries(test_campaign_mpi PRIVATE ys_campaign_test_util GTest::gtest_main ys_warnings)
+  target_compile_definitions(test_campaign_mpi PRIVATE YS_EXE="$<TARGET_FILE:yieldscale>"
+                             YS_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+  add_dependencies(test_campaign_mpi yieldscale)
+  add_test(NAME campaign.mpi_matches_threads COMMAND test_campaign_mpi)
+  set_tests_properties(campaign.mpi_matches_threads PROPERTIES LABELS "campaign;mpi" TIMEOUT 120)
+endif()

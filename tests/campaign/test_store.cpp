@@ -1,0 +1,107 @@
+// The store: exact packings, the analysis loader, refusal of foreign files (in process).
+#include <gtest/gtest.h>
+
+#include "campaign_test_util.hpp"
+#include "yieldscale/campaign/packing_blob.hpp"
+#include "yieldscale/campaign/store.hpp"
+#include "yieldscale/io/key_table.hpp"
+
+namespace ys::campaign {
+namespace {
+
+using test::TempDir;
+
+Params tiny(int trial) {
+  Params p;
+  p.dim = 2;
+  p.L = 4;
+  p.sigma = 0.2;
+  p.trial = trial;
+  p.f_tol = 1e-4;
+  p.gamma_max = 1.0;
+  return p;
+}
+
+std::string without_wall(const protocol::TrialResult& r) {
+  nlohmann::json j = protocol::to_json(r);
+  j.erase("wall_s");
+  j["prepare"].erase("wall_s");
+  j["shear"].erase("wall_s");
+  return j.dump();
+}
+
+TEST(PackingBlob, ShearFromStoredPackingIsBitwiseTheSame) {
+  const TempDir dir;
+  const Params p = tiny(1);
+  const protocol::Packing k = protocol::prepare(p);
+  auto store = Store::create(dir / "s.db", {{"f_tol", 1e-4}}, "s");
+  store->put_packing(p.L, p.trial, encode_packing(k), protocol::to_json(k.prep));
+  store.reset();
+  const auto back = Store::open(dir / "s.db", true)->load_packing(p.L, p.trial);
+  ASSERT_TRUE(back.has_value());
+  EXPECT_EQ(back->pos, k.pos);
+  EXPECT_EQ(back->diameter, k.diameter);
+  EXPECT_EQ(encode_packing(*back), encode_packing(k));
+  EXPECT_EQ(protocol::to_json(back->prep).dump(), protocol::to_json(k.prep).dump());
+  EXPECT_EQ(without_wall(protocol::shear(p, *back)), without_wall(protocol::shear(p, k)));
+}
+
+TEST(PackingBlob, RefusesForeignBytes) {
+  const protocol::Packing k = protocol::prepare(tiny(0));
+  auto blob = encode_packing(k);
+  blob.pop_back();
+  EXPECT_THROW(decode_packing(blob, protocol::to_json(k.prep)), std::runtime_error);
+  EXPECT_THROW(decode_packing({1, 2, 3}, protocol::to_json(k.prep)), std::runtime_error);
+}
+
+TEST(TrialRecords, FillsGeometryStatusGammaAndMicroFields) {
+  const TempDir dir;
+  const Params p = tiny(0);
+  nlohmann::json r = protocol::to_json(protocol::run_trial(p));
+  r["micro_final"] = {{"phi_ms", 0.8}, {"Z", 4}, {"label", "text is skipped"}};
+  r["micro_initial"] = {{"phi_ms", 0.75}};
+  auto store = Store::create(dir / "r.db", {{"geometry", "shear"}}, "r");
+  store->put_result(r);
+  store.reset();
+  const auto recs = load_trial_records(dir / "r.db");
+  ASSERT_EQ(recs.size(), 1u);
+  EXPECT_EQ(recs[0].geometry, "shear");
+  EXPECT_EQ(recs[0].dim, 2);
+  EXPECT_EQ(recs[0].L, 4);
+  EXPECT_EQ(recs[0].sigma, 0.2);
+  EXPECT_EQ(recs[0].trial, 0);
+  EXPECT_EQ(recs[0].gamma, r["gamma_ms"].get<double>());
+  EXPECT_EQ(recs[0].status, r["status"] == "ms" ? analysis::TrialStatus::ms
+                                                : analysis::TrialStatus::censored);
+  EXPECT_EQ(recs[0].fields, (std::map<std::string, double>{
+                                {"phi_ms", 0.8}, {"Z", 4.0}, {"phi_ms_initial", 0.75}}));
+}
+
+std::string open_error(const std::string& path) {
+  try {
+    load_trial_records(path);
+  } catch (const io::ConfigError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+TEST(TrialRecords, RefusesMissingForeignAndOtherSchemaWithoutTouchingThem) {
+  const TempDir dir;
+  EXPECT_NE(open_error(dir / "none.db").find("no such campaign database"), std::string::npos);
+  test::write_file(dir / "text.db", "hello, not sqlite\n");
+  EXPECT_NE(open_error(dir / "text.db").find("not a yieldscale campaign database"), std::string::npos);
+  EXPECT_EQ(test::read_file(dir / "text.db"), "hello, not sqlite\n");
+  {
+    Db other(dir / "other.db", Db::Mode::create);
+    other.exec("CREATE TABLE t(x); INSERT INTO t VALUES (1);");
+  }
+  EXPECT_NE(open_error(dir / "other.db").find("not a yieldscale campaign database"), std::string::npos);
+  Store::create(dir / "v2.db", {}, "v2")->set_meta("schema_version", "2");
+  const std::string bytes = test::read_file(dir / "v2.db");
+  EXPECT_NE(open_error(dir / "v2.db").find("schema version 2"), std::string::npos);
+  EXPECT_EQ(test::read_file(dir / "v2.db"), bytes);
+}
+
+}  // namespace
+}  // namespace ys::campaign

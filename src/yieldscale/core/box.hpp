@@ -1,5 +1,7 @@
 // The simulation cell: periodic with length L in x (and z in 3D), open in y (the loading
 // direction, bounded by the wall and the plate). PROTOCOL.md "Simple-shear geometry".
+// `bulk` makes y periodic too (a cube of side L without wall or plate: benchmarks and bulk
+// studies); the shear geometry never sets it.
 #pragma once
 #include <cmath>
 
@@ -11,14 +13,17 @@ template <int D>
 struct Box {
   double L = 10.0;  // periodic length in x (and z)
 
+  bool bulk = false;  // y periodic as well
+
   static constexpr bool periodic(int axis) { return axis != 1; }
+  bool is_periodic(int axis) const { return periodic(axis) || bulk; }
 
   // Wraps the periodic coordinates of p into [0, L); returns the image shift applied, so an
   // unwrapped coordinate can be kept by the caller.
   Vec<D> wrap(Vec<D>& p) const {
     Vec<D> shift{};
     for (int a = 0; a < D; ++a) {
-      if (!periodic(a)) continue;
+      if (!is_periodic(a)) continue;
       const double n = std::floor(p[a] / L);
       if (n != 0.0) {
         p[a] -= n * L;
@@ -34,7 +39,7 @@ struct Box {
   Vec<D> min_image(const Vec<D>& a, const Vec<D>& b) const {
     Vec<D> d = b - a;
     for (int k = 0; k < D; ++k)
-      if (periodic(k)) d[k] -= L * std::nearbyint(d[k] / L);
+      if (is_periodic(k)) d[k] -= L * std::nearbyint(d[k] / L);
     return d;
   }
 };

@@ -5,8 +5,11 @@
 //   x(t+dt)   = x(t) + dt v(t+dt/2)
 //   v(t+dt)   = (v(t+dt/2) + (dt/2m) F(t+dt)) / (1 + dt B/2m)
 // Grains integrate individually; plate particles move rigidly with the Plate. Wall particles
-// never move. Per-particle coefficients are precomputed once (no division per step).
+// never move. Per-particle coefficients are precomputed once (no division per step). The step is
+// split into pieces so ShearSim can fuse them with the neighbour check and the force loop (fewer
+// passes over memory).
 #pragma once
+#include <algorithm>
 #include <vector>
 
 #include "yieldscale/dynamics/plate.hpp"
@@ -35,34 +38,47 @@ class DampedVerlet {
 
   double dt() const { return dt_; }
 
-  // First half kick with F(t) and the drift.
-  void kick_drift(System<D>& sys, Plate<D>& plate) const {
-    const std::size_t n = sys.n_grains;
-    for (std::size_t i = 0; i < n; ++i) {
-      Vec<D>& v = sys.vel[i];
-      v = v * explicit_[i] + sys.force[i] * kick_[i];
-      sys.pos[i] += v * dt_;
+  // First half kick with F(t) and the drift of the grains; clears F for the force loop to
+  // accumulate into. Returns the largest squared displacement from ref (the positions at the
+  // last neighbour build), so the Verlet-list check costs no pass of its own.
+  double kick_drift_grains(System<D>& sys, const Vec<D>* ref) const {
+    Vec<D>* pos = sys.pos.data();
+    Vec<D>* vel = sys.vel.data();
+    Vec<D>* frc = sys.force.data();
+    double disp2 = 0.0;
+    for (std::size_t i = 0; i < sys.n_grains; ++i) {
+      const Vec<D> v = vel[i] * explicit_[i] + frc[i] * kick_[i];
+      frc[i] = Vec<D>{};
+      vel[i] = v;
+      pos[i] += v * dt_;
+      const double d2 = norm2(pos[i] - ref[i]);
+      disp2 = d2 > disp2 ? d2 : disp2;
     }
+    return disp2;
+  }
+
+  // The plate's first half kick and drift; moves its particles rigidly. Returns their largest
+  // squared displacement from ref.
+  double kick_drift_plate(System<D>& sys, Plate<D>& plate, const Vec<D>* ref) const {
     plate.v = plate.v * plate_explicit_ + plate.net_force() * plate_kick_;
     const Vec<D> dx = plate.v * dt_;
     plate.x += dx;
-    for (std::size_t k = sys.plate_begin; k < sys.size(); ++k) sys.pos[k] += dx;
+    double disp2 = 0.0;
+    for (std::size_t k = sys.plate_begin; k < sys.size(); ++k) {
+      sys.pos[k] += dx;
+      disp2 = std::max(disp2, norm2(sys.pos[k] - ref[k]));
+    }
+    return disp2;
   }
 
-  // Second half kick with F(t+dt). Returns the largest squared net force on a grain (the MS
-  // residual comes for free here).
-  double kick(System<D>& sys, Plate<D>& plate) const {
-    const std::size_t n = sys.n_grains;
-    double fmax2 = 0.0;
-    for (std::size_t i = 0; i < n; ++i) {
-      Vec<D>& v = sys.vel[i];
-      const Vec<D>& f = sys.force[i];
-      v = (v + f * kick_[i]) * implicit_[i];
-      const double f2 = norm2(f);
-      fmax2 = (f2 > fmax2 || f2 != f2) ? f2 : fmax2;  // a NaN sticks, so failures are seen
-    }
+  // Second half kick of grain i with F(t+dt) = f; returns |f|^2 for the MS residual.
+  double kick_grain(std::size_t i, Vec<D>& v, const Vec<D>& f) const {
+    v = (v + f * kick_[i]) * implicit_[i];
+    return norm2(f);
+  }
+
+  void kick_plate(Plate<D>& plate) const {
     plate.v = (plate.v + plate.net_force() * plate_kick_) * plate_implicit_;
-    return fmax2;
   }
 
  private:

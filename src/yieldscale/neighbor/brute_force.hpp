@@ -1,4 +1,4 @@
-// All-pairs reference list: every pair and periodic image within the cutoff. O(N^2); tests
+// All-pairs reference half list: every pair and periodic image within the cutoff. O(N^2); tests
 // compare the cell list against it (Cabana habit).
 #pragma once
 #include "yieldscale/neighbor/neighbor_list.hpp"
@@ -9,7 +9,7 @@ template <int D>
 void build_brute_force(const System<D>& sys, double cutoff, NeighborList<D>& nl) {
   const std::size_t n = sys.size();
   nl.cutoff = cutoff;
-  nl.set_shifts(sys.box.L);
+  nl.set_shifts(sys.box);
   nl.offset.assign(n + 1, 0);
   nl.j.clear();
   nl.image.clear();
@@ -19,6 +19,7 @@ void build_brute_force(const System<D>& sys, double cutoff, NeighborList<D>& nl)
     for (std::size_t k = i + 1; k < n; ++k) {
       if (!interacting(sys.kind[i], sys.kind[k])) continue;
       for (int c = 0; c < NeighborList<D>::n_codes; ++c) {
+        if (!NeighborList<D>::valid_code(sys.box, c)) continue;
         const Vec<D> d = sys.pos[k] + nl.shift[c] - sys.pos[i];
         if (norm2(d) < rc2) {
           nl.j.push_back(static_cast<std::uint32_t>(k));

@@ -1,7 +1,8 @@
 // Half neighbour list in compressed-row form: for particle i, entries [offset[i], offset[i+1])
 // hold (j, image code) with j > i, meaning the pair (i, j + shift[code]). Storing the periodic
 // image explicitly makes any box with L > cutoff correct (several images of one pair may appear
-// in a small box) and keeps rounding out of the force kernel.
+// in a small box) and keeps rounding out of the force kernel. A half list evaluates the law once
+// per pair: the law's sqrt and two divisions are what a step costs (docs/performance.md).
 #pragma once
 #include <cstdint>
 #include <vector>
@@ -13,8 +14,10 @@ namespace ys::neighbor {
 
 template <int D>
 struct NeighborList {
-  static constexpr int n_codes = (D == 2) ? 3 : 9;  // image offsets -1, 0, +1 per periodic axis
-  std::vector<std::uint32_t> offset;                // size n + 1
+  // Image offsets -1, 0, +1 per axis; the offset along y is used only in a bulk box.
+  static constexpr int n_codes = (D == 2) ? 9 : 27;
+  static constexpr int center = n_codes / 2;  // image 0
+  std::vector<std::uint32_t> offset;          // size n + 1
   std::vector<std::uint32_t> j;
   std::vector<std::uint8_t> image;
   Vec<D> shift[n_codes]{};
@@ -22,16 +25,23 @@ struct NeighborList {
 
   std::size_t n_pairs() const { return j.size(); }
 
-  void set_shifts(double L) {
+  void set_shifts(const Box<D>& box) {
     for (int c = 0; c < n_codes; ++c) {
       Vec<D> s{};
-      s[0] = L * static_cast<double>(c % 3 - 1);
-      if constexpr (D == 3) s[2] = L * static_cast<double>(c / 3 - 1);
+      int rest = c;
+      for (int a = 0; a < D; ++a, rest /= 3)
+        s[a] = box.is_periodic(a) ? box.L * static_cast<double>(rest % 3 - 1) : 0.0;
       shift[c] = s;
     }
   }
-  // Image code of offsets (ox, oz) in {-1, 0, 1}; oz is ignored in 2D.
-  static constexpr int code_of(int ox, int oz) { return D == 2 ? ox + 1 : (ox + 1) + 3 * (oz + 1); }
+  // Whether code c is an image the box has (a y offset only in a bulk box).
+  static bool valid_code(const Box<D>& box, int c) { return box.bulk || (c / 3) % 3 == 1; }
+  // Image code of per-axis offsets o[a] in {-1, 0, 1}.
+  static constexpr int code_of(const int (&o)[D]) {
+    int c = 0;
+    for (int a = D - 1; a >= 0; --a) c = 3 * c + (o[a] + 1);
+    return c;
+  }
 };
 
 // Pairs that never need a force: wall-wall, plate-plate and wall-plate (fixed or rigid together).

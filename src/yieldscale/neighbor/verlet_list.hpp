@@ -1,33 +1,46 @@
 // Verlet list with a skin: rebuilt (cell list) when the largest displacement since the last build
 // exceeds half the skin, so no pair closer than the contact distance is ever missed.
+// The engine layout (what ShearSim integrates) also sorts the grains spatially at every rebuild
+// (grain_sort.hpp); the plain layout leaves the particle order alone (tests, analysis).
 #pragma once
+#include <algorithm>
 #include <vector>
 
 #include "yieldscale/neighbor/cell_list.hpp"
+#include "yieldscale/neighbor/grain_sort.hpp"
 
 namespace ys::neighbor {
+
+enum class ListLayout { plain, engine };
 
 template <int D>
 class VerletList {
  public:
   // contact_max: the largest contact distance D_ij in the system.
-  VerletList(double contact_max, double skin) : skin_(skin), cutoff_(contact_max + skin) {}
+  VerletList(double contact_max, double skin, ListLayout layout = ListLayout::plain)
+      : skin_(skin), cutoff_(contact_max + skin), layout_(layout) {}
 
-  // Wraps positions into the box, then builds. Returns the per-particle wrap shifts applied.
+  // Wraps positions into the box, sorts the grains (engine layout), then builds.
   void rebuild(System<D>& sys) {
     for (auto& p : sys.pos) sys.box.wrap(p);
+    if (layout_ == ListLayout::engine) {
+      cells_.bin(sys, cutoff_);
+      sorter_.apply(sys, cells_.order());
+    }
     cells_.build(sys, cutoff_, list_);
     ref_ = sys.pos;
     ++n_builds_;
   }
 
   bool needs_rebuild(const System<D>& sys) const {
-    const double lim2 = 0.25 * skin_ * skin_;
     const std::size_t n = sys.size();
-    for (std::size_t i = 0; i < n; ++i)
-      if (norm2(sys.pos[i] - ref_[i]) > lim2) return true;
-    return false;
+    double m = 0.0;
+    for (std::size_t i = 0; i < n; ++i) m = std::max(m, norm2(sys.pos[i] - ref_[i]));
+    return exceeds_skin(m);
   }
+  // max_disp2: the largest squared displacement since the last build (the integrator's drift
+  // computes it on the fly, see DampedVerlet::kick_drift).
+  bool exceeds_skin(double max_disp2) const { return max_disp2 > 0.25 * skin_ * skin_; }
 
   // Rebuilds if needed; true when it did.
   bool update(System<D>& sys) {
@@ -37,6 +50,7 @@ class VerletList {
   }
 
   const NeighborList<D>& list() const { return list_; }
+  const Vec<D>* reference() const { return ref_.data(); }  // positions at the last build
   long n_builds() const { return n_builds_; }
   double skin() const { return skin_; }
   double cutoff() const { return cutoff_; }
@@ -44,8 +58,10 @@ class VerletList {
  private:
   double skin_;
   double cutoff_;
+  ListLayout layout_;
   NeighborList<D> list_;
   CellList<D> cells_;
+  GrainSorter<D> sorter_;
   std::vector<Vec<D>> ref_;
   long n_builds_ = 0;
 };

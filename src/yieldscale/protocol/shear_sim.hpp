@@ -1,6 +1,12 @@
 // The state being integrated in one stage of a trial: system, plate, neighbour list, contact law
 // and integrator, plus the residuals the MS criterion reads after every step.
+// One step is two passes over the particles (docs/performance.md):
+//   1. first half kick + drift + clearing F, with the largest displacement since the last
+//      neighbour build on the fly;
+//   2. (rebuild if that exceeds skin/2) the half-list force loop, with grain i's second half kick
+//      and its MS residual |F_i|^2 fused in right after row i (its force is final there).
 #pragma once
+#include <algorithm>
 #include <cmath>
 
 #include "yieldscale/contact/linear_spring.hpp"
@@ -18,22 +24,19 @@ class ShearSim {
       : sys_(std::move(sys)),
         plate_(plate),
         law_{p.K()},
-        verlet_(p.ratio() > 1.0 ? p.ratio() : 1.0, p.skin),
+        verlet_(p.ratio() > 1.0 ? p.ratio() : 1.0, p.skin, neighbor::ListLayout::engine),
         integrator_(sys_, plate_, p.dt()) {
     verlet_.rebuild(sys_);
-    update_forces();
-    grain_fmax2_ = 0.0;
-    for (std::size_t i = 0; i < sys_.n_grains; ++i) {
-      const double f2 = norm2(sys_.force[i]);
-      grain_fmax2_ = (f2 > grain_fmax2_ || f2 != f2) ? f2 : grain_fmax2_;
-    }
+    for (auto& f : sys_.force) f = Vec<D>{};
+    forces<false>();
   }
 
   void step() {
-    integrator_.kick_drift(sys_, plate_);
-    verlet_.update(sys_);
-    update_forces();
-    grain_fmax2_ = integrator_.kick(sys_, plate_);
+    const Vec<D>* ref = verlet_.reference();
+    const double disp2 = std::max(integrator_.kick_drift_grains(sys_, ref),
+                                  integrator_.kick_drift_plate(sys_, plate_, ref));
+    if (verlet_.exceeds_skin(disp2)) verlet_.rebuild(sys_);
+    forces<true>();
     time_ += integrator_.dt();
     ++steps_;
   }
@@ -56,10 +59,30 @@ class ShearSim {
   double dt() const { return integrator_.dt(); }
 
  private:
-  void update_forces() {
-    const auto st = contact::compute_contact_forces(sys_, verlet_.list(), law_);
-    min_gap_ratio_ = st.min_gap_ratio;
+  // Contact forces of every particle (grain forces arrive cleared); with Kick, each grain's
+  // second half kick fused in.
+  template <bool Kick>
+  void forces() {
+    const auto& nl = verlet_.list();
+    const Vec<D>* pos = sys_.pos.data();
+    const double* dia = sys_.diameter.data();
+    Vec<D>* frc = sys_.force.data();
+    Vec<D>* vel = sys_.vel.data();
+    const std::size_t n_grains = sys_.n_grains, n = sys_.size();
+    for (std::size_t i = n_grains; i < n; ++i) frc[i] = Vec<D>{};
+    double fmax2 = 0.0, min_ratio2 = 1.0;
+    for (std::size_t i = 0; i < n_grains; ++i) {
+      const Vec<D> f = frc[i] + contact::row_force(i, pos, dia, frc, nl, law_, min_ratio2);
+      frc[i] = f;
+      const double f2 = Kick ? integrator_.kick_grain(i, vel[i], f) : norm2(f);
+      fmax2 = (f2 > fmax2 || f2 != f2) ? f2 : fmax2;  // a NaN sticks, so failures are seen
+    }
+    for (std::size_t i = n_grains; i < n; ++i)  // wall and plate rows: grain partners only
+      frc[i] += contact::row_force(i, pos, dia, frc, nl, law_, min_ratio2);
+    grain_fmax2_ = fmax2;
+    min_gap_ratio_ = std::sqrt(min_ratio2);
     plate_.gather_contact_force(sys_);
+    if constexpr (Kick) integrator_.kick_plate(plate_);
   }
 
   System<D> sys_;

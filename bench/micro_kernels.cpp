@@ -1,0 +1,45 @@
+// Google Benchmark microbenchmarks of the two engine kernels on the periodic bulk of
+// bulk_system.hpp (phi = 0.64, N = 4096 and 1e5): the half-list force loop and the neighbour
+// rebuild (wrap, spatial sort, cell list, half list). Items are grains.
+#include <benchmark/benchmark.h>
+
+#include <numbers>
+
+#include "bulk_system.hpp"
+#include "yieldscale/contact/linear_spring.hpp"
+#include "yieldscale/contact/pair_forces.hpp"
+#include "yieldscale/neighbor/verlet_list.hpp"
+
+namespace {
+
+ys::System<3> make(long n, ys::Params& p) {
+  p.dim = 3;
+  const double v_mean = 0.5 * std::numbers::pi / 6.0 * (1.0 + std::pow(p.ratio(), 3));
+  return bulk_system(n, std::cbrt(static_cast<double>(n) * v_mean / 0.64), p);
+}
+
+void BM_ForceKernel(benchmark::State& state) {
+  ys::Params p;
+  auto sys = make(state.range(0), p);
+  ys::neighbor::VerletList<3> vl(p.ratio(), 0.1, ys::neighbor::ListLayout::engine);
+  vl.rebuild(sys);
+  const ys::contact::LinearSpring law{p.K()};
+  for (auto _ : state) benchmark::DoNotOptimize(ys::contact::compute_contact_forces(sys, vl.list(), law));
+  state.SetItemsProcessed(state.iterations() * state.range(0));
+  state.counters["pairs_per_grain"] =
+      static_cast<double>(vl.list().n_pairs()) / static_cast<double>(state.range(0));
+}
+BENCHMARK(BM_ForceKernel)->Arg(4096)->Arg(100000);
+
+void BM_NeighborRebuild(benchmark::State& state) {
+  ys::Params p;
+  auto sys = make(state.range(0), p);
+  ys::neighbor::VerletList<3> vl(p.ratio(), 0.1, ys::neighbor::ListLayout::engine);
+  for (auto _ : state) vl.rebuild(sys);
+  state.SetItemsProcessed(state.iterations() * state.range(0));
+}
+BENCHMARK(BM_NeighborRebuild)->Arg(4096)->Arg(100000);
+
+}  // namespace
+
+BENCHMARK_MAIN();

@@ -4,7 +4,7 @@ One branch (paper Eq. B1, Fig. 7):  <g>^-1 = L^(-beta/nu) G(x),  x = (Sigma - Si
 with log G = a0 + a1 x + a2 x^2 + a3 x^3 (natural log) from fss.best.poly.
 Two branches (paper Eq. 1, Figs. 2d, 3b, 4b, 10): with u = L^-1/|Sigma - Sigma_c|^nu,
 <g>^-1/|Sigma - Sigma_c|^beta = f_+-(u) = u^(beta/nu) G(+-u^(-1/nu)).
-The cubic is only trusted over the x range of the points the fit used (X < X_max, L >= L_min).
+The cubic is only trusted over the x range of the points the fit used (X <= X_max, L >= L_min, as analysis/fss_scan.cpp selects).
 """
 import math
 
@@ -41,9 +41,9 @@ class Collapse:
         self.x_range = (min(fitted), max(fitted))
 
     def in_fit(self, p):
-        """Whether a point lies inside the best fit's window X < X_max, L >= L_min."""
+        """Whether a point lies inside the best fit's window X <= X_max, L >= L_min."""
         X = abs(p["sigma"] - self.sigma_c) / self.sigma_c
-        return X < self.best["x_max"] and p["L"] >= self.best["L_min"]
+        return X <= self.best["x_max"] * (1 + 1e-12) and p["L"] >= self.best["L_min"]
 
     def x(self, p):
         return (p["sigma"] - self.sigma_c) * p["L"] ** (1 / self.nu)

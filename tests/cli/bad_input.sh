@@ -33,5 +33,12 @@ printf 'sigma = [0.1\n' > "$tmp/syntax.toml"
 check "TOML syntax error" trial "$tmp/syntax.toml"
 check "drag_scaling' = 'volume' is not allowed (allowed: one of 'uniform' 'diameter' 'mass')" trial --drag_scaling volume
 check "unknown command 'trail' (did you mean 'trial'?)" trail
-echo "$(( 13 - fails )) passed, $fails failed"
+check "cannot open snapshot '$tmp/none.extxyz'" trial --from-snapshot "$tmp/none.extxyz"
+check "option '--snapshot-every' = '-3' is not allowed" trial --snapshot-every -3
+printf '3\nnot an extxyz header\n' > "$tmp/bad.extxyz"
+check "bad.extxyz" trial --from-snapshot "$tmp/bad.extxyz"
+check "no campaign database given" analyze
+check "$tmp/none.db: no such campaign database" analyze "$tmp/none.db"
+check "unknown option '--jbos'" campaign run "$tmp/typo.toml" --jbos 2
+echo "$(( 19 - fails )) passed, $fails failed"
 [ $fails -eq 0 ]

@@ -3,7 +3,9 @@ include(GoogleTest)
 add_executable(test_measure
   test_lattices.cpp
   test_ms_packing.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/../io/test_snapshot.cpp)
+  test_sheared_ms.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/../io/test_snapshot.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/../io/test_resume_snapshot.cpp)
 target_include_directories(test_measure PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(test_measure PRIVATE ys_measure GTest::gtest_main ys_warnings)
 gtest_discover_tests(test_measure PROPERTIES LABELS measure DISCOVERY_TIMEOUT 60)

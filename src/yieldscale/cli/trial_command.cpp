@@ -1,6 +1,8 @@
 // yieldscale trial [config.toml] [--key value ...]: one trial, JSON result on stdout,
 // progress on stderr.
 #include <cstdio>
+#include <filesystem>
+#include <optional>
 #include <fstream>
 #include <iostream>
 
@@ -9,38 +11,76 @@
 #include "yieldscale/cli/command_registry.hpp"
 #include "yieldscale/cli/commands.hpp"
 #include "yieldscale/io/key_table.hpp"
+#include "yieldscale/io/snapshot_extxyz.hpp"
 #include "yieldscale/protocol/trial.hpp"
 
 namespace ys::cli {
 namespace {
 
 int trial_command(const std::vector<std::string>& args) {
-  const KeyArgs ka = parse_key_args(args, {"output"}, {"quiet", "help"});
+  const KeyArgs ka = parse_key_args(
+      args, {"output", "snapshot-dir", "snapshot-every", "from-snapshot"}, {"quiet", "help"});
   bool quiet = false;
-  std::string output;
+  std::string output, from_snapshot;
+  protocol::TrialOptions opt;
   for (const auto& [k, v] : ka.options) {
     if (k == "quiet") quiet = v != "false";
     if (k == "output") output = v;
+    if (k == "snapshot-dir") opt.snapshot_dir = v;
+    if (k == "from-snapshot") from_snapshot = v;
+    if (k == "snapshot-every") {
+      try {
+        opt.snapshot_every = std::stol(v);
+      } catch (const std::exception&) {
+        opt.snapshot_every = -1;
+      }
+      if (opt.snapshot_every < 0)
+        throw io::ConfigError("command line: option '--snapshot-every' = '" + v +
+                              "' is not allowed (allowed: integer >= 0, steps between snapshots)");
+    }
     if (k == "help") {
       std::cout << "usage: yieldscale trial [config.toml] [--key value ...] [--output FILE] "
-                   "[--quiet]\n\nkeys:\n"
+                   "[--quiet]\n  [--snapshot-dir DIR [--snapshot-every K]] [--from-snapshot FILE]\n"
+                   "  --from-snapshot starts the shear stage from a stored MS packing (extxyz)\n"
+                   "\nkeys:\n"
                 << io::describe_keys();
       return 0;
     }
   }
+  // A snapshot fixes dim and L unless the configuration sets them (then they must agree).
   Params p;
-  if (!ka.config_file.empty()) p = io::load_params_file(ka.config_file);
+  std::optional<protocol::Packing> snapshot;
+  if (!from_snapshot.empty()) {
+    snapshot = io::read_snapshot(from_snapshot);
+    p.dim = snapshot->dim;
+    p.L = snapshot->L;
+  }
+  if (!ka.config_file.empty()) p = io::load_params_file(ka.config_file, p);
   for (const auto& [k, v] : ka.keys) io::set_param_text(p, k, v, "command line");
   io::validate(p, ka.config_file.empty() ? "command line" : ka.config_file);
 
-  protocol::Progress progress;
+  if (!opt.snapshot_dir.empty()) {
+    std::error_code ec;
+    std::filesystem::create_directories(opt.snapshot_dir, ec);
+    if (ec) throw io::ConfigError("--snapshot-dir: cannot create '" + opt.snapshot_dir + "'");
+  }
   if (!quiet)
-    progress = [](const std::string& stage, double t, double strain, double fg, double fp) {
+    opt.progress = [](const std::string& stage, double t, double strain, double fg, double fp) {
       std::fprintf(stderr, "\r[%s] t = %.4g  gamma = %.4g  residual grain %.2e plate %.2e   ",
                    stage.c_str(), t, strain, fg, fp);
       std::fflush(stderr);
     };
-  const protocol::TrialResult r = protocol::run_trial(p, progress);
+  protocol::TrialResult r;
+  if (snapshot) {
+    const protocol::Packing& k = *snapshot;
+    if (k.dim != p.dim || k.L != p.L)
+      throw io::ConfigError(fmt::format("{}: the snapshot is dim {} L {} but the parameters say dim "
+                                        "{} L {} (give --dim {} --L {})", from_snapshot, k.dim, k.L,
+                                        p.dim, p.L, k.dim, k.L));
+    r = protocol::shear(p, k, opt);
+  } else {
+    r = protocol::run_trial(p, opt);
+  }
   if (!quiet) std::fprintf(stderr, "\r%-90s\r", "");
   const std::string text = protocol::to_json(r).dump(2);
   if (!output.empty()) {

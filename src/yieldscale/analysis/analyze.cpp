@@ -1,4 +1,5 @@
 #include "yieldscale/analysis/analyze.hpp"
+#include "yieldscale/analysis/reference_check.hpp"
 
 #include <fmt/format.h>
 
@@ -20,15 +21,6 @@
 namespace ys::analysis {
 
 namespace {
-
-// PROTOCOL.md "Reference values": [value, uncertainty] as quoted by the paper.
-nlohmann::json reference_values() {
-  return {
-      {"shear2", {{"sigma_c", {0.11, 0.01}}, {"nu", {1.84, 0.3}}, {"beta_over_nu", {0.57, 0.06}}}},
-      {"shear3", {{"sigma_c", {0.109, 0.005}}, {"nu", {1.7, 0.5}}, {"beta_over_nu", {0.57, 0.07}}}},
-      {"riverbed2",
-       {{"sigma_c", {0.41, 0.015}}, {"nu", {1.75, 0.1}}, {"beta_over_nu", {1.7, 0.2}}}}};
-}
 
 std::string observable(const std::vector<PointGroup>& groups) {
   std::set<std::string> geoms;
@@ -96,7 +88,7 @@ nlohmann::json analyze(const std::vector<TrialRecord>& records, const AnalysisOp
                         {"points", nlohmann::json::array()},
                         {"fss", nlohmann::json::array()},
                         {"nu_J", nlohmann::json::array()},
-                        {"reference", reference_values()}};
+                        {"reference", reference_table()}};
   std::vector<std::string> warnings;
   std::map<std::pair<std::string, int>, std::vector<const PointGroup*>> usable, all;
   for (std::size_t i = 0; i < groups.size(); ++i) {

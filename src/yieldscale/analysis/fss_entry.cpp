@@ -2,10 +2,12 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <set>
 
 #include "yieldscale/analysis/bootstrap.hpp"
 #include "yieldscale/analysis/collapse_quality.hpp"
+#include "yieldscale/analysis/reference_check.hpp"
 #include "yieldscale/analysis/estimator.hpp"
 #include "yieldscale/analysis/json_util.hpp"
 
@@ -77,6 +79,7 @@ nlohmann::json fss_entry(const std::string& geometry, int dim,
                         {"estimator", opt.estimator},
                         {"scan", nlohmann::json::array()},
                         {"best", nullptr},
+                        {"reference_fit", nullptr},
                         {"summary", null_summary(opt)}};
   out["bootstrap"] = {{"n_resamples", opt.bootstrap_resamples},
                       {"sigma_c", nullptr},
@@ -92,6 +95,12 @@ nlohmann::json fss_entry(const std::string& geometry, int dim,
         "points: no fit",
         label, kScalingParams + 1, sizes.size(), pts.size()));
     return out;
+  }
+
+  // The paper's critical values held fixed: does our data collapse with them? (widest window)
+  if (const auto ref = reference_critical_values(geometry, dim)) {
+    const double xm = opt.x_max.empty() ? 0.3 : *std::max_element(opt.x_max.begin(), opt.x_max.end());
+    out["reference_fit"] = to_json(reference_check(pts, *ref, xm));
   }
 
   ScanOptions so;

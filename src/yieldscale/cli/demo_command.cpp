@@ -19,8 +19,8 @@ namespace {
 constexpr const char* kDefaultCampaign = R"(# yieldscale default campaign (embedded; `yieldscale demo --print-config`)
 name = "default-2d"
 dim = 2
-L = [6, 8, 10, 12]
-sigma = [0.06, 0.08, 0.10, 0.12, 0.14]
+L = [6, 8, 10, 12, 14]
+sigma = [0.06, 0.08, 0.10, 0.12, 0.14, 0.16, 0.18]
 trials = 30
 seed = 1
 gamma_max = 3.0

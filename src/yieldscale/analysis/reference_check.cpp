@@ -1,0 +1,77 @@
+#include "yieldscale/analysis/reference_check.hpp"
+
+#include <gsl/gsl_multifit.h>
+
+#include <cmath>
+
+namespace ys::analysis {
+
+nlohmann::json reference_table() {
+  return {
+      {"shear2", {{"sigma_c", {0.11, 0.01}}, {"nu", {1.84, 0.3}}, {"beta_over_nu", {0.57, 0.06}}}},
+      {"shear3", {{"sigma_c", {0.109, 0.005}}, {"nu", {1.7, 0.5}}, {"beta_over_nu", {0.57, 0.07}}}},
+      {"riverbed2",
+       {{"sigma_c", {0.41, 0.015}}, {"nu", {1.75, 0.1}}, {"beta_over_nu", {1.7, 0.2}}}}};
+}
+
+std::optional<std::array<double, 3>> reference_critical_values(const std::string& geometry,
+                                                                int dim) {
+  const nlohmann::json t = reference_table();
+  const std::string key = geometry + std::to_string(dim);
+  if (!t.contains(key)) return std::nullopt;
+  const auto& r = t[key];
+  return std::array<double, 3>{r["sigma_c"][0].get<double>(), r["nu"][0].get<double>(),
+                               r["beta_over_nu"][0].get<double>()};
+}
+
+std::optional<ReferenceCheck> reference_check(const std::vector<ScalingPoint>& pts,
+                                              const std::array<double, 3>& ref, double x_max) {
+  const auto [sc, nu, b] = ref;
+  std::vector<const ScalingPoint*> sel;
+  for (const auto& q : pts)
+    if (std::abs(q.sigma - sc) / sc <= x_max * (1.0 + 1e-12)) sel.push_back(&q);
+  const std::size_t n = sel.size();
+  if (n < 5) return std::nullopt;
+  gsl_matrix* X = gsl_matrix_alloc(n, 4);
+  gsl_vector* y = gsl_vector_alloc(n);
+  gsl_vector* w = gsl_vector_alloc(n);
+  gsl_vector* c = gsl_vector_alloc(4);
+  gsl_matrix* cov = gsl_matrix_alloc(4, 4);
+  gsl_multifit_linear_workspace* ws = gsl_multifit_linear_alloc(n, 4);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double L = static_cast<double>(sel[i]->L);
+    const double x = (sel[i]->sigma - sc) * std::pow(L, 1.0 / nu);
+    for (std::size_t k = 0; k < 4; ++k) gsl_matrix_set(X, i, k, std::pow(x, static_cast<double>(k)));
+    // y = log(<g>^-1) = -(beta/nu) log L + g(x)  ->  y + (beta/nu) log L = g(x)
+    gsl_vector_set(y, i, sel[i]->y + b * std::log(L));
+    gsl_vector_set(w, i, 1.0 / (sel[i]->e * sel[i]->e));
+  }
+  ReferenceCheck r;
+  const int status = gsl_multifit_wlinear(X, w, y, c, cov, &r.chi2, ws);
+  r.p.sigma_c = sc;
+  r.p.nu = nu;
+  r.p.beta_over_nu = b;
+  for (std::size_t k = 0; k < 4; ++k) r.p.poly[k] = gsl_vector_get(c, k);
+  r.n_points = static_cast<int>(n);
+  r.dof = static_cast<int>(n) - 4;
+  r.x_max = x_max;
+  gsl_multifit_linear_free(ws);
+  gsl_matrix_free(cov);
+  gsl_vector_free(c);
+  gsl_vector_free(w);
+  gsl_vector_free(y);
+  gsl_matrix_free(X);
+  if (status != 0 || !std::isfinite(r.chi2)) return std::nullopt;
+  return r;
+}
+
+nlohmann::json to_json(const std::optional<ReferenceCheck>& c) {
+  if (!c) return nullptr;
+  return {{"sigma_c", c->p.sigma_c}, {"nu", c->p.nu},          {"beta_over_nu", c->p.beta_over_nu},
+          {"x_max", c->x_max},       {"L_min", nullptr},       {"n_points", c->n_points},
+          {"dof", c->dof},           {"chi2", c->chi2},        {"chi2_per_n", c->chi2 / c->dof},
+          {"poly", {c->p.poly[0], c->p.poly[1], c->p.poly[2], c->p.poly[3]}},
+          {"fixed", true}};
+}
+
+}  // namespace ys::analysis

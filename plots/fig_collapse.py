@@ -22,8 +22,18 @@ def figures(group):
 
 
 def fit_label(group, c):
-    return (f"${group.beta}/\\nu={c.bn:.2f}$, $\\nu={c.nu:.2f}$, "
-            f"${group.Sc}={c.sigma_c:.3f}$ ({group.estimator})")
+    label = (f"${group.beta}/\\nu={c.bn:.2f}$, $\\nu={c.nu:.2f}$, "
+             f"${group.Sc}={c.sigma_c:.3f}$ ({group.estimator})")
+    if c.fixed:  # no accepted fit: the paper's values, only the cubic fitted
+        label += f"\npaper's values held fixed, $\\chi^2/n={c.best['chi2_per_n']:.2f}$"
+    return label
+
+
+def which_fit(c):
+    if c.fixed:
+        return ("the paper's critical values held fixed (no accepted fit of our own; only the cubic "
+                f"is fitted, chi2/n = {c.best['chi2_per_n']:.2f})")
+    return "the best fit"
 
 
 def dS(group, c):
@@ -68,7 +78,7 @@ def draw_two_branch(group):
     ax.legend(fontsize=7, frameon=False, loc="upper left", bbox_to_anchor=(1.0, 1.0))
     draw_inset(ax.inset_axes([1.08, 0.04, 0.5, 0.42]), group, c)
     fig.subplots_adjust(left=0.14, right=0.66, bottom=0.13, top=0.92)
-    caption = (f"Two-branch collapse of <{group.obs_text}>^-1 with the best fit (X_max = "
+    caption = (f"Two-branch collapse of <{group.obs_text}>^-1 with {which_fit(c)} (X_max = "
                f"{c.best['x_max']}, L_min = {c.best['L_min']}); filled: the {len(c.fitted_x)} points "
                f"in the fit window (the fit reports n_points = {c.best.get('n_points')}). "
                f"Inset: <{group.obs_text}>^-1 vs {group.S_text} per L, dashed: large-L limit.")
@@ -110,6 +120,6 @@ def draw_one_branch(group):
     ax.set_title(f"{group.title}: " + fit_label(group, c), fontsize=8)
     ax.legend(fontsize=7, frameon=False, loc="upper left", bbox_to_anchor=(1.0, 1.0))
     fig.tight_layout()
-    caption = (f"One-branch collapse (Eq. B1) with the fitted cubic g over the fitted range "
+    caption = (f"One-branch collapse (Eq. B1) with {which_fit(c)}, cubic g over the fitted range "
                f"(X_max = {c.best['x_max']}, L_min = {c.best['L_min']}); filled: points in the fit.")
     return Drawn(fig, n_data, caption)

@@ -17,9 +17,13 @@ class Collapse:
     def __init__(self, group):
         if not group.fss:
             raise Skip(f"no fss entry for ({group.geometry}, {group.dim})")
-        if not group.summary:
-            raise Skip("fss summary is null: no accepted scaling fit")
         best = group.fss.get("best")
+        self.fixed = False  # True: the paper's critical values held fixed (reference_fit)
+        if not group.summary or group.summary.get("sigma_c") is None:
+            best = group.fss.get("reference_fit")
+            if not best:
+                raise Skip("fss summary is null (no accepted scaling fit) and no reference_fit")
+            self.fixed = True
         if not best or any(best.get(k) is None for k in ("sigma_c", "nu", "beta_over_nu", "poly")):
             raise Skip("fss best fit is missing sigma_c, nu, beta_over_nu or poly")
         self.group = group
@@ -43,7 +47,8 @@ class Collapse:
     def in_fit(self, p):
         """Whether a point lies inside the best fit's window X <= X_max, L >= L_min."""
         X = abs(p["sigma"] - self.sigma_c) / self.sigma_c
-        return X <= self.best["x_max"] * (1 + 1e-12) and p["L"] >= self.best["L_min"]
+        L_min = self.best.get("L_min") or 0
+        return X <= self.best["x_max"] * (1 + 1e-12) and p["L"] >= L_min
 
     def x(self, p):
         return (p["sigma"] - self.sigma_c) * p["L"] ** (1 / self.nu)

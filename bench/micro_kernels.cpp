@@ -8,6 +8,7 @@
 #include "bulk_system.hpp"
 #include "yieldscale/contact/linear_spring.hpp"
 #include "yieldscale/contact/pair_forces.hpp"
+#include "yieldscale/contact/pair_kernel.hpp"
 #include "yieldscale/neighbor/verlet_list.hpp"
 
 namespace {
@@ -30,6 +31,32 @@ void BM_ForceKernel(benchmark::State& state) {
       static_cast<double>(vl.list().n_pairs()) / static_cast<double>(state.range(0));
 }
 BENCHMARK(BM_ForceKernel)->Arg(4096)->Arg(100000);
+
+// The engine's kernel (contact/pair_kernel.hpp): per-pair 1/D_ij cached, flat branchless pass.
+void BM_PairKernel(benchmark::State& state) {
+  ys::Params p;
+  auto sys = make(state.range(0), p);
+  ys::neighbor::VerletList<3> vl(p.ratio(), 0.1, ys::neighbor::ListLayout::engine);
+  vl.rebuild(sys);
+  const ys::contact::LinearSpring law{p.K()};
+  ys::contact::PairKernel<3> kernel;
+  kernel.prepare(vl.list(), sys.diameter.data(), sys.size(), 1);
+  const auto& nl = vl.list();
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(kernel.evaluate(sys.pos.data(), nl, law, 1));
+    const ys::Vec<3>* fv = kernel.pair_force();
+    for (std::size_t i = 0; i < sys.size(); ++i) {  // pass B as ShearSim does it
+      ys::Vec<3> acc{}, own{};
+      for (auto q = kernel.reverse_offset()[i]; q < kernel.reverse_offset()[i + 1]; ++q)
+        acc += fv[kernel.reverse_pair()[q]];
+      for (auto k = nl.offset[i]; k < nl.offset[i + 1]; ++k) own -= fv[k];
+      sys.force[i] = acc + own;
+    }
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations() * state.range(0));
+}
+BENCHMARK(BM_PairKernel)->Arg(4096)->Arg(100000);
 
 void BM_NeighborRebuild(benchmark::State& state) {
   ys::Params p;

@@ -97,11 +97,29 @@ int run(int L, long steps, const std::string& data, double sigma, double skin, d
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const double n = static_cast<double>(k.n_grains());
   const double gamma = ys::protocol::plate_strain(sim, k.plate_x, k.plate_y);
+  // Cost of the per-step MS check as run_to_ms (protocol/stage.hpp) does it after every step:
+  // residuals, finiteness, overlap, strain, inertial number (the residuals themselves come out
+  // of the force pass).
+  const long reps = 1'000'000;
+  volatile double sink = 0.0;
+  const double h0 = sim.plate().x[1];
+  t0 = std::chrono::steady_clock::now();
+  for (long r = 0; r < reps; ++r) {
+    const double fg = sim.grain_residual(), fp = sim.plate_residual();
+    const bool bad = !std::isfinite(fg) || !std::isfinite(fp) || !std::isfinite(sim.plate().x[1]) ||
+                     sim.min_gap_ratio() < 0.5;
+    const bool ms = fg <= prep_ftol && fp <= prep_ftol;
+    const double g = ys::protocol::plate_strain(sim, k.plate_x, k.plate_y);
+    const double inertial = std::abs(sim.plate().v[0]) / (0.5 * (h0 + sim.plate().x[1]));
+    sink = sink + g + inertial + (bad ? 1.0 : 0.0) + (ms ? 1.0 : 0.0);
+  }
+  const double check_ns =
+      1e9 * std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / reps;
   std::printf("YS_SHEAR dim=%d L=%d N=%.0f steps=%ld wall_s=%.4f grain_steps_per_s=%.4g builds=%ld "
-              "pairs=%zu gamma=%.5f prep_s=%.1f prep_steps=%ld\n",
+              "pairs=%zu gamma=%.5f prep_s=%.1f prep_steps=%ld ms_check_ns=%.1f step_ns=%.0f\n",
               D, L, n, steps, wall, n * static_cast<double>(steps) / wall,
               sim.verlet().n_builds() - builds0, sim.verlet().list().n_pairs(), gamma, prep_s,
-              k.prep.steps);
+              k.prep.steps, check_ns, 1e9 * wall / static_cast<double>(steps));
   return 0;
 }
 

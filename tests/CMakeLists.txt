@@ -14,7 +14,7 @@ gtest_discover_tests(test_engine PROPERTIES LABELS engine DISCOVERY_TIMEOUT 60)
 add_test(NAME cli.bad_input COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input.sh $<TARGET_FILE:yieldscale>)
 set_tests_properties(cli.bad_input PROPERTIES LABELS cli)
 
-foreach(room measure campaign analysis report)
+foreach(room measure campaign analysis report perf)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${room}/CMakeLists.txt AND NOT room IN_LIST YS_SKIP_ROOMS)
     add_subdirectory(${room})
   endif()

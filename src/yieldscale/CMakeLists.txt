@@ -20,6 +20,10 @@ target_include_directories(ys_engine PUBLIC ${PROJECT_SOURCE_DIR}/src
   ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(ys_engine PUBLIC fmt::fmt nlohmann_json::nlohmann_json
   tomlplusplus::tomlplusplus PRIVATE ys_warnings)
+# Threads inside one large system (ShearSim::set_threads, bench/bulk_scaling); off by default.
+if(TARGET OpenMP::OpenMP_CXX)
+  target_link_libraries(ys_engine PUBLIC OpenMP::OpenMP_CXX)
+endif()
 
 # Optional rooms with their own CMakeLists (each defines a library the executable links).
 foreach(room campaign analysis)

@@ -15,6 +15,10 @@ struct LinearSpring {
   // Requires r2 < dij^2 and r2 > 0.
   double force_over_r(double r, double dij) const { return K * (1.0 / r - 1.0 / dij); }
 
+  // The same with 1/r and 1/D_ij given (the engine caches 1/D_ij per pair at neighbour rebuilds,
+  // contact/pair_kernel.hpp): bitwise force_over_r(r, dij) when inv_r = 1/r, inv_dij = 1/dij.
+  double force_over_r_inv(double inv_r, double inv_dij) const { return K * (inv_r - inv_dij); }
+
   double force(double r, double dij) const { return r < dij ? K * (1.0 - r / dij) : 0.0; }
 
   double energy(double r, double dij) const {

@@ -38,21 +38,29 @@ class DampedVerlet {
 
   double dt() const { return dt_; }
 
-  // First half kick with F(t) and the drift of the grains; clears F for the force loop to
-  // accumulate into. Returns the largest squared displacement from ref (the positions at the
+  // First half kick with F(t) and the drift of the grains (the force pass then overwrites F;
+  // threads > 1 splits the loop, bitwise the same result). Returns the largest squared displacement from ref (the positions at the
   // last neighbour build), so the Verlet-list check costs no pass of its own.
-  double kick_drift_grains(System<D>& sys, const Vec<D>* ref) const {
+  double kick_drift_grains(System<D>& sys, const Vec<D>* ref, int threads = 1) const {
     Vec<D>* pos = sys.pos.data();
     Vec<D>* vel = sys.vel.data();
-    Vec<D>* frc = sys.force.data();
-    double disp2 = 0.0;
-    for (std::size_t i = 0; i < sys.n_grains; ++i) {
-      const Vec<D> v = vel[i] * explicit_[i] + frc[i] * kick_[i];
-      frc[i] = Vec<D>{};
+    const Vec<D>* frc = sys.force.data();
+    const double* ex = explicit_.data();
+    const double* kk = kick_.data();
+    const long n = static_cast<long>(sys.n_grains);
+    auto body = [&](long i, double& disp2) {
+      const Vec<D> v = vel[i] * ex[i] + frc[i] * kk[i];
       vel[i] = v;
       pos[i] += v * dt_;
       const double d2 = norm2(pos[i] - ref[i]);
       disp2 = d2 > disp2 ? d2 : disp2;
+    };
+    double disp2 = 0.0;
+    if (threads <= 1) {  // no OpenMP runtime call on the default path (campaign threads)
+      for (long i = 0; i < n; ++i) body(i, disp2);
+    } else {
+#pragma omp parallel for schedule(static) num_threads(threads) reduction(max : disp2)
+      for (long i = 0; i < n; ++i) body(i, disp2);
     }
     return disp2;
   }

@@ -1,16 +1,20 @@
 // The state being integrated in one stage of a trial: system, plate, neighbour list, contact law
 // and integrator, plus the residuals the MS criterion reads after every step.
-// One step is two passes over the particles (docs/performance.md):
-//   1. first half kick + drift + clearing F, with the largest displacement since the last
-//      neighbour build on the fly;
-//   2. (rebuild if that exceeds skin/2) the half-list force loop, with grain i's second half kick
-//      and its MS residual |F_i|^2 fused in right after row i (its force is final there).
+// One step is three passes (docs/performance.md):
+//   1. first half kick + drift, with the largest displacement since the last neighbour build on
+//      the fly;
+//   2. (rebuild if that exceeds skin/2) one flat, branchless pass over the half list's pairs
+//      storing each pair's force (contact/pair_kernel.hpp);
+//   3. per particle the sum of its pair forces, with the grain's second half kick and the MS
+//      residual max |F_i|^2 fused in.
+// set_threads(t > 1) splits passes 1-3 over t threads with bitwise the same results.
 #pragma once
 #include <algorithm>
 #include <cmath>
 
 #include "yieldscale/contact/linear_spring.hpp"
-#include "yieldscale/contact/pair_forces.hpp"
+#include "yieldscale/contact/pair_forces.hpp"  // compute_contact_forces (energies, tests)
+#include "yieldscale/contact/pair_kernel.hpp"
 #include "yieldscale/dynamics/damped_verlet.hpp"
 #include "yieldscale/io/params.hpp"
 #include "yieldscale/neighbor/verlet_list.hpp"
@@ -26,20 +30,28 @@ class ShearSim {
         law_{p.K()},
         verlet_(p.ratio() > 1.0 ? p.ratio() : 1.0, p.skin, neighbor::ListLayout::engine),
         integrator_(sys_, plate_, p.dt()) {
-    verlet_.rebuild(sys_);
+    rebuild();
     for (auto& f : sys_.force) f = Vec<D>{};
     forces<false>();
   }
 
   void step() {
     const Vec<D>* ref = verlet_.reference();
-    const double disp2 = std::max(integrator_.kick_drift_grains(sys_, ref),
+    const double disp2 = std::max(integrator_.kick_drift_grains(sys_, ref, threads_),
                                   integrator_.kick_drift_plate(sys_, plate_, ref));
-    if (verlet_.exceeds_skin(disp2)) verlet_.rebuild(sys_);
+    if (verlet_.exceeds_skin(disp2)) rebuild();
     forces<true>();
     time_ += integrator_.dt();
     ++steps_;
   }
+
+  // Threads inside this one system (default 1: campaigns run one trial per thread). Any count
+  // gives bitwise the same trajectory (contact/pair_kernel.hpp); used by bench/bulk_scaling.
+  void set_threads(int threads) {
+    threads_ = std::max(1, threads);
+    kernel_.prepare(verlet_.list(), sys_.diameter.data(), sys_.size(), threads_);
+  }
+  int threads() const { return threads_; }
 
   // MS residuals (PROTOCOL.md): largest grain net force; plate net force per plate particle.
   double grain_residual() const { return std::sqrt(grain_fmax2_); }
@@ -59,28 +71,62 @@ class ShearSim {
   double dt() const { return integrator_.dt(); }
 
  private:
-  // Contact forces of every particle (grain forces arrive cleared); with Kick, each grain's
-  // second half kick fused in.
+  void rebuild() {
+    verlet_.rebuild(sys_);
+    kernel_.prepare(verlet_.list(), sys_.diameter.data(), sys_.size(), threads_);
+  }
+
+  // Contact forces of every particle, with (Kick) each grain's second half kick and the MS
+  // residual fused into the per-particle sum (contact/pair_kernel.hpp): pass A per pair, pass B
+  // per particle, either split over threads without changing any addition.
   template <bool Kick>
   void forces() {
     const auto& nl = verlet_.list();
     const Vec<D>* pos = sys_.pos.data();
-    const double* dia = sys_.diameter.data();
     Vec<D>* frc = sys_.force.data();
     Vec<D>* vel = sys_.vel.data();
-    const std::size_t n_grains = sys_.n_grains, n = sys_.size();
-    for (std::size_t i = n_grains; i < n; ++i) frc[i] = Vec<D>{};
-    double fmax2 = 0.0, min_ratio2 = 1.0;
-    for (std::size_t i = 0; i < n_grains; ++i) {
-      const Vec<D> f = frc[i] + contact::row_force(i, pos, dia, frc, nl, law_, min_ratio2);
-      frc[i] = f;
-      const double f2 = Kick ? integrator_.kick_grain(i, vel[i], f) : norm2(f);
-      fmax2 = (f2 > fmax2 || f2 != f2) ? f2 : fmax2;  // a NaN sticks, so failures are seen
+    const std::size_t n_grains = sys_.n_grains;
+    const std::uint32_t* off = nl.offset.data();
+    auto fold = [](double f2, double m) { return (f2 > m || f2 != f2) ? f2 : m; };  // NaN sticks
+    const long n = static_cast<long>(sys_.size());
+    double fmax2 = 0.0, min_ratio = 1.0;
+    if (threads_ <= 1) {  // no OpenMP runtime call on the default path (campaign threads)
+      // Large systems go by blocks of rows: pass A on the block's pairs, then pass B on its
+      // particles (their pairs all lie in rows up to theirs), so the pair forces are summed
+      // while still in cache. Small ones (all in cache anyway) take one block.
+      auto done = [&](std::size_t i, const Vec<D>& f) {
+        frc[i] = f;
+        if (i < n_grains) fmax2 = fold(Kick ? integrator_.kick_grain(i, vel[i], f) : norm2(f), fmax2);
+      };
+      const long block = n > 32768 ? 2048 : std::max(n, 1L);
+      for (long b0 = 0; b0 < n; b0 += block) {
+        const long b1 = std::min(n, b0 + block);
+        min_ratio = std::min(min_ratio, kernel_.evaluate_pairs(pos, nl, law_, off[b0], off[b1]));
+        kernel_.sum_forces(nl, b0, b1, done);
+      }
+    } else {
+      min_ratio = kernel_.evaluate(pos, nl, law_, threads_);
+#pragma omp parallel num_threads(threads_)
+      {
+        double m = 0.0;
+        auto done = [&](std::size_t i, const Vec<D>& f) {
+          frc[i] = f;
+          if (i < n_grains) m = fold(Kick ? integrator_.kick_grain(i, vel[i], f) : norm2(f), m);
+        };
+#if defined(_OPENMP)
+        const long t = omp_get_thread_num(), nt = omp_get_num_threads();
+#else
+        const long t = 0, nt = 1;
+#endif
+        const long chunk = (n + nt - 1) / nt;
+        const long p0 = std::min(n, t * chunk), p1 = std::min(n, p0 + chunk);
+        if (p0 < p1) kernel_.sum_forces(nl, p0, p1, done);
+#pragma omp critical(ys_fmax)
+        fmax2 = fold(m, fmax2);
+      }
     }
-    for (std::size_t i = n_grains; i < n; ++i)  // wall and plate rows: grain partners only
-      frc[i] += contact::row_force(i, pos, dia, frc, nl, law_, min_ratio2);
     grain_fmax2_ = fmax2;
-    min_gap_ratio_ = std::sqrt(min_ratio2);
+    min_gap_ratio_ = min_ratio;
     plate_.gather_contact_force(sys_);
     if constexpr (Kick) integrator_.kick_plate(plate_);
   }
@@ -90,6 +136,8 @@ class ShearSim {
   contact::LinearSpring law_;
   neighbor::VerletList<D> verlet_;
   dynamics::DampedVerlet<D> integrator_;
+  contact::PairKernel<D> kernel_;
+  int threads_ = 1;
   double grain_fmax2_ = 0.0;
   double min_gap_ratio_ = 1.0;
   double time_ = 0.0;

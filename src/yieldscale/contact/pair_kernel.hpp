@@ -1,0 +1,189 @@
+// The engine's force kernel (ShearSim): the half neighbour list evaluated in two passes.
+//
+// prepare() runs after every neighbour rebuild and stores per pair what does not change between
+// rebuilds: the row i, D_ij^2 and 1/D_ij (no per-step division by D_ij, no gather of the
+// diameters), and the reverse index (CSR over j of the pairs (i, j), in pair order).
+//
+// Pass A (evaluate): for every pair the force on j, d * K (1/r - 1/D_ij) with d = (x_j - x_i) +
+// shift (LinearSpring::force_over_r_inv: bitwise force_over_r), zero for non-contacts; flat over
+// the pairs, branchless (no mispredicted contact test, no row-end exits), two pairs at a time
+// with SSE2 (sqrtpd, divpd: correctly rounded, so SSE2 and scalar lanes agree bitwise). Pure
+// stores: no read-modify-write of forces, hence no store-to-load chains between pairs.
+// Pass B (sum_forces): particle i sums its reverse entries (+f, pair order) and, apart, its own
+// row (0 - f ...), and adds the two. Both passes split over threads without changing a single
+// addition, so forces are bitwise identical for any thread count (tests/perf).
+#pragma once
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include "yieldscale/contact/linear_spring.hpp"
+#include "yieldscale/neighbor/neighbor_list.hpp"
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+#if defined(_OPENMP)
+#include <omp.h>
+#endif
+
+namespace ys::contact {
+
+template <int D>
+class PairKernel {
+ public:
+  // After every rebuild. dia: diameters of all particles.
+  void prepare(const neighbor::NeighborList<D>& nl, const double* dia, std::size_t n,
+               int threads) {
+    const std::size_t m = nl.n_pairs();
+    row_.resize(m);
+    dij2_.resize(m);
+    inv_dij_.resize(m);
+    fv_.resize(m);
+    const std::uint32_t* off = nl.offset.data();
+    const std::uint32_t* jj = nl.j.data();
+    const long nn = static_cast<long>(n);
+    auto body = [&](long i) {
+      const double di = dia[i];
+      for (std::uint32_t k = off[i]; k < off[i + 1]; ++k) {
+        const double dij = 0.5 * (di + dia[jj[k]]);
+        row_[k] = static_cast<std::uint32_t>(i);
+        dij2_[k] = dij * dij;
+        inv_dij_[k] = 1.0 / dij;
+      }
+    };
+    if (threads <= 1) {
+      for (long i = 0; i < nn; ++i) body(i);
+    } else {
+#pragma omp parallel for schedule(static) num_threads(threads)
+      for (long i = 0; i < nn; ++i) body(i);
+    }
+    rev_off_.assign(n + 1, 0);
+    for (std::size_t k = 0; k < m; ++k) ++rev_off_[jj[k] + 1];
+    for (std::size_t i = 0; i < n; ++i) rev_off_[i + 1] += rev_off_[i];
+    rev_k_.resize(m);
+    std::vector<std::uint32_t> fill(rev_off_.begin(), rev_off_.end() - 1);
+    for (std::size_t k = 0; k < m; ++k) rev_k_[fill[jj[k]]++] = static_cast<std::uint32_t>(k);
+  }
+
+  // Pass B for particles [p0, p1) (their pairs must be evaluated): calls done(i, F_i) for each,
+  // F_i = (sum of +f over the pairs (k, i), pair order) + ((0 - f) - f ... over i's own row).
+  template <class Done>
+  void sum_forces(const neighbor::NeighborList<D>& nl, long p0, long p1, Done&& done) const {
+    const Vec<D>* fv = fv_.data();
+    const std::uint32_t* off = nl.offset.data();
+    const std::uint32_t* roff = rev_off_.data();
+    const std::uint32_t* rk = rev_k_.data();
+    for (long i = p0; i < p1; ++i) {
+      Vec<D> acc{}, own{};
+      for (std::uint32_t q = roff[i]; q < roff[i + 1]; ++q) acc += fv[rk[q]];
+      for (std::uint32_t k = off[i]; k < off[i + 1]; ++k) own -= fv[k];
+      done(static_cast<std::size_t>(i), acc + own);
+    }
+  }
+
+  // Pass A: the force on j of every pair into pair_force() (0 for non-contacts), parallel over
+  // pairs with threads > 1. Returns the smallest r/D_ij over contacts (1 if none).
+  double evaluate(const Vec<D>* pos, const neighbor::NeighborList<D>& nl, const LinearSpring& law,
+                  int threads) {
+    const long m = static_cast<long>(nl.n_pairs());
+    if (threads <= 1) return run(pos, nl, law, 0, m);
+    double min_ratio = 1.0;
+#pragma omp parallel num_threads(threads) reduction(min : min_ratio)
+    {
+#if defined(_OPENMP)
+      const long t = omp_get_thread_num(), nt = omp_get_num_threads();
+#else
+      const long t = 0, nt = 1;
+#endif
+      // Even chunk starts, so every pair meets the same (SSE2 or scalar) arithmetic.
+      const long chunk = ((m + nt - 1) / nt + 1) & ~1L;
+      const long b = std::min(m, t * chunk), e = std::min(m, b + chunk);
+      min_ratio = std::min(min_ratio, run(pos, nl, law, b, e));
+    }
+    return min_ratio;
+  }
+
+  // Pass A over pairs [b, e) only (one thread; ShearSim interleaves it with pass B by blocks of
+  // rows so the pair forces are summed while still in cache).
+  double evaluate_pairs(const Vec<D>* pos, const neighbor::NeighborList<D>& nl,
+                        const LinearSpring& law, long b, long e) {
+    return run(pos, nl, law, b, e);
+  }
+
+  const Vec<D>* pair_force() const { return fv_.data(); }
+  const std::uint32_t* row() const { return row_.data(); }
+  const std::uint32_t* reverse_offset() const { return rev_off_.data(); }
+  const std::uint32_t* reverse_pair() const { return rev_k_.data(); }
+
+ private:
+  // Pairs [b, e).
+  double run(const Vec<D>* pos, const neighbor::NeighborList<D>& nl, const LinearSpring& law,
+             long b, long e) {
+    const std::uint32_t* jj = nl.j.data();
+    const std::uint8_t* img = nl.image.data();
+    const Vec<D>* shift = nl.shift;
+    const std::uint32_t* row = row_.data();
+    const double* dij2 = dij2_.data();
+    const double* inv_dij = inv_dij_.data();
+    Vec<D>* fv = fv_.data();
+    double min_ratio = 1.0;
+    long k = b;
+#if defined(__SSE2__)
+    const __m128d K = _mm_set1_pd(law.K), one = _mm_set1_pd(1.0);
+    __m128d mr = one;
+    for (; k + 1 < e; k += 2) {
+      const std::uint32_t i0 = row[k], i1 = row[k + 1], j0 = jj[k], j1 = jj[k + 1];
+      const Vec<D>& s0 = shift[img[k]];
+      const Vec<D>& s1 = shift[img[k + 1]];
+      __m128d d[D];
+      __m128d r2 = _mm_setzero_pd();
+      for (int a = 0; a < D; ++a) {
+        const __m128d xj = _mm_set_pd(pos[j1][a], pos[j0][a]);
+        const __m128d xi = _mm_set_pd(pos[i1][a], pos[i0][a]);
+        d[a] = _mm_add_pd(_mm_sub_pd(xj, xi), _mm_set_pd(s1[a], s0[a]));
+        r2 = _mm_add_pd(r2, _mm_mul_pd(d[a], d[a]));
+      }
+      const __m128d id = _mm_loadu_pd(inv_dij + k);
+      const __m128d contact = _mm_cmplt_pd(r2, _mm_loadu_pd(dij2 + k));
+      // Non-contacts take r2 = 1 (finite; masked out below).
+      const __m128d r2c = _mm_or_pd(_mm_and_pd(contact, r2), _mm_andnot_pd(contact, one));
+      const __m128d r = _mm_sqrt_pd(r2c);
+      const __m128d ir = _mm_div_pd(one, r);
+      const __m128d f = _mm_and_pd(contact, _mm_mul_pd(K, _mm_sub_pd(ir, id)));
+      mr = _mm_min_pd(mr, _mm_or_pd(_mm_and_pd(contact, _mm_mul_pd(r, id)),
+                                    _mm_andnot_pd(contact, one)));
+      const __m128d fx = _mm_mul_pd(d[0], f), fy = _mm_mul_pd(d[1], f);
+      _mm_storeu_pd(&fv[k][0], _mm_unpacklo_pd(fx, fy));
+      _mm_storeu_pd(&fv[k + 1][0], _mm_unpackhi_pd(fx, fy));
+      if constexpr (D == 3) {
+        const __m128d fz = _mm_mul_pd(d[2], f);
+        _mm_storel_pd(&fv[k][2], fz);
+        _mm_storeh_pd(&fv[k + 1][2], fz);
+      }
+    }
+    double lanes[2];
+    _mm_storeu_pd(lanes, mr);
+    min_ratio = std::min(lanes[0], lanes[1]);
+#endif
+    for (; k < e; ++k) {
+      const Vec<D> d = (pos[jj[k]] - pos[row[k]]) + shift[img[k]];
+      const double r2 = norm2(d);
+      const bool contact = r2 < dij2[k];
+      const double r2c = contact ? r2 : 1.0;
+      const double r = std::sqrt(r2c);
+      const double f = contact ? law.force_over_r_inv(1.0 / r, inv_dij[k]) : 0.0;
+      if (contact) min_ratio = std::min(min_ratio, r * inv_dij[k]);
+      fv[k] = d * f;
+    }
+    return min_ratio;
+  }
+
+  std::vector<std::uint32_t> row_;
+  std::vector<double> dij2_, inv_dij_;
+  std::vector<Vec<D>> fv_;
+  std::vector<std::uint32_t> rev_off_, rev_k_;
+};
+
+}  // namespace ys::contact

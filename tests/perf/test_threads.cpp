@@ -1,0 +1,83 @@
+// ShearSim with 1, 2 and 3 threads gives bitwise the same positions, velocities, forces, plate
+// and residuals (contact/pair_kernel.hpp: every addition happens in the same order for any
+// thread count), on a periodic bulk with many neighbour rebuilds and on shear steps from an MS
+// packing in 2D and 3D.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <cstring>
+#include <numbers>
+
+#include "bulk_system.hpp"
+#include "yieldscale/protocol/trial.hpp"
+
+namespace ys {
+namespace {
+
+// Idle threads sleep instead of spinning (the test may run beside other jobs on two cores).
+const bool passive = [] { return setenv("OMP_WAIT_POLICY", "passive", 0) == 0; }();
+
+template <int D>
+bool same_bits(const std::vector<Vec<D>>& a, const std::vector<Vec<D>>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(Vec<D>)) == 0;
+}
+
+template <int D>
+void expect_identical(const protocol::ShearSim<D>& a, const protocol::ShearSim<D>& b) {
+  EXPECT_TRUE(same_bits(a.system().pos, b.system().pos));
+  EXPECT_TRUE(same_bits(a.system().vel, b.system().vel));
+  EXPECT_TRUE(same_bits(a.system().force, b.system().force));
+  EXPECT_EQ(std::memcmp(&a.plate().x, &b.plate().x, sizeof(Vec<D>)), 0);
+  const double ra = a.grain_residual(), rb = b.grain_residual();
+  EXPECT_EQ(std::memcmp(&ra, &rb, sizeof ra), 0);
+  EXPECT_EQ(a.min_gap_ratio(), b.min_gap_ratio());
+  EXPECT_EQ(a.verlet().n_builds(), b.verlet().n_builds());
+}
+
+TEST(Threads, BulkBitwiseIdentical) {
+  Params p;
+  p.dim = 3;
+  p.Gamma = 100.0;
+  const long n = 1001;  // odd pair and particle counts: uneven thread chunks
+  const double v_mean = 0.5 * std::numbers::pi / 6.0 * (1.0 + std::pow(p.ratio(), 3));
+  const double L = std::cbrt(static_cast<double>(n) * v_mean / 0.64);
+  protocol::ShearSim<3> s1(p, bulk_system(n, L, p), dynamics::Plate<3>{});
+  protocol::ShearSim<3> s2(p, bulk_system(n, L, p), dynamics::Plate<3>{});
+  protocol::ShearSim<3> s3(p, bulk_system(n, L, p), dynamics::Plate<3>{});
+  s2.set_threads(2);
+  s3.set_threads(3);
+  for (int s = 0; s < 200; ++s) {
+    s1.step();
+    s2.step();
+    s3.step();
+  }
+  EXPECT_GT(s1.verlet().n_builds(), 5);  // the random start relaxes: rebuilds are exercised
+  expect_identical(s1, s2);
+  expect_identical(s1, s3);
+}
+
+template <int D>
+void shear_case(int L) {
+  Params p;
+  p.dim = D;
+  p.L = L;
+  p.seed = 77;
+  p.f_tol = 1e-3;
+  const protocol::Packing k = protocol::prepare(p);
+  ASSERT_EQ(k.prep.outcome, protocol::Outcome::ms) << k.prep.reason;
+  auto s1 = protocol::make_sim<D>(p, k, 0.1);
+  auto s2 = protocol::make_sim<D>(p, k, 0.1);
+  s2.set_threads(2);
+  for (int s = 0; s < 3000; ++s) {
+    s1.step();
+    s2.step();
+    if (s == 1500) s2.set_threads(3);  // changing the count mid-run changes nothing either
+  }
+  expect_identical(s1, s2);
+}
+
+TEST(Threads, Shear2DBitwiseIdentical) { shear_case<2>(6); }
+TEST(Threads, Shear3DBitwiseIdentical) { shear_case<3>(5); }
+
+}  // namespace
+}  // namespace ys

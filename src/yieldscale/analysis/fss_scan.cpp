@@ -83,7 +83,14 @@ std::vector<ScanEntry> fss_scan(const std::vector<ScalingPoint>& pts, const Scan
   sizes.erase(std::prev(sizes.end()));  // L_min must leave at least 2 sizes
   const ScalingParams g = grid_start(pts, opt.grid);
   const ScalingFit global = fit_scaling(pts, g);
-  const double sc0 = global.converged ? global.p.sigma_c : g.sigma_c;
+  // The windows are centred on the global fit's Sigma_c; one outside the sampled Sigma range
+  // (an unconstrained fit of weak data) would leave the windows empty, so the grid start's is
+  // used then.
+  const auto [lo, hi] = std::minmax_element(pts.begin(), pts.end(), [](const auto& a, const auto& b) {
+    return a.sigma < b.sigma;
+  });
+  const bool inside = global.converged && global.p.sigma_c >= lo->sigma && global.p.sigma_c <= hi->sigma;
+  const double sc0 = inside ? global.p.sigma_c : g.sigma_c;
   for (int L_min : sizes) {
     for (double x_max : opt.x_max) out.push_back(fit_configuration(pts, x_max, L_min, sc0, opt));
   }

@@ -1,5 +1,5 @@
 // yieldscale demo [-o DIR] [--jobs N] [--print-config]: the main job of the README. Runs the
-// embedded default 2D campaign (sized for about 15 minutes on 2 cores), analyses it and writes
+// embedded default 2D campaign (1050 trials, about 10 minutes on 2 cores), analyses it and writes
 // the report, printing where it is. Rerunning resumes: finished trials are not redone.
 #include <filesystem>
 #include <fstream>

@@ -3,7 +3,7 @@
 # build/. Safe to rerun. Needs root or sudo for apt-get the first time.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-PKGS=(cmake ninja-build g++ git libgtest-dev libfmt-dev nlohmann-json3-dev libtomlplusplus-dev
+PKGS=(cmake ninja-build g++ git libgtest-dev libbenchmark-dev libfmt-dev nlohmann-json3-dev libtomlplusplus-dev
       libgsl-dev libsqlite3-dev sqlite3 libopenmpi-dev openmpi-bin python3-matplotlib
       python3-numpy lammps)
 missing=()

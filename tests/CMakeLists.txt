@@ -7,6 +7,7 @@ add_executable(test_engine
   neighbor/test_neighbor_list.cpp
   dynamics/test_energy.cpp
   protocol/test_trial.cpp
+  protocol/test_riverbed.cpp
 )
 target_link_libraries(test_engine PRIVATE ys_engine GTest::gtest_main)
 gtest_discover_tests(test_engine PROPERTIES LABELS engine DISCOVERY_TIMEOUT 60)

@@ -6,6 +6,7 @@ configure_file(version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/yieldscale/v
 add_library(ys_engine STATIC
   neighbor/cell_list.cpp
   geometry/simple_shear.cpp
+  geometry/riverbed.cpp
   protocol/trial.cpp
   measure/contacts_rattlers.cpp
   measure/stress_fabric.cpp

@@ -46,6 +46,9 @@ std::vector<analysis::TrialRecord> load_trial_records(const std::string& db_path
       throw io::ConfigError(fmt::format("{}: trial (L {}, sigma {}, trial {}) has a corrupt "
                                         "result: {}", db_path, r.L, r.sigma, r.trial, e.what()));
     }
+    // The geometry each trial ran (its result's params), the campaign config's as fallback.
+    if (const auto it = result.find("params"); it != result.end() && it->is_object())
+      r.geometry = it->value("geometry", r.geometry);
     add_scalars(result.value("micro_final", nlohmann::json()), "", r.fields);
     add_scalars(result.value("micro_initial", nlohmann::json()), "_initial", r.fields);
     out.push_back(std::move(r));

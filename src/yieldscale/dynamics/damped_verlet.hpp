@@ -30,10 +30,12 @@ class DampedVerlet {
       kick_[i] = 0.5 * dt / sys.mass[i];
       implicit_[i] = 1.0 / (1.0 + h);
     }
-    const double hp = 0.5 * dt * plate.drag / plate.mass;
-    plate_explicit_ = 1.0 - hp;
-    plate_kick_ = 0.5 * dt / plate.mass;
-    plate_implicit_ = 1.0 / (1.0 + hp);
+    if (plate.mass > 0.0) {  // a massless plate (riverbed: no plate) never moves
+      const double hp = 0.5 * dt * plate.drag / plate.mass;
+      plate_explicit_ = 1.0 - hp;
+      plate_kick_ = 0.5 * dt / plate.mass;
+      plate_implicit_ = 1.0 / (1.0 + hp);
+    }
   }
 
   double dt() const { return dt_; }

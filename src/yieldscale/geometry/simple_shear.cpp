@@ -10,7 +10,8 @@ namespace ys::geometry {
 
 std::vector<double> grain_diameters(const Params& p, Rng& rng) {
   const long n = p.n_grains();
-  const long n_small = std::lround(p.small_fraction * static_cast<double>(n));
+  const long n_small =
+      p.riverbed() ? n / 2 : std::lround(p.small_fraction * static_cast<double>(n));
   std::vector<double> d(static_cast<std::size_t>(n), p.ratio());
   for (long i = 0; i < n_small; ++i) d[static_cast<std::size_t>(i)] = 1.0;
   for (std::size_t i = d.size(); i > 1; --i) std::swap(d[i - 1], d[rng.below(i)]);  // Fisher-Yates

@@ -12,6 +12,8 @@
 namespace ys::geometry {
 
 // Exactly round(small_fraction N) small grains (D = 1) and the rest large, in random order.
+// Riverbed: exactly floor(N/2) small grains (PROTOCOL.md: N/2 small, N/2 large; small_fraction
+// is not used), the rest large.
 std::vector<double> grain_diameters(const Params& p, Rng& rng);
 
 // Sparse random non-overlapping grain centres between the wall and a plate at plate_y.

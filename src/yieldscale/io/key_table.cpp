@@ -69,8 +69,9 @@ KeySpec choice_key(std::string name, std::string Params::*m, std::vector<std::st
 std::vector<KeySpec> make_keys() {
   constexpr double inf = std::numeric_limits<double>::infinity();
   std::vector<KeySpec> k;
-  k.push_back(choice_key("geometry", &Params::geometry, {"shear"},
-                         "system geometry: 'shear' = stress-controlled simple shear"));
+  k.push_back(choice_key("geometry", &Params::geometry, {"shear", "riverbed"},
+                         "system geometry: 'shear' = stress-controlled simple shear, 'riverbed' = "
+                         "2D bed under gravity and a fluid shear flow (N = 5L, half small)"));
   k.push_back(int_key("dim", &Params::dim, 2, 3, "spatial dimension"));
   k.push_back(int_key("L", &Params::L, 2, 4096, "box edge in small diameters, N = L^dim grains"));
   k.push_back(real_key("sigma", &Params::sigma, 0.0, 10.0, false, false, "Sigma = tau/p"));
@@ -200,6 +201,11 @@ Params load_params_file(const std::string& path, Params base) {
 }
 
 void validate(const Params& p, const std::string& where) {
+  if (p.riverbed() && p.dim != 2)
+    throw ConfigError(fmt::format(
+        "{}: key 'geometry' = 'riverbed' needs dim = 2, not dim = {} (allowed: 'shear' in 2D or "
+        "3D, 'riverbed' in 2D)",
+        where, p.dim));
   const double contact_max = p.ratio() > 1.0 ? p.ratio() : 1.0;
   if (p.L <= contact_max + p.skin)
     throw ConfigError(fmt::format(

@@ -11,10 +11,10 @@
 namespace ys {
 
 struct Params {
-  std::string geometry = "shear";       // "shear" (simple shear, 2D/3D)
+  std::string geometry = "shear";       // "shear" (simple shear, 2D/3D) | "riverbed" (2D only)
   int dim = 2;                          // 2 or 3
-  int L = 10;                           // box edge in small diameters; N = L^d grains
-  double sigma = 0.1;                   // Sigma = tau/p
+  int L = 10;                           // box edge in small diameters; N = L^d grains (riverbed: 5L)
+  double sigma = 0.1;                   // Sigma = tau/p (riverbed: Sigma' = B v0/(m g'))
   double kappa = 1000.0;                // K / (p D^(d-1))
   double Gamma = 5.0;                   // B / sqrt(m p D^(d-2))
   double size_ratio = 0.0;              // D_large/D_small; 0 = the paper's (1.4 in 2D, 1.2 in 3D)
@@ -22,7 +22,8 @@ struct Params {
   std::string drag_scaling = "uniform"; // uniform | diameter | mass : B_i = B * (1 | D_i | m_i)
   double f_tol = 1e-5;                  // MS tolerance on net forces, units p D^(d-1) (validation.md)
   double dt_frac = 0.05;                // dt = dt_frac * t_c, t_c = pi sqrt(m_eff/K), small pair
-  double gamma_max = 10.0;              // censor the shear stage at this strain
+  double gamma_max = 10.0;              // censor the shear stage at this strain (riverbed: at
+                                        // this mean grain displacement delta, units D)
   double t_max = 1e6;                   // censor any stage at this simulated time
   std::uint64_t seed = 1;               // campaign seed
   int trial = 0;                        // trial index: with (seed, dim, L) fixes the packing
@@ -36,7 +37,12 @@ struct Params {
   // Binary collision time of two small grains, m_eff = m/2 (PROTOCOL.md "Integration").
   double t_c() const { return std::numbers::pi * std::sqrt(0.5 / K()); }
   double dt() const { return dt_frac * t_c(); }
+  bool riverbed() const { return geometry == "riverbed"; }
+  // Riverbed (PROTOCOL.md "Riverbed geometry"): g' = 1, fluid velocity v0 = Sigma'/Gamma' at y = H.
+  double riverbed_H() const { return 5.0; }  // H = 5 D
+  double v0() const { return sigma / B(); }
   long n_grains() const {
+    if (riverbed()) return 5L * L;  // N = 5L
     long n = 1;
     for (int a = 0; a < dim; ++a) n *= L;
     return n;

@@ -8,6 +8,10 @@
 //   3. per particle the sum of its pair forces, with the grain's second half kick and the MS
 //      residual max |F_i|^2 fused in.
 // set_threads(t > 1) splits passes 1-3 over t threads with bitwise the same results.
+// An enabled dynamics::BodyForce (riverbed) is added to each grain's contact sum in pass 3, so it
+// is part of F in both half kicks and of the MS residual; then the sim also accumulates the mean
+// grain x displacement (mean_displacement()). A system without plate particles (riverbed) has
+// plate_residual() = 0 and an inert, massless Plate.
 #pragma once
 #include <algorithm>
 #include <cmath>
@@ -15,6 +19,7 @@
 #include "yieldscale/contact/linear_spring.hpp"
 #include "yieldscale/contact/pair_forces.hpp"  // compute_contact_forces (energies, tests)
 #include "yieldscale/contact/pair_kernel.hpp"
+#include "yieldscale/dynamics/body_force.hpp"
 #include "yieldscale/dynamics/damped_verlet.hpp"
 #include "yieldscale/io/params.hpp"
 #include "yieldscale/neighbor/verlet_list.hpp"
@@ -24,9 +29,11 @@ namespace ys::protocol {
 template <int D>
 class ShearSim {
  public:
-  ShearSim(const Params& p, System<D> sys, dynamics::Plate<D> plate)
+  ShearSim(const Params& p, System<D> sys, dynamics::Plate<D> plate,
+           dynamics::BodyForce body = {})
       : sys_(std::move(sys)),
         plate_(plate),
+        body_(body),
         law_{p.K()},
         verlet_(p.ratio() > 1.0 ? p.ratio() : 1.0, p.skin, neighbor::ListLayout::engine),
         integrator_(sys_, plate_, p.dt()) {
@@ -39,6 +46,13 @@ class ShearSim {
     const Vec<D>* ref = verlet_.reference();
     const double disp2 = std::max(integrator_.kick_drift_grains(sys_, ref, threads_),
                                   integrator_.kick_drift_plate(sys_, plate_, ref));
+    if (body_.enabled) {
+      // Mean x displacement of the grains: x moved by dt v(t+dt/2) this step. A sum over all
+      // grains, so invariant under the spatial sort and the wrapping at rebuilds.
+      double s = 0.0;
+      for (std::size_t i = 0; i < sys_.n_grains; ++i) s += sys_.vel[i][0];
+      if (sys_.n_grains > 0) mean_dx_ += integrator_.dt() * s / static_cast<double>(sys_.n_grains);
+    }
     if (verlet_.exceeds_skin(disp2)) rebuild();
     forces<true>();
     time_ += integrator_.dt();
@@ -56,8 +70,12 @@ class ShearSim {
   // MS residuals (PROTOCOL.md): largest grain net force; plate net force per plate particle.
   double grain_residual() const { return std::sqrt(grain_fmax2_); }
   double plate_residual() const {
+    if (sys_.n_plate() == 0) return 0.0;  // riverbed: no plate
     return norm(plate_.net_force()) / static_cast<double>(sys_.n_plate());
   }
+  // Mean unwrapped x displacement of the grains since construction (only with a body force).
+  double mean_displacement() const { return mean_dx_; }
+  const dynamics::BodyForce& body_force() const { return body_; }
   double min_gap_ratio() const { return min_gap_ratio_; }
 
   System<D>& system() { return sys_; }
@@ -85,6 +103,9 @@ class ShearSim {
     const Vec<D>* pos = sys_.pos.data();
     Vec<D>* frc = sys_.force.data();
     Vec<D>* vel = sys_.vel.data();
+    const double* mass = sys_.mass.data();
+    const double* drag = sys_.drag.data();
+    const dynamics::BodyForce body = body_;
     const std::size_t n_grains = sys_.n_grains;
     const std::uint32_t* off = nl.offset.data();
     auto fold = [](double f2, double m) { return (f2 > m || f2 != f2) ? f2 : m; };  // NaN sticks
@@ -94,7 +115,8 @@ class ShearSim {
       // Large systems go by blocks of rows: pass A on the block's pairs, then pass B on its
       // particles (their pairs all lie in rows up to theirs), so the pair forces are summed
       // while still in cache. Small ones (all in cache anyway) take one block.
-      auto done = [&](std::size_t i, const Vec<D>& f) {
+      auto done = [&](std::size_t i, const Vec<D>& fc) {
+        const Vec<D> f = body.enabled && i < n_grains ? fc + body.at<D>(mass[i], drag[i], pos[i]) : fc;
         frc[i] = f;
         if (i < n_grains) fmax2 = fold(Kick ? integrator_.kick_grain(i, vel[i], f) : norm2(f), fmax2);
       };
@@ -109,7 +131,9 @@ class ShearSim {
 #pragma omp parallel num_threads(threads_)
       {
         double m = 0.0;
-        auto done = [&](std::size_t i, const Vec<D>& f) {
+        auto done = [&](std::size_t i, const Vec<D>& fc) {
+          const Vec<D> f =
+              body.enabled && i < n_grains ? fc + body.at<D>(mass[i], drag[i], pos[i]) : fc;
           frc[i] = f;
           if (i < n_grains) m = fold(Kick ? integrator_.kick_grain(i, vel[i], f) : norm2(f), m);
         };
@@ -133,6 +157,7 @@ class ShearSim {
 
   System<D> sys_;
   dynamics::Plate<D> plate_;
+  dynamics::BodyForce body_;
   contact::LinearSpring law_;
   neighbor::VerletList<D> verlet_;
   dynamics::DampedVerlet<D> integrator_;
@@ -141,6 +166,7 @@ class ShearSim {
   double grain_fmax2_ = 0.0;
   double min_gap_ratio_ = 1.0;
   double time_ = 0.0;
+  double mean_dx_ = 0.0;
   long steps_ = 0;
 };
 

@@ -37,7 +37,8 @@ struct StageLimits {
   double gamma_max = std::numeric_limits<double>::infinity();  // shear stage only
 };
 
-// strain(sim) returns the current strain for censoring (0 in the preparation);
+// strain(sim) returns the current strain for censoring (0 in the preparation; riverbed: the mean
+// grain displacement delta, censored at lim.gamma_max);
 // progress(sim, strain) is called about every 2 s of wall time (may be empty);
 // every(sim) is called after every `every_steps` steps (snapshots; may be empty).
 template <int D>
@@ -80,8 +81,11 @@ StageResult run_to_ms(ShearSim<D>& sim, const StageLimits& lim,
     if (sim.time() >= lim.t_max)
       return finish(Outcome::censored, fmt::format("t_max = {:g} reached", lim.t_max));
     sim.step();
-    // Inertial number from the plate: gamma_dot = v_x / h, I = gamma_dot sqrt(m/p), m = p = 1.
-    const double inertial = std::abs(sim.plate().v[0]) / (0.5 * (h0 + sim.plate().x[1]));
+    // Inertial number from the plate: gamma_dot = v_x / h, I = gamma_dot sqrt(m/p), m = p = 1
+    // (0 without a plate: riverbed).
+    const double inertial = sim.system().n_plate() == 0
+                                ? 0.0
+                                : std::abs(sim.plate().v[0]) / (0.5 * (h0 + sim.plate().x[1]));
     inertial_sum += inertial;
     if (inertial > r.max_inertial) r.max_inertial = inertial;
     if (every && every_steps > 0 && sim.steps() % every_steps == 0) every(sim);

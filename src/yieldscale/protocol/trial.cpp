@@ -3,6 +3,7 @@
 #include <chrono>
 
 #include "yieldscale/core/rng.hpp"
+#include "yieldscale/geometry/riverbed.hpp"
 #include "yieldscale/geometry/simple_shear.hpp"
 #include "yieldscale/io/key_table.hpp"
 #include "yieldscale/io/snapshot_extxyz.hpp"
@@ -30,6 +31,40 @@ std::vector<Vec<D>> unpack(const Packing& k) {
   return x;
 }
 
+void require_riverbed_2d(const Params& p) {
+  if (p.riverbed() && p.dim != 2)
+    throw io::ConfigError(fmt::format(
+        "key 'geometry' = 'riverbed' needs dim = 2, not dim = {} (allowed: 'shear' in 2D or 3D, "
+        "'riverbed' in 2D)",
+        p.dim));
+}
+
+// Riverbed: no plate, gravity g' = 1 and the fluid force B_i v0 y_i/H on every grain.
+ShearSim<2> riverbed_sim(const Params& p, System<2> sys, const dynamics::Plate<2>& plate,
+                         double sigma) {
+  return ShearSim<2>(p, std::move(sys), plate,
+                     dynamics::BodyForce::riverbed(sigma / p.B(), p.riverbed_H()));
+}
+
+// Height of the packing: the plate's above the wall (shear), the bed's (riverbed,
+// geometry::bed_height).
+template <int D>
+double packing_height(const ShearSim<D>& sim, const Params& p) {
+  if constexpr (D == 2)
+    if (p.riverbed()) return geometry::bed_height(sim.system());
+  return sim.plate().x[1];
+}
+
+template <int D>
+nlohmann::json measure_state(const ShearSim<D>& sim, const Params& p) {
+  if (p.riverbed())  // phi and the stress volume use the bed height
+    return measure::to_json(
+        measure::compute_microstructure<D>(sim.system(), packing_height(sim, p), p.K()));
+  return measure::measure_packing<D>(sim.system(), sim.plate(), p);
+}
+
+// Preparation. Shear: plate load p only. Riverbed: sedimentation at Sigma' = 0 (gravity only)
+// from the same sparse start below a virtual lid at sparse_plate_height (no plate).
 template <int D>
 Packing prepare_d(const Params& p, const Progress& progress) {
   Rng rng(mix_seed({p.seed, static_cast<std::uint64_t>(D), static_cast<std::uint64_t>(p.L),
@@ -38,9 +73,16 @@ Packing prepare_d(const Params& p, const Progress& progress) {
   const double h0 = geometry::sparse_plate_height(p, diameters);
   const auto grains = geometry::place_sparse<D>(p, diameters, h0, rng);
   dynamics::Plate<D> plate;
-  System<D> sys = geometry::assemble<D>(p, grains, diameters, 0.0, h0, plate);
-  plate.set_load(0.0, 1.0, static_cast<double>(sys.n_plate()));
-  ShearSim<D> sim(p, std::move(sys), plate);
+  auto build = [&]() -> ShearSim<D> {
+    if constexpr (D == 2)
+      if (p.riverbed())
+        return riverbed_sim(p, geometry::assemble_riverbed(p, grains, diameters, plate), plate,
+                            0.0);
+    System<D> sys = geometry::assemble<D>(p, grains, diameters, 0.0, h0, plate);
+    plate.set_load(0.0, 1.0, static_cast<double>(sys.n_plate()));
+    return ShearSim<D>(p, std::move(sys), plate);
+  };
+  ShearSim<D> sim = build();
   const StageLimits lim{p.f_tol, p.t_max, std::numeric_limits<double>::infinity()};
   Packing k;
   k.dim = D;
@@ -55,7 +97,7 @@ Packing prepare_d(const Params& p, const Progress& progress) {
     for (int a = 0; a < D; ++a) k.pos[i * D + a] = x[a];
   }
   k.plate_x = sim.plate().x[0];
-  k.plate_y = sim.plate().x[1];
+  k.plate_y = packing_height(sim, p);  // riverbed: the bed height (no plate)
   if constexpr (D == 3) k.plate_z = sim.plate().x[2];
   return k;
 }
@@ -80,13 +122,22 @@ TrialResult shear_d(const Params& p, const Packing& k, const TrialOptions& opt) 
   }
   ShearSim<D> sim = make_sim<D>(p, k, p.sigma);
   const std::string stem = opt.snapshot_dir.empty() ? "" : snapshot_stem(p, opt.snapshot_dir);
-  if (opt.measure) r.micro_initial = measure::measure_packing<D>(sim.system(), sim.plate(), p);
+  if (opt.measure) r.micro_initial = measure_state<D>(sim, p);
   if (!stem.empty()) {
-    io::write_extxyz(stem + "_initial.extxyz", k, p);
-    io::write_lammps_data(stem + "_initial.data", k, p);
+    if (p.riverbed()) {  // the Packing writers assume a plate
+      write_snapshot<D>(stem + "_initial", sim, p, to_string(k.prep.outcome));
+    } else {
+      io::write_extxyz(stem + "_initial.extxyz", k, p);
+      io::write_lammps_data(stem + "_initial.data", k, p);
+    }
   }
   const double x0 = k.plate_x, y0 = k.plate_y;
-  auto strain = [x0, y0](const ShearSim<D>& s) { return plate_strain(s, x0, y0); };
+  const bool river = p.riverbed();
+  // Shear: plate strain. Riverbed: delta = mean unwrapped grain x displacement (censored at
+  // gamma_max, reported in gamma_ms).
+  auto strain = [x0, y0, river](const ShearSim<D>& s) {
+    return river ? s.mean_displacement() : plate_strain(s, x0, y0);
+  };
   std::function<void(const ShearSim<D>&)> every;
   if (!stem.empty() && opt.snapshot_every > 0)
     every = [&](const ShearSim<D>& s) {
@@ -97,11 +148,10 @@ TrialResult shear_d(const Params& p, const Packing& k, const TrialOptions& opt) 
                          opt.snapshot_every);
   r.outcome = r.shear.outcome;
   r.reason = r.shear.reason;
-  r.y_final = sim.plate().x[1];
-  r.plate_dx = sim.plate().x[0] - x0;
+  r.y_final = packing_height(sim, p);
+  r.plate_dx = sim.plate().x[0] - x0;  // riverbed: 0 (no plate)
   r.gamma_ms = strain(sim);
-  if (opt.measure && r.outcome == Outcome::ms)
-    r.micro_final = measure::measure_packing<D>(sim.system(), sim.plate(), p);
+  if (opt.measure && r.outcome == Outcome::ms) r.micro_final = measure_state<D>(sim, p);
   if (!stem.empty()) write_snapshot<D>(stem + "_final", sim, p, to_string(r.outcome));
   return r;
 }
@@ -110,7 +160,12 @@ TrialResult shear_d(const Params& p, const Packing& k, const TrialOptions& opt) 
 
 template <int D>
 ShearSim<D> make_sim(const Params& p, const Packing& k, double sigma) {
+  require_riverbed_2d(p);
   dynamics::Plate<D> plate;
+  if constexpr (D == 2)
+    if (p.riverbed())
+      return riverbed_sim(p, geometry::assemble_riverbed(p, unpack<2>(k), k.diameter, plate),
+                          plate, sigma);
   System<D> sys =
       geometry::assemble<D>(p, unpack<D>(k), k.diameter, k.plate_x, k.plate_y, plate, k.plate_z);
   plate.set_load(sigma * 1.0, 1.0, static_cast<double>(sys.n_plate()));  // tau = Sigma p, p = 1
@@ -120,6 +175,7 @@ template ShearSim<2> make_sim<2>(const Params&, const Packing&, double);
 template ShearSim<3> make_sim<3>(const Params&, const Packing&, double);
 
 Packing prepare(const Params& p, const Progress& progress) {
+  require_riverbed_2d(p);
   return p.dim == 2 ? prepare_d<2>(p, progress) : prepare_d<3>(p, progress);
 }
 

@@ -3,6 +3,12 @@
 //      depends only on (seed, dim, L, trial) and the physics keys, so it serves every Sigma.
 //   2. shear(): from a Packing (velocities zeroed), apply tau = Sigma p, integrate to MS again.
 //   3. gamma_ms = plate x displacement / ((y_initial + y_final)/2).
+// Riverbed (p.geometry == "riverbed", 2D; PROTOCOL.md "Riverbed geometry (2D)"): prepare()
+// sediments the grains under gravity g' = 1 at Sigma' = 0 (no plate) until MS; shear() applies the
+// fluid force B_i v0 y_i/H, v0 = Sigma'/Gamma', until MS again, censored at t_max or when the
+// mean grain displacement reaches gamma_max. TrialResult.gamma_ms then holds delta_ms, the mean
+// unwrapped x displacement of the grains between the two MS states (units D), and y_initial /
+// y_final the bed height (top of the highest grain above the wall centres); plate_dx is 0.
 #pragma once
 #include <functional>
 #include <string>
@@ -23,7 +29,7 @@ struct Packing {
   std::vector<double> pos;       // grain centres, dim per grain, wrapped into the box
   std::vector<double> diameter;  // per grain
   double plate_x = 0.0;          // plate lattice offset along x (unwrapped)
-  double plate_y = 0.0;          // plate height above the wall
+  double plate_y = 0.0;          // plate height above the wall (riverbed: the bed height)
   double plate_z = 0.0;          // plate lattice offset along z (3D; the plate translates freely)
   StageResult prep;              // how the preparation went
 
@@ -34,7 +40,8 @@ struct TrialResult {
   Params params;
   Outcome outcome = Outcome::failed;
   std::string reason;
-  double gamma_ms = 0.0;  // at MS; for censored trials the strain reached (lower bound)
+  double gamma_ms = 0.0;  // at MS; for censored trials the strain reached (lower bound);
+                          // riverbed: delta_ms, the mean grain displacement
   double y_initial = 0.0, y_final = 0.0, plate_dx = 0.0;
   StageResult prep, shear;
   double wall_s = 0.0;

@@ -1,5 +1,6 @@
 #include "yieldscale/io/snapshot_extxyz.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdlib>
 #include <fstream>
@@ -45,7 +46,10 @@ template <int D>
 std::string render(const System<D>& sys, const dynamics::Plate<D>& plate, const Params& p,
                    const std::string& outcome, const std::vector<Vec<D>>& force) {
   const double L = sys.box.L;
-  const double Ly = plate.x[1] + 1.0;
+  // Cell height: above the plate, or above the highest particle (riverbed: no plate).
+  double ytop = plate.x[1];
+  for (const auto& x : sys.pos) ytop = std::max(ytop, x[1]);
+  const double Ly = ytop + 1.0;
   const double Lz = D == 3 ? L : 1.0;
   double dmin = 0.0;
   for (std::size_t i = 0; i < sys.n_grains; ++i)

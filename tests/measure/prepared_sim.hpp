@@ -1,5 +1,6 @@
-// The preparation stage of one trial (protocol::prepare) keeping the final ShearSim, so tests see
-// the exact MS System and plate (the Packing drops the plate's z offset in 3D).
+// The preparation stage of one trial, as protocol::prepare runs it, keeping the final live
+// ShearSim: tests compare the System rebuilt from the Packing (what shear() integrates) with it.
+// It repeats prepare()'s few setup lines on purpose, as an independent reference.
 #pragma once
 #include <limits>
 #include <memory>

@@ -45,12 +45,12 @@ std::vector<std::tuple<std::uint32_t, std::uint32_t, int>> pairs(const neighbor:
 }
 
 template <int D>
-void expect_same_as_brute_force(System<D> s, double cutoff) {
+void expect_same_as_brute_force(System<D> s, double cutoff, double pair_skin = -1.0) {
   for (auto& p : s.pos) s.box.wrap(p);
   neighbor::NeighborList<D> a, b;
   neighbor::CellList<D> cells;
-  cells.build(s, cutoff, a);
-  neighbor::build_brute_force(s, cutoff, b);
+  cells.build(s, cutoff, a, pair_skin);
+  neighbor::build_brute_force(s, cutoff, b, pair_skin);
   const auto pa = pairs(a), pb = pairs(b);
   EXPECT_GT(pb.size(), 0u);
   EXPECT_EQ(pa, pb);
@@ -66,6 +66,35 @@ TYPED_TEST(NeighborTest, CellListEqualsBruteForce) {
   for (double L : {2.0, 3.0, 4.5, 10.0}) {
     const int n = D == 2 ? static_cast<int>(L * L * 2) : static_cast<int>(L * L * L);
     expect_same_as_brute_force(random_system<D>(L, 8.0, n, 5, 42 + static_cast<int>(L)), 1.6);
+  }
+}
+
+// With the per-pair cutoff (D_ij + skin, the Verlet list's rule) the cell list again equals brute
+// force, every listed pair is within its own D_ij + skin, every pair within it is listed, and the
+// list is shorter than with the uniform cutoff D_max + skin (small-small pairs need 1 + skin).
+TYPED_TEST(NeighborTest, PerPairCutoff) {
+  constexpr int D = TypeParam::value;
+  const double skin = 0.15, cutoff = 1.4 + skin;
+  for (double L : {2.0, 4.5, 10.0}) {
+    const int n = D == 2 ? static_cast<int>(L * L * 2) : static_cast<int>(L * L * L);
+    System<D> s = random_system<D>(L, 8.0, n, 5, 17 + static_cast<int>(L));
+    expect_same_as_brute_force(s, cutoff, skin);
+    for (auto& p : s.pos) s.box.wrap(p);
+    neighbor::NeighborList<D> per, uni;
+    neighbor::build_brute_force(s, cutoff, per, skin);
+    neighbor::build_brute_force(s, cutoff, uni);
+    const auto have = pairs(per);
+    std::size_t in_range = 0;
+    for (const auto& t : pairs(uni)) {
+      const auto [i, j, c] = t;
+      const double r = std::sqrt(norm2(s.pos[j] + uni.shift[c] - s.pos[i]));
+      const double rc = 0.5 * (s.diameter[i] + s.diameter[j]) + skin;
+      const bool listed = std::binary_search(have.begin(), have.end(), t);
+      EXPECT_EQ(listed, r < rc) << i << " " << j << " r " << r << " rc " << rc;
+      in_range += r < rc;
+    }
+    EXPECT_EQ(in_range, have.size());
+    EXPECT_LT(per.n_pairs(), uni.n_pairs()) << "L " << L;
   }
 }
 

@@ -76,10 +76,12 @@ void CellList<D>::for_stencil(const Box<D>& box, const Vec<D>& p, Visit&& visit)
 }
 
 template <int D>
-void CellList<D>::build(const System<D>& sys, double cutoff, NeighborList<D>& nl) {
+void CellList<D>::build(const System<D>& sys, double cutoff, NeighborList<D>& nl,
+                        double pair_skin) {
   bin(sys, cutoff);
   const std::size_t n = sys.size();
   nl.cutoff = cutoff;
+  nl.pair_skin = pair_skin;
   nl.set_shifts(sys.box);
   nl.offset.assign(n + 1, 0);
   nl.j.clear();
@@ -89,12 +91,15 @@ void CellList<D>::build(const System<D>& sys, double cutoff, NeighborList<D>& nl
     nl.offset[i] = static_cast<std::uint32_t>(nl.j.size());
     const Vec<D> pi = sys.pos[i];
     const Kind ki = sys.kind[i];
+    const bool per_pair = pair_skin >= 0.0;  // diameters are read only then
+    const double ri = per_pair ? 0.5 * sys.diameter[i] : 0.0;
     for_stencil(sys.box, pi, [&](int cell, int code) {
       const Vec<D> sh = nl.shift[code];
       for (std::uint32_t q = cell_start_[cell]; q < cell_start_[cell + 1]; ++q) {
         const std::uint32_t k = cell_items_[q];
         if (k <= i || !interacting(ki, sys.kind[k])) continue;
-        if (norm2(sys.pos[k] + sh - pi) < rc2) {
+        if (within(norm2(sys.pos[k] + sh - pi), rc2,
+                   per_pair ? ri + 0.5 * sys.diameter[k] : 0.0, pair_skin)) {
           nl.j.push_back(k);
           nl.image.push_back(static_cast<std::uint8_t>(code));
         }

@@ -18,7 +18,10 @@ class CellList {
   // Particle indices in cell order (x fastest) after bin(): the spatial order grains are sorted by.
   const std::vector<std::uint32_t>& order() const { return cell_items_; }
 
-  void build(const System<D>& sys, double cutoff, NeighborList<D>& nl);  // bins, then lists
+  // Bins, then lists every pair closer than `cutoff`; with pair_skin >= 0 only those closer than
+  // their own D_ij + pair_skin as well (D_ij = mean diameter, the Verlet list's per-pair
+  // cutoff: a small-small pair needs no more than 1 + skin however large the large grains are).
+  void build(const System<D>& sys, double cutoff, NeighborList<D>& nl, double pair_skin = -1.0);
 
  private:
   int coord(const Vec<D>& p, int a) const;

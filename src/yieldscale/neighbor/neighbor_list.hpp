@@ -12,6 +12,15 @@
 
 namespace ys::neighbor {
 
+// The listing rule of both builders: r^2 < cutoff^2 and, with pair_skin >= 0,
+// r < D_ij + pair_skin as well (per-pair cutoff of the Verlet list).
+inline bool within(double r2, double cutoff2, double dij, double pair_skin) {
+  if (r2 >= cutoff2) return false;
+  if (pair_skin < 0.0) return true;
+  const double rc = dij + pair_skin;
+  return r2 < rc * rc;
+}
+
 template <int D>
 struct NeighborList {
   // Image offsets -1, 0, +1 per axis; the offset along y is used only in a bulk box.
@@ -21,7 +30,8 @@ struct NeighborList {
   std::vector<std::uint32_t> j;
   std::vector<std::uint8_t> image;
   Vec<D> shift[n_codes]{};
-  double cutoff = 0.0;  // contact distance bound + skin used at build
+  double cutoff = 0.0;      // contact distance bound + skin used at build
+  double pair_skin = -1.0;  // >= 0: a pair is listed only within its own D_ij + pair_skin
 
   std::size_t n_pairs() const { return j.size(); }
 

@@ -1,5 +1,7 @@
-// Verlet list with a skin: rebuilt (cell list) when the largest displacement since the last build
-// exceeds half the skin, so no pair closer than the contact distance is ever missed.
+// Verlet list with a skin: a pair is listed when closer than its own D_ij + skin (cells are sized
+// for the largest D_ij + skin), and the list is rebuilt (cell list) when the largest displacement
+// since the last build exceeds half the skin, so no pair closer than its contact distance is ever
+// missed (an unlisted pair was >= D_ij + skin apart and each grain moved < skin/2).
 // The engine layout (what ShearSim integrates) also sorts the grains spatially at every rebuild
 // (grain_sort.hpp); the plain layout leaves the particle order alone (tests, analysis).
 #pragma once
@@ -27,7 +29,7 @@ class VerletList {
       cells_.bin(sys, cutoff_);
       sorter_.apply(sys, cells_.order());
     }
-    cells_.build(sys, cutoff_, list_);
+    cells_.build(sys, cutoff_, list_, skin_);  // per-pair cutoff D_ij + skin
     ref_ = sys.pos;
     ++n_builds_;
   }

@@ -188,5 +188,80 @@ TEST(Riverbed, ThreeDimensionsIsAConfigError) {
   EXPECT_THROW(io::set_param(p, "geometry", std::string("river"), "cfg"), io::ConfigError);
 }
 
+
+// bottom_wall = "no_slip" (the paper's riverbed boundary). A small grain in the pocket between the
+// wall disks at x = 0.5 and 1.5 under gravity and a horizontal fluid force equal to its weight:
+// the rough wall can hold at most tan 30 deg = 0.58 of the weight, so the grain climbs out and
+// travels; with no_slip it keeps x = 1 exactly and settles into force balance along y.
+TEST(Riverbed, NoSlipWallHoldsAGrainThatSlidesOnTheRoughWall) {
+  for (const std::string wall : {"rough", "no_slip"}) {
+    Params p = riverbed(10, 0.5);
+    io::set_param(p, "bottom_wall", wall, "test");
+    const double y_pocket = std::sqrt(0.75);
+    const double y0 = 0.866;                         // just touching both disks
+    const double grad = 1.0 / (p.B() * y_pocket);    // B grad y = 1 = the weight, in the pocket
+    dynamics::Plate<2> plate;
+    System<2> sys = geometry::assemble_riverbed(p, {Vec<2>{1.0, y0}}, {1.0}, plate);
+    protocol::ShearSim<2> sim(p, std::move(sys), plate, dynamics::BodyForce{true, 1.0, grad});
+    for (int s = 0; s < 20000; ++s) sim.step();  // t = 70, 14 relaxation times m/B
+    const auto& g = sim.system();
+    if (wall == "no_slip") {
+      EXPECT_EQ(g.pos[0][0], 1.0);
+      EXPECT_EQ(g.vel[0][0], 0.0);
+      EXPECT_EQ(g.force[0][0], 0.0);
+      EXPECT_EQ(sim.mean_displacement(), 0.0);
+      EXPECT_NEAR(g.pos[0][1], y_pocket, 2e-3);  // overlap of order weight/K
+      EXPECT_LT(sim.grain_residual(), 1e-8);     // the normal (y) balance alone
+    } else {
+      EXPECT_GT(sim.mean_displacement(), 2.0);
+      EXPECT_GT(sim.grain_residual(), 1e-3);
+    }
+  }
+}
+
+// A whole no-slip bed at MS: grains touching the wall have no x velocity or x force, every grain
+// is in balance to f_tol, and the wall still carries the weight (the hold is tangential only).
+TEST(Riverbed, NoSlipBedAtMsHoldsItsBottomLayer) {
+  Params p = riverbed(10, 0.3);
+  io::set_param(p, "bottom_wall", std::string("no_slip"), "test");
+  p.f_tol = 1e-6;
+  const auto k = protocol::prepare(p);
+  ASSERT_EQ(k.prep.outcome, protocol::Outcome::ms) << k.prep.reason;
+  auto sim = protocol::make_sim<2>(p, k, p.sigma);
+  const protocol::StageLimits lim{p.f_tol, p.t_max, 20.0};
+  auto delta = [](const protocol::ShearSim<2>& s) { return s.mean_displacement(); };
+  const auto st = protocol::run_to_ms<2>(sim, lim, delta);
+  ASSERT_EQ(st.outcome, protocol::Outcome::ms) << st.reason;
+  const auto& s = sim.system();
+  int held = 0;
+  double weight = 0.0;
+  for (std::size_t i = 0; i < s.n_grains; ++i) {
+    weight += s.mass[i];
+    EXPECT_LE(norm(s.force[i]), p.f_tol);
+    bool on_wall = false;
+    for (std::size_t w = s.wall_begin; w < s.plate_begin; ++w) {
+      Vec<2> d = s.pos[w] - s.pos[i];
+      d[0] -= s.box.L * std::round(d[0] / s.box.L);
+      on_wall = on_wall || norm(d) < 0.5 * (s.diameter[i] + s.diameter[w]);
+    }
+    if (on_wall) {
+      ++held;
+      EXPECT_EQ(s.vel[i][0], 0.0) << i;
+      EXPECT_EQ(s.force[i][0], 0.0) << i;
+    }
+  }
+  EXPECT_GE(held, 5);  // a bottom layer: L = 10 wall disks under it
+  EXPECT_NEAR(wall_force(s)[1], -weight, static_cast<double>(s.n_grains) * p.f_tol);
+}
+
+TEST(Riverbed, BottomWallChoiceIsValidated) {
+  Params p = riverbed(10, 0.1);
+  try {
+    io::set_param(p, "bottom_wall", std::string("sticky"), "cfg");
+    FAIL() << "no ConfigError";
+  } catch (const io::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("bottom_wall"), std::string::npos) << e.what();
+  }
+}
 }  // namespace
 }  // namespace ys

@@ -83,6 +83,9 @@ std::vector<KeySpec> make_keys() {
                        "number fraction of small grains [2/3]"));
   k.push_back(choice_key("drag_scaling", &Params::drag_scaling, {"uniform", "diameter", "mass"},
                          "B_i = B x (1 | D_i/D | m_i/m)"));
+  k.push_back(choice_key("bottom_wall", &Params::bottom_wall, {"rough", "no_slip"},
+                         "'rough' = the fixed small disks only; 'no_slip' = also no tangential "
+                         "motion of a grain while it touches them (paper's riverbed boundary)"));
   k.push_back(real_key("f_tol", &Params::f_tol, 0.0, 1.0, true, true,
                        "MS tolerance on every net force, units p D^(d-1)"));
   k.push_back(real_key("dt_frac", &Params::dt_frac, 0.0, 0.2, true, false,

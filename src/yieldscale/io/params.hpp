@@ -20,6 +20,8 @@ struct Params {
   double size_ratio = 0.0;              // D_large/D_small; 0 = the paper's (1.4 in 2D, 1.2 in 3D)
   double small_fraction = 2.0 / 3.0;    // number fraction of small grains
   std::string drag_scaling = "uniform"; // uniform | diameter | mass : B_i = B * (1 | D_i | m_i)
+  std::string bottom_wall = "rough";    // rough: fixed small disks only | no_slip: a grain touching
+                                        // them has no tangential motion (shear_sim.hpp)
   double f_tol = 1e-5;                  // MS tolerance on net forces, units p D^(d-1) (validation.md)
   double dt_frac = 0.05;                // dt = dt_frac * t_c, t_c = pi sqrt(m_eff/K), small pair
   double gamma_max = 10.0;              // censor the shear stage at this strain (riverbed: at

@@ -12,6 +12,10 @@
 // is part of F in both half kicks and of the MS residual; then the sim also accumulates the mean
 // grain x displacement (mean_displacement()). A system without plate particles (riverbed) has
 // plate_residual() = 0 and an inert, massless Plate.
+// bottom_wall = "no_slip" (Params): a grain in contact with a wall particle has no tangential
+// motion: in pass 3 its velocity and net force along x (and z) are set to zero, i.e. the wall
+// supplies whatever tangential force holds it (infinite wall friction); the normal (y) balance is
+// unchanged and is all that such a grain contributes to the MS residual.
 #pragma once
 #include <algorithm>
 #include <cmath>
@@ -35,6 +39,7 @@ class ShearSim {
         plate_(plate),
         body_(body),
         law_{p.K()},
+        no_slip_(p.bottom_wall == "no_slip"),
         verlet_(p.ratio() > 1.0 ? p.ratio() : 1.0, p.skin, neighbor::ListLayout::engine),
         integrator_(sys_, plate_, p.dt()) {
     rebuild();
@@ -116,7 +121,8 @@ class ShearSim {
       // particles (their pairs all lie in rows up to theirs), so the pair forces are summed
       // while still in cache. Small ones (all in cache anyway) take one block.
       auto done = [&](std::size_t i, const Vec<D>& fc) {
-        const Vec<D> f = body.enabled && i < n_grains ? fc + body.at<D>(mass[i], drag[i], pos[i]) : fc;
+        Vec<D> f = body.enabled && i < n_grains ? fc + body.at<D>(mass[i], drag[i], pos[i]) : fc;
+        if (no_slip_ && i < n_grains) hold_if_on_wall(i, vel[i], f);
         frc[i] = f;
         if (i < n_grains) fmax2 = fold(Kick ? integrator_.kick_grain(i, vel[i], f) : norm2(f), fmax2);
       };
@@ -132,8 +138,8 @@ class ShearSim {
       {
         double m = 0.0;
         auto done = [&](std::size_t i, const Vec<D>& fc) {
-          const Vec<D> f =
-              body.enabled && i < n_grains ? fc + body.at<D>(mass[i], drag[i], pos[i]) : fc;
+          Vec<D> f = body.enabled && i < n_grains ? fc + body.at<D>(mass[i], drag[i], pos[i]) : fc;
+          if (no_slip_ && i < n_grains) hold_if_on_wall(i, vel[i], f);
           frc[i] = f;
           if (i < n_grains) m = fold(Kick ? integrator_.kick_grain(i, vel[i], f) : norm2(f), m);
         };
@@ -155,10 +161,27 @@ class ShearSim {
     if constexpr (Kick) integrator_.kick_plate(plate_);
   }
 
+  // bottom_wall = "no_slip": grain i touches a wall particle when a pair of its row (walls come
+  // after the grains, so grain-wall pairs are in the grain's row) with a wall particle carries a
+  // force (pass A stores exact zeros for non-contacts). Then no tangential velocity or force.
+  void hold_if_on_wall(std::size_t i, Vec<D>& v, Vec<D>& f) const {
+    const auto& nl = verlet_.list();
+    const Vec<D>* fv = kernel_.pair_force();
+    for (std::uint32_t k = nl.offset[i]; k < nl.offset[i + 1]; ++k) {
+      const std::uint32_t j = nl.j[k];
+      if (j >= sys_.wall_begin && j < sys_.plate_begin && norm2(fv[k]) > 0.0) {
+        for (int a = 0; a < D; ++a)
+          if (a != 1) v[a] = f[a] = 0.0;
+        return;
+      }
+    }
+  }
+
   System<D> sys_;
   dynamics::Plate<D> plate_;
   dynamics::BodyForce body_;
   contact::LinearSpring law_;
+  bool no_slip_ = false;
   neighbor::VerletList<D> verlet_;
   dynamics::DampedVerlet<D> integrator_;
   contact::PairKernel<D> kernel_;

@@ -32,6 +32,11 @@ def draw(group):
         n_data += len(rows)
     ax.set_xscale("log")
     ax.set_yscale("log")
+    # Ticks at the sizes run, plain numbers (log minor labels like 3x10^1 4x10^1 collide).
+    ns = sorted({group.n_grains(p["L"]) for p in group.points})
+    ax.set_xticks(ns)
+    ax.set_xticks([], minor=True)
+    ax.set_xticklabels([f"{n:g}" for n in ns])
     ax.set_xlabel(group.n_label)
     ax.set_ylabel(f"${group.mean_obs}$")
     ax.set_title(group.title, fontsize=10)

@@ -2,7 +2,7 @@
 // B_i v0 (y_i/H) x_hat with the integrator's drag -B_i v_i, no plate. A settled bed carries its
 // weight on the wall; the fluid force at rest is B v0 y/H; a free grain relaxes to the fluid
 // velocity v0 y/H at rate B/m; small Sigma' stops, large Sigma' is censored at the displacement
-// cap; riverbed needs dim = 2.
+// cap; riverbed needs dim = 2; bottom_wall = "no_slip" holds what the rough wall lets slide.
 #include <cmath>
 
 #include <gtest/gtest.h>
@@ -187,7 +187,6 @@ TEST(Riverbed, ThreeDimensionsIsAConfigError) {
   EXPECT_THROW(protocol::prepare(p), io::ConfigError);
   EXPECT_THROW(io::set_param(p, "geometry", std::string("river"), "cfg"), io::ConfigError);
 }
-
 
 // bottom_wall = "no_slip" (the paper's riverbed boundary). A small grain in the pocket between the
 // wall disks at x = 0.5 and 1.5 under gravity and a horizontal fluid force equal to its weight:

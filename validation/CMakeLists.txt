@@ -1,0 +1,3 @@
+# Diagnostics for the validation studies (docs/validation.md); not part of the tests.
+add_executable(riverbed_profile riverbed_profile.cpp)
+target_link_libraries(riverbed_profile PRIVATE ys_engine)

@@ -139,9 +139,15 @@ RunSummary run_mpi(const CampaignSpec& spec, const RunOptions& opts) {
     } catch (const io::ConfigError& e) {
       error = e.what();
     }
-  int failed = error.empty() ? 0 : 1;
-  MPI_Bcast(&failed, 1, MPI_INT, 0, MPI_COMM_WORLD);
-  if (failed) throw io::ConfigError(rank == 0 ? error : "rank 0 refused the campaign (see above)");
+  // The refusal's text goes to every rank, and every rank reports it: mpirun aborts the job at the
+  // first non-zero exit and may drop the output of the others, rank 0's included.
+  int length = static_cast<int>(error.size());
+  MPI_Bcast(&length, 1, MPI_INT, 0, MPI_COMM_WORLD);
+  if (length > 0) {
+    error.resize(static_cast<std::size_t>(length));
+    MPI_Bcast(error.data(), length, MPI_CHAR, 0, MPI_COMM_WORLD);
+    throw io::ConfigError(rank == 0 ? error : "rank 0 refused the campaign: " + error);
+  }
   RunSummary s;
   if (rank != 0) {
     try {

@@ -15,6 +15,7 @@ add_library(ys_analysis STATIC
   points.cpp
   scaling_fit.cpp
   reference_check.cpp
+  weighted_lsq.cpp
   write_analysis.cpp)
 target_compile_features(ys_analysis PUBLIC cxx_std_20)
 target_include_directories(ys_analysis PUBLIC ${PROJECT_SOURCE_DIR}/src)

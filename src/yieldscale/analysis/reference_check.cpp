@@ -1,8 +1,8 @@
 #include "yieldscale/analysis/reference_check.hpp"
 
-#include <gsl/gsl_multifit.h>
-
 #include <cmath>
+
+#include "yieldscale/analysis/weighted_lsq.hpp"
 
 namespace ys::analysis {
 
@@ -32,36 +32,25 @@ std::optional<ReferenceCheck> reference_check(const std::vector<ScalingPoint>& p
     if (std::abs(q.sigma - sc) / sc <= x_max * (1.0 + 1e-12)) sel.push_back(&q);
   const std::size_t n = sel.size();
   if (n < 5) return std::nullopt;
-  gsl_matrix* X = gsl_matrix_alloc(n, 4);
-  gsl_vector* y = gsl_vector_alloc(n);
-  gsl_vector* w = gsl_vector_alloc(n);
-  gsl_vector* c = gsl_vector_alloc(4);
-  gsl_matrix* cov = gsl_matrix_alloc(4, 4);
-  gsl_multifit_linear_workspace* ws = gsl_multifit_linear_alloc(n, 4);
+  std::vector<double> X(n * 4), y(n), w(n), c;
   for (std::size_t i = 0; i < n; ++i) {
     const double L = static_cast<double>(sel[i]->L);
-    const double x = (sel[i]->sigma - sc) * std::pow(L, 1.0 / nu);
-    for (std::size_t k = 0; k < 4; ++k) gsl_matrix_set(X, i, k, std::pow(x, static_cast<double>(k)));
+    const double x = scaled_x(sc, nu, sel[i]->L, sel[i]->sigma);
+    for (std::size_t k = 0; k < 4; ++k) X[i * 4 + k] = std::pow(x, static_cast<double>(k));
     // y = log(<g>^-1) = -(beta/nu) log L + g(x)  ->  y + (beta/nu) log L = g(x)
-    gsl_vector_set(y, i, sel[i]->y + b * std::log(L));
-    gsl_vector_set(w, i, 1.0 / (sel[i]->e * sel[i]->e));
+    y[i] = sel[i]->y + b * std::log(L);
+    w[i] = 1.0 / (sel[i]->e * sel[i]->e);
   }
   ReferenceCheck r;
-  const int status = gsl_multifit_wlinear(X, w, y, c, cov, &r.chi2, ws);
+  const bool ok = weighted_lsq(X, 4, y, w, c, r.chi2);
   r.p.sigma_c = sc;
   r.p.nu = nu;
   r.p.beta_over_nu = b;
-  for (std::size_t k = 0; k < 4; ++k) r.p.poly[k] = gsl_vector_get(c, k);
+  for (std::size_t k = 0; k < 4; ++k) r.p.poly[k] = c[k];
   r.n_points = static_cast<int>(n);
   r.dof = static_cast<int>(n) - 4;
   r.x_max = x_max;
-  gsl_multifit_linear_free(ws);
-  gsl_matrix_free(cov);
-  gsl_vector_free(c);
-  gsl_vector_free(w);
-  gsl_vector_free(y);
-  gsl_matrix_free(X);
-  if (status != 0 || !std::isfinite(r.chi2)) return std::nullopt;
+  if (!ok) return std::nullopt;
   return r;
 }
 

@@ -1,19 +1,16 @@
 #include "yieldscale/analysis/scaling_fit.hpp"
 
-#include <gsl/gsl_multifit.h>
+#include <gsl/gsl_errno.h>
 
 #include <cmath>
 #include <set>
 
 #include "yieldscale/analysis/lm_fit.hpp"
+#include "yieldscale/analysis/weighted_lsq.hpp"
 
 namespace ys::analysis {
 
 namespace {
-
-double scaled_x(double sigma_c, double nu, int L, double sigma) {
-  return (sigma - sigma_c) * std::pow(static_cast<double>(L), 1.0 / nu);
-}
 
 double poly(const std::array<double, 4>& a, double x) {
   return a[0] + x * (a[1] + x * (a[2] + x * a[3]));
@@ -29,34 +26,24 @@ std::size_t n_sizes(const std::vector<ScalingPoint>& pts) {
 bool linear_fit(const std::vector<ScalingPoint>& pts, double sigma_c, double nu, ScalingParams& out,
                 double& chi2) {
   const std::size_t n = pts.size();
-  gsl_matrix* X = gsl_matrix_alloc(n, 5);
-  gsl_vector* y = gsl_vector_alloc(n);
-  gsl_vector* w = gsl_vector_alloc(n);
-  gsl_vector* c = gsl_vector_alloc(5);
-  gsl_matrix* cov = gsl_matrix_alloc(5, 5);
-  gsl_multifit_linear_workspace* ws = gsl_multifit_linear_alloc(n, 5);
+  std::vector<double> X(n * 5), y(n), w(n), c;
   for (std::size_t i = 0; i < n; ++i) {
     const double x = scaled_x(sigma_c, nu, pts[i].L, pts[i].sigma);
-    gsl_matrix_set(X, i, 0, -std::log(static_cast<double>(pts[i].L)));
-    gsl_matrix_set(X, i, 1, 1.0);
-    gsl_matrix_set(X, i, 2, x);
-    gsl_matrix_set(X, i, 3, x * x);
-    gsl_matrix_set(X, i, 4, x * x * x);
-    gsl_vector_set(y, i, pts[i].y);
-    gsl_vector_set(w, i, 1.0 / (pts[i].e * pts[i].e));
+    double* row = &X[i * 5];
+    row[0] = -std::log(static_cast<double>(pts[i].L));
+    row[1] = 1.0;
+    row[2] = x;
+    row[3] = x * x;
+    row[4] = x * x * x;
+    y[i] = pts[i].y;
+    w[i] = 1.0 / (pts[i].e * pts[i].e);
   }
-  const int status = gsl_multifit_wlinear(X, w, y, c, cov, &chi2, ws);
+  const bool ok = weighted_lsq(X, 5, y, w, c, chi2);
   out.sigma_c = sigma_c;
   out.nu = nu;
-  out.beta_over_nu = gsl_vector_get(c, 0);
-  for (std::size_t k = 0; k < 4; ++k) out.poly[k] = gsl_vector_get(c, k + 1);
-  gsl_multifit_linear_free(ws);
-  gsl_matrix_free(cov);
-  gsl_vector_free(c);
-  gsl_vector_free(w);
-  gsl_vector_free(y);
-  gsl_matrix_free(X);
-  return status == 0 && std::isfinite(chi2);
+  out.beta_over_nu = c[0];
+  for (std::size_t k = 0; k < 4; ++k) out.poly[k] = c[k + 1];
+  return ok;
 }
 
 }  // namespace
@@ -67,6 +54,10 @@ bool make_scaling_point(int L, double sigma, const MeanSem& m, ScalingPoint& out
   }
   out = {L, sigma, -std::log(m.mean), m.sem / m.mean};
   return true;
+}
+
+double scaled_x(double sigma_c, double nu, int L, double sigma) {
+  return (sigma - sigma_c) * std::pow(static_cast<double>(L), 1.0 / nu);
 }
 
 double scaling_model(const ScalingParams& p, int L, double sigma) {

@@ -40,6 +40,9 @@ struct ScalingFit {
   bool converged = false;
 };
 
+// The scaled variable x = (Sigma - Sigma_c) L^(1/nu).
+double scaled_x(double sigma_c, double nu, int L, double sigma);
+
 // Model value log(<g>^-1) = -beta/nu log L + poly(x).
 double scaling_model(const ScalingParams& p, int L, double sigma);
 

@@ -76,5 +76,25 @@ TEST(CampaignSpec, ConfigDifferenceNamesKeyOldAndNew) {
             "key 'f_tol': the database has 0.0001, the campaign file has 1e-05");
 }
 
+// A database made before a key existed ran with that key's default: the default matches it,
+// any other value is a change of physics.
+TEST(CampaignSpec, KeyAddedLaterMatchesOnlyItsDefault) {
+  const nlohmann::json stored{{"f_tol", 1e-5}, {"kappa", 1000.0}};
+  nlohmann::json b = stored;
+  b["fluid_height"] = 5.0;
+  b["bottom_wall"] = "rough";
+  EXPECT_EQ(config_difference(stored, b), "");
+  b["fluid_height"] = 7.5;
+  EXPECT_EQ(config_difference(stored, b),
+            "key 'fluid_height': the database predates the key (it ran with the default 5.0), the "
+            "campaign file has 7.5");
+  b["fluid_height"] = 5.0;
+  b["bottom_wall"] = "no_slip";
+  EXPECT_NE(config_difference(stored, b).find("key 'bottom_wall'"), std::string::npos);
+  b.erase("bottom_wall");
+  b["not_a_key"] = 1.0;  // unknown to the key table: never assumed to be a default
+  EXPECT_NE(config_difference(stored, b).find("key 'not_a_key'"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace ys::campaign

@@ -32,6 +32,8 @@ check "key 'sigma' = 'high' is not allowed (allowed: real" trial "$tmp/str.toml"
 printf 'sigma = [0.1\n' > "$tmp/syntax.toml"
 check "TOML syntax error" trial "$tmp/syntax.toml"
 check "drag_scaling' = 'volume' is not allowed (allowed: one of 'uniform' 'diameter' 'mass')" trial --drag_scaling volume
+check "key 'fluid_height' = 7.5 applies only to geometry = 'riverbed'" trial --fluid_height 7.5
+check "key 'fluid_height' = 0 is not allowed (allowed: real, 0 < fluid_height" trial --geometry riverbed --fluid_height 0
 check "unknown command 'trail' (did you mean 'trial'?)" trail
 check "cannot open snapshot '$tmp/none.extxyz'" trial --from-snapshot "$tmp/none.extxyz"
 check "option '--snapshot-every' = '-3' is not allowed" trial --snapshot-every -3

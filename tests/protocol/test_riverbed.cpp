@@ -175,6 +175,44 @@ TEST(Riverbed, LargeShieldsNumberIsCensoredAtTheDisplacementCap) {
   }
 }
 
+// fluid_height H: the fluid force is B v0 y/H, so only Sigma'/H enters the equations of motion.
+// (Sigma', H) = (0.40, 8) and (0.25, 5) give the same gradient v0/H to the last bit, hence the
+// same trial; the force at rest follows the H that was set.
+TEST(Riverbed, OnlySigmaOverFluidHeightEntersTheMotion) {
+  Params a = riverbed(10, 0.25), b = riverbed(10, 0.40);
+  io::set_param(b, "fluid_height", 8.0, "test");
+  EXPECT_EQ(a.riverbed_H(), 5.0);
+  EXPECT_EQ(b.riverbed_H(), 8.0);
+  const auto ra = protocol::run_trial(a), rb = protocol::run_trial(b);
+  ASSERT_EQ(ra.outcome, protocol::Outcome::ms) << ra.reason;
+  ASSERT_EQ(rb.outcome, protocol::Outcome::ms) << rb.reason;
+  EXPECT_GT(ra.gamma_ms, 0.0);
+  EXPECT_EQ(ra.gamma_ms, rb.gamma_ms);
+  EXPECT_EQ(ra.shear.steps, rb.shear.steps);
+  // At rest: B v0 y/H with H = 8.
+  protocol::Packing k;
+  k.dim = 2;
+  k.L = 10;
+  k.pos = {2.0, 3.0};
+  k.diameter = {1.0};
+  auto sim = protocol::make_sim<2>(b, k, b.sigma);
+  EXPECT_NEAR(sim.system().force[0][0], 5.0 * (0.40 / 5.0) * 3.0 / 8.0, 1e-15);
+  // A fluid height only means something for the riverbed, and it must be positive.
+  Params shear;
+  io::set_param(shear, "fluid_height", 7.5, "cfg");
+  try {
+    io::validate(shear, "cfg");
+    FAIL() << "no ConfigError";
+  } catch (const io::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("key 'fluid_height' = 7.5 applies only to geometry = "
+                                         "'riverbed'"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_THROW(io::set_param(b, "fluid_height", 0.0, "cfg"), io::ConfigError);
+  EXPECT_THROW(io::set_param(b, "fluid_height", -1.0, "cfg"), io::ConfigError);
+}
+
 TEST(Riverbed, ThreeDimensionsIsAConfigError) {
   Params p = riverbed(10, 0.1);
   p.dim = 3;

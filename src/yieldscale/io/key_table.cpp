@@ -86,6 +86,9 @@ std::vector<KeySpec> make_keys() {
   k.push_back(choice_key("bottom_wall", &Params::bottom_wall, {"rough", "no_slip"},
                          "'rough' = the fixed small disks only; 'no_slip' = also no tangential "
                          "motion of a grain while it touches them (paper's riverbed boundary)"));
+  k.push_back(real_key("fluid_height", &Params::fluid_height, 0.0, inf, true, true,
+                       "riverbed: height H above the wall centres where the fluid moves at v0 "
+                       "(force B v0 y/H) [5]; the sedimented beds' surface is at about 7.45"));
   k.push_back(real_key("f_tol", &Params::f_tol, 0.0, 1.0, true, true,
                        "MS tolerance on every net force, units p D^(d-1)"));
   k.push_back(real_key("dt_frac", &Params::dt_frac, 0.0, 0.2, true, false,
@@ -209,6 +212,11 @@ void validate(const Params& p, const std::string& where) {
         "{}: key 'geometry' = 'riverbed' needs dim = 2, not dim = {} (allowed: 'shear' in 2D or "
         "3D, 'riverbed' in 2D)",
         where, p.dim));
+  if (!p.riverbed() && p.fluid_height != Params{}.fluid_height)
+    throw ConfigError(fmt::format(
+        "{}: key 'fluid_height' = {} applies only to geometry = 'riverbed' (this is '{}'; the "
+        "shear geometries have no fluid)",
+        where, fmt_num(p.fluid_height), p.geometry));
   const double contact_max = p.ratio() > 1.0 ? p.ratio() : 1.0;
   if (p.L <= contact_max + p.skin)
     throw ConfigError(fmt::format(

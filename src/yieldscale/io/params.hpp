@@ -22,6 +22,8 @@ struct Params {
   std::string drag_scaling = "uniform"; // uniform | diameter | mass : B_i = B * (1 | D_i | m_i)
   std::string bottom_wall = "rough";    // rough: fixed small disks only | no_slip: a grain touching
                                         // them has no tangential motion (shear_sim.hpp)
+  double fluid_height = 5.0;            // riverbed: H, the height (units D, above the wall centres)
+                                        // where the fluid velocity is v0 (PROTOCOL.md: 5)
   double f_tol = 1e-5;                  // MS tolerance on net forces, units p D^(d-1) (validation.md)
   double dt_frac = 0.05;                // dt = dt_frac * t_c, t_c = pi sqrt(m_eff/K), small pair
   double gamma_max = 10.0;              // censor the shear stage at this strain (riverbed: at
@@ -41,7 +43,9 @@ struct Params {
   double dt() const { return dt_frac * t_c(); }
   bool riverbed() const { return geometry == "riverbed"; }
   // Riverbed (PROTOCOL.md "Riverbed geometry"): g' = 1, fluid velocity v0 = Sigma'/Gamma' at y = H.
-  double riverbed_H() const { return 5.0; }  // H = 5 D
+  // H = fluid_height (5 D by default). Only Sigma'/H enters the equations of motion, so a bed
+  // run at (Sigma', H) is the bed at (Sigma' 5/H, 5): H relabels the Sigma' axis.
+  double riverbed_H() const { return fluid_height; }
   double v0() const { return sigma / B(); }
   long n_grains() const {
     if (riverbed()) return 5L * L;  // N = 5L

@@ -2,7 +2,11 @@
 // F = -dU/dr numerically, and Newton's third law through the pair loop, in 2D and 3D.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
+
 #include "yieldscale/contact/linear_spring.hpp"
+#include "yieldscale/contact/pair_kernel.hpp"
 #include "yieldscale/contact/pair_forces.hpp"
 #include "yieldscale/neighbor/brute_force.hpp"
 
@@ -78,3 +82,21 @@ TYPED_TEST(PairLoopTest, NewtonThirdLawAcrossBoundary) {
 
 }  // namespace
 }  // namespace ys
+
+// The MS residual's running maximum (pass B): the largest value, and NaN once any value was NaN
+// (so a blown-up grain is never hidden behind a finite maximum), whatever the order.
+TEST(PairKernel, ResidualMaximumKeepsNaN) {
+  using K = ys::contact::PairKernel<2>;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(K::max_nan_sticky(0.0, 3.0), 3.0);
+  EXPECT_EQ(K::max_nan_sticky(3.0, 0.0), 3.0);
+  EXPECT_EQ(K::max_nan_sticky(1e-300, 4.9e-324), 1e-300);
+  EXPECT_EQ(K::max_nan_sticky(2.0, inf), inf);
+  EXPECT_TRUE(std::isnan(K::max_nan_sticky(nan, 5.0)));
+  EXPECT_TRUE(std::isnan(K::max_nan_sticky(5.0, nan)));
+  EXPECT_TRUE(std::isnan(K::max_nan_sticky(inf, -nan)));
+  double m = 0.0;
+  for (double v : {0.5, nan, 7.0, 0.0, inf}) m = K::max_nan_sticky(m, v);
+  EXPECT_TRUE(std::isnan(m));
+}

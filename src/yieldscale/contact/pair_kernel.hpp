@@ -14,6 +14,7 @@
 // addition, so forces are bitwise identical for any thread count (tests/perf).
 #pragma once
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <vector>
@@ -69,18 +70,30 @@ class PairKernel {
 
   // Pass B for particles [p0, p1) (their pairs must be evaluated): calls done(i, F_i) for each,
   // F_i = (sum of +f over the pairs (k, i), pair order) + ((0 - f) - f ... over i's own row).
+  // done returns a value >= 0 (or NaN); the result is their maximum, NaN if any was NaN (the MS
+  // residual). Kept in a local here, not in the caller's variable: the compiler cannot keep a
+  // captured reference in a register across the force stores (it might alias them).
   template <class Done>
-  void sum_forces(const neighbor::NeighborList<D>& nl, long p0, long p1, Done&& done) const {
+  double sum_forces(const neighbor::NeighborList<D>& nl, long p0, long p1, Done&& done) const {
     const Vec<D>* fv = fv_.data();
     const std::uint32_t* off = nl.offset.data();
     const std::uint32_t* roff = rev_off_.data();
     const std::uint32_t* rk = rev_k_.data();
+    std::uint64_t m = 0;
     for (long i = p0; i < p1; ++i) {
       Vec<D> acc{}, own{};
       for (std::uint32_t q = roff[i]; q < roff[i + 1]; ++q) acc += fv[rk[q]];
       for (std::uint32_t k = off[i]; k < off[i + 1]; ++k) own -= fv[k];
-      done(static_cast<std::size_t>(i), acc + own);
+      m = std::max(m, std::bit_cast<std::uint64_t>(done(static_cast<std::size_t>(i), acc + own)));
     }
+    return std::bit_cast<double>(m);
+  }
+
+  // Maximum of values >= 0 where a NaN wins: the IEEE bit patterns of +0 ... +inf order as
+  // unsigned integers, and every NaN pattern lies above +inf (branchless, unlike a NaN test).
+  static double max_nan_sticky(double a, double b) {
+    return std::bit_cast<double>(
+        std::max(std::bit_cast<std::uint64_t>(a), std::bit_cast<std::uint64_t>(b)));
   }
 
   // Pass A: the force on j of every pair into pair_force() (0 for non-contacts), parallel over

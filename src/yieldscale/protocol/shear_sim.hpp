@@ -113,7 +113,7 @@ class ShearSim {
     const dynamics::BodyForce body = body_;
     const std::size_t n_grains = sys_.n_grains;
     const std::uint32_t* off = nl.offset.data();
-    auto fold = [](double f2, double m) { return (f2 > m || f2 != f2) ? f2 : m; };  // NaN sticks
+    auto fold = contact::PairKernel<D>::max_nan_sticky;  // NaN sticks
     const long n = static_cast<long>(sys_.size());
     double fmax2 = 0.0, min_ratio = 1.0;
     if (threads_ <= 1) {  // no OpenMP runtime call on the default path (campaign threads)
@@ -124,13 +124,14 @@ class ShearSim {
         Vec<D> f = body.enabled && i < n_grains ? fc + body.at<D>(mass[i], drag[i], pos[i]) : fc;
         if (no_slip_ && i < n_grains) hold_if_on_wall(i, vel[i], f);
         frc[i] = f;
-        if (i < n_grains) fmax2 = fold(Kick ? integrator_.kick_grain(i, vel[i], f) : norm2(f), fmax2);
+        if (i >= n_grains) return 0.0;  // wall and plate particles: no residual of their own
+        return Kick ? integrator_.kick_grain(i, vel[i], f) : norm2(f);
       };
       const long block = n > 32768 ? 2048 : std::max(n, 1L);
       for (long b0 = 0; b0 < n; b0 += block) {
         const long b1 = std::min(n, b0 + block);
         min_ratio = std::min(min_ratio, kernel_.evaluate_pairs(pos, nl, law_, off[b0], off[b1]));
-        kernel_.sum_forces(nl, b0, b1, done);
+        fmax2 = fold(fmax2, kernel_.sum_forces(nl, b0, b1, done));
       }
     } else {
       min_ratio = kernel_.evaluate(pos, nl, law_, threads_);
@@ -141,7 +142,8 @@ class ShearSim {
           Vec<D> f = body.enabled && i < n_grains ? fc + body.at<D>(mass[i], drag[i], pos[i]) : fc;
           if (no_slip_ && i < n_grains) hold_if_on_wall(i, vel[i], f);
           frc[i] = f;
-          if (i < n_grains) m = fold(Kick ? integrator_.kick_grain(i, vel[i], f) : norm2(f), m);
+          if (i >= n_grains) return 0.0;
+          return Kick ? integrator_.kick_grain(i, vel[i], f) : norm2(f);
         };
 #if defined(_OPENMP)
         const long t = omp_get_thread_num(), nt = omp_get_num_threads();
@@ -150,7 +152,7 @@ class ShearSim {
 #endif
         const long chunk = (n + nt - 1) / nt;
         const long p0 = std::min(n, t * chunk), p1 = std::min(n, p0 + chunk);
-        if (p0 < p1) kernel_.sum_forces(nl, p0, p1, done);
+        if (p0 < p1) m = kernel_.sum_forces(nl, p0, p1, done);
 #pragma omp critical(ys_fmax)
         fmax2 = fold(m, fmax2);
       }

@@ -7,7 +7,7 @@
 for spec in "20 0.15 10" "20 0.15 13" "20 0.2 6" "20 0.2 14" "40 0.2 7" "40 0.2 13" "40 0.2 28" "10 0.2 27"; do
   set -- $spec
   d=${OUT:-/tmp/riverbed_slip}/snap_$1_$2_$3; rm -rf $d; mkdir -p $d
-  "${YS:-build/yieldscale}" trial --geometry riverbed --L $1 --sigma $2 --trial $3 --seed 7 --gamma_max 100 --snapshot-dir $d --quiet --output /dev/null
+  "${YS:-build/yieldscale}" trial --geometry riverbed --bottom_wall rough --L $1 --sigma $2 --trial $3 --seed 7 --gamma_max 100 --snapshot-dir $d --quiet --output /dev/null
   f=$(ls $d/*_final.extxyz)
   /usr/bin/python3 - "$f" "$spec" <<'PY'
 import sys

@@ -47,8 +47,18 @@ Vec<2> wall_force(const System<2>& s) {
   return f;
 }
 
+// The two force-balance tests below use the rough wall, where the wall's contact forces are the
+// whole boundary force. (With the riverbed's default no-slip bottom the wall also holds the
+// bottom grains tangentially, a force that is not a contact force; NoSlipBedAtMsHoldsItsBottomLayer
+// checks that case's normal balance.)
+Params rough_riverbed(int L, double sigma) {
+  Params p = riverbed(L, sigma);
+  io::set_param(p, "bottom_wall", std::string("rough"), "test");
+  return p;
+}
+
 TEST(Riverbed, SettledBedCarriesItsWeightOnTheWall) {
-  const Params p = riverbed(10, 0.0);
+  const Params p = rough_riverbed(10, 0.0);
   const auto k = protocol::prepare(p);
   ASSERT_EQ(k.prep.outcome, protocol::Outcome::ms) << k.prep.reason;
   ASSERT_EQ(k.n_grains(), 50u);  // N = 5L
@@ -123,7 +133,7 @@ TEST(Riverbed, FreeGrainRelaxesToTheFluidVelocity) {
 }
 
 TEST(Riverbed, SmallShieldsNumberStopsWithForceBalance) {
-  const Params p = riverbed(10, 0.1);
+  const Params p = rough_riverbed(10, 0.1);
   const auto k = protocol::prepare(p);
   ASSERT_EQ(k.prep.outcome, protocol::Outcome::ms) << k.prep.reason;
   auto sim = protocol::make_sim<2>(p, k, p.sigma);
@@ -292,7 +302,21 @@ TEST(Riverbed, NoSlipBedAtMsHoldsItsBottomLayer) {
 }
 
 TEST(Riverbed, BottomWallChoiceIsValidated) {
+  // Unset, the bottom follows the geometry: the paper's no-slip boundary for the riverbed,
+  // PROTOCOL.md's fixed disks for simple shear; a value set wins; results record what ran.
+  Params shear;
+  EXPECT_EQ(shear.bottom_wall_effective(), "rough");
+  EXPECT_FALSE(shear.no_slip_bottom());
   Params p = riverbed(10, 0.1);
+  EXPECT_EQ(p.bottom_wall_effective(), "no_slip");
+  EXPECT_TRUE(p.no_slip_bottom());
+  EXPECT_EQ(io::params_to_json(p)["bottom_wall"], "no_slip");
+  EXPECT_EQ(io::params_to_json(shear)["bottom_wall"], "rough");
+  io::set_param(p, "bottom_wall", std::string("rough"), "cfg");
+  EXPECT_FALSE(p.no_slip_bottom());
+  EXPECT_EQ(io::params_to_json(p)["bottom_wall"], "rough");
+  io::set_param(shear, "bottom_wall", std::string("no_slip"), "cfg");
+  EXPECT_TRUE(shear.no_slip_bottom());
   try {
     io::set_param(p, "bottom_wall", std::string("sticky"), "cfg");
     FAIL() << "no ConfigError";

@@ -83,9 +83,14 @@ std::vector<KeySpec> make_keys() {
                        "number fraction of small grains [2/3]"));
   k.push_back(choice_key("drag_scaling", &Params::drag_scaling, {"uniform", "diameter", "mass"},
                          "B_i = B x (1 | D_i/D | m_i/m)"));
-  k.push_back(choice_key("bottom_wall", &Params::bottom_wall, {"rough", "no_slip"},
-                         "'rough' = the fixed small disks only; 'no_slip' = also no tangential "
-                         "motion of a grain while it touches them (paper's riverbed boundary)"));
+  {
+    KeySpec b = choice_key("bottom_wall", &Params::bottom_wall, {"rough", "no_slip"},
+                           "'rough' = the fixed small disks only; 'no_slip' = also no tangential "
+                           "motion of a grain while it touches them [rough for shear, no_slip "
+                           "for the riverbed, as in the paper]");
+    b.get = [](const Params& p) { return Value{p.bottom_wall_effective()}; };  // resolved
+    k.push_back(std::move(b));
+  }
   k.push_back(real_key("fluid_height", &Params::fluid_height, 0.0, inf, true, true,
                        "riverbed: height H above the wall centres where the fluid moves at v0 "
                        "(force B v0 y/H) [5]; the sedimented beds' surface is at about 7.45"));

@@ -20,8 +20,9 @@ struct Params {
   double size_ratio = 0.0;              // D_large/D_small; 0 = the paper's (1.4 in 2D, 1.2 in 3D)
   double small_fraction = 2.0 / 3.0;    // number fraction of small grains
   std::string drag_scaling = "uniform"; // uniform | diameter | mass : B_i = B * (1 | D_i | m_i)
-  std::string bottom_wall = "rough";    // rough: fixed small disks only | no_slip: a grain touching
-                                        // them has no tangential motion (shear_sim.hpp)
+  std::string bottom_wall;              // rough: fixed small disks only | no_slip: a grain touching
+                                        // them has no tangential motion (shear_sim.hpp); unset =
+                                        // by geometry (bottom_wall_effective)
   double fluid_height = 5.0;            // riverbed: H, the height (units D, above the wall centres)
                                         // where the fluid velocity is v0 (PROTOCOL.md: 5)
   double f_tol = 1e-5;                  // MS tolerance on net forces, units p D^(d-1) (validation.md)
@@ -47,6 +48,13 @@ struct Params {
   // run at (Sigma', H) is the bed at (Sigma' 5/H, 5): H relabels the Sigma' axis.
   double riverbed_H() const { return fluid_height; }
   double v0() const { return sigma / B(); }
+  // The bottom boundary in use: the one set, else PROTOCOL.md's fixed small disks ("rough") for
+  // simple shear and, for the riverbed, those disks with the paper's "no-slip condition for any
+  // grain contacting" them (a rough wall alone lets the bed slide: docs/validation.md).
+  std::string bottom_wall_effective() const {
+    return !bottom_wall.empty() ? bottom_wall : riverbed() ? "no_slip" : "rough";
+  }
+  bool no_slip_bottom() const { return bottom_wall_effective() == "no_slip"; }
   long n_grains() const {
     if (riverbed()) return 5L * L;  // N = 5L
     long n = 1;

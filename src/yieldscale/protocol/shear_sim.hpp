@@ -12,8 +12,8 @@
 // is part of F in both half kicks and of the MS residual; then the sim also accumulates the mean
 // grain x displacement (mean_displacement()). A system without plate particles (riverbed) has
 // plate_residual() = 0 and an inert, massless Plate.
-// bottom_wall = "no_slip" (Params): a grain in contact with a wall particle has no tangential
-// motion: in pass 3 its velocity and net force along x (and z) are set to zero, i.e. the wall
+// bottom_wall = "no_slip" (Params::no_slip_bottom(); the riverbed's default): a grain in contact
+// with a wall particle has no tangential motion: in pass 3 its velocity and net force along x (and z) are set to zero, i.e. the wall
 // supplies whatever tangential force holds it (infinite wall friction); the normal (y) balance is
 // unchanged and is all that such a grain contributes to the MS residual.
 #pragma once
@@ -39,7 +39,7 @@ class ShearSim {
         plate_(plate),
         body_(body),
         law_{p.K()},
-        no_slip_(p.bottom_wall == "no_slip"),
+        no_slip_(p.no_slip_bottom()),
         verlet_(p.ratio() > 1.0 ? p.ratio() : 1.0, p.skin, neighbor::ListLayout::engine),
         integrator_(sys_, plate_, p.dt()) {
     rebuild();

@@ -153,6 +153,14 @@ def sigma_colors(sigmas):
     return {s: cmap(i / n) for i, s in enumerate(sigmas)}
 
 
+def log_yerr(y, err):
+    """Asymmetric error bars [[lower], [upper]] for a log axis: a lower bar that would reach zero
+    or below (an error as large as the value, e.g. a heavily censored mean) stops one decade
+    under the point instead of running off the axis and stretching it."""
+    lower = [min(e or 0.0, 0.9 * v) for v, e in zip(y, err)]
+    return [lower, [e or 0.0 for e in err]]
+
+
 def new_figure(nrows=1, ncols=1, size=FIGSIZE, **kwargs):
     fig, axes = plt.subplots(nrows, ncols, figsize=size, dpi=DPI, **kwargs)
     return fig, axes

@@ -10,7 +10,7 @@ bars: the standard error of the estimator, propagated.
 """
 import numpy as np
 
-from common import Drawn, MARKERS, new_figure, paper_number, size_colors
+from common import Drawn, MARKERS, log_yerr, new_figure, paper_number, size_colors
 from scaling import Collapse
 
 
@@ -42,7 +42,8 @@ def dS(group, c):
 
 def plot_points(ax, group, c, xy):
     """Plot every point of c.data at xy(p, g, e) -> (x, y, yerr), markers and colours per L,
-    filled inside the fit window and open outside. Returns the number of points."""
+    filled inside the fit window and open outside; both callers draw a log y axis. Returns the
+    number of points."""
     colors = size_colors(group.sizes)
     for i, L in enumerate(group.sizes):
         label = f"$L={L}$"
@@ -50,8 +51,9 @@ def plot_points(ax, group, c, xy):
             rows = [xy(p, g, e) for p, g, e in c.data if p["L"] == L and c.in_fit(p) == inside]
             if rows:
                 x, y, err = zip(*rows)
-                ax.errorbar(x, y, yerr=err, fmt=MARKERS[i % len(MARKERS)], color=colors[L], ms=4,
-                            lw=0.8, mfc=colors[L] if inside else "none", label=label)
+                ax.errorbar(x, y, yerr=log_yerr(y, err), fmt=MARKERS[i % len(MARKERS)],
+                            color=colors[L], ms=4, lw=0.8, mfc=colors[L] if inside else "none",
+                            label=label)
                 label = None
     return len(c.data)
 

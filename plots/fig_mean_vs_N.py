@@ -4,7 +4,7 @@ for |Sigma - Sigma_c|/Sigma_c below (above) 0.5, as in the paper's captions.
 
 The per-point mean is the one the FSS fit used (fss.estimator), the plain mean without a fit.
 """
-from common import Drawn, MARKERS, need_sizes, new_figure, paper_number, sigma_colors
+from common import Drawn, MARKERS, log_yerr, need_sizes, new_figure, paper_number, sigma_colors
 
 
 def figures(group):
@@ -26,7 +26,7 @@ def draw(group):
             continue
         near = sigma_c is None or abs(sigma - sigma_c) / sigma_c < 0.5
         ax.errorbar([group.n_grains(L) for L, _, _ in rows], [g for _, g, _ in rows],
-                    yerr=[e or 0.0 for _, _, e in rows], fmt=MARKERS[i % len(MARKERS)],
+                    yerr=log_yerr([g for _, g, _ in rows], [e for _, _, e in rows]), fmt=MARKERS[i % len(MARKERS)],
                     ls="-" if near else "--", color=colors[sigma], ms=4, capsize=2,
                     label=f"${group.S}={sigma:g}$")
         n_data += len(rows)

@@ -93,7 +93,7 @@ std::vector<KeySpec> make_keys() {
   }
   k.push_back(real_key("fluid_height", &Params::fluid_height, 0.0, inf, true, true,
                        "riverbed: height H above the wall centres where the fluid moves at v0 "
-                       "(force B v0 y/H) [5]; the sedimented beds' surface is at about 7.45"));
+                       "(force B v0 y/H) [5]; sedimented beds' surface: about 7.45 (docs/validation.md)"));
   k.push_back(real_key("f_tol", &Params::f_tol, 0.0, 1.0, true, true,
                        "MS tolerance on every net force, units p D^(d-1)"));
   k.push_back(real_key("dt_frac", &Params::dt_frac, 0.0, 0.2, true, false,

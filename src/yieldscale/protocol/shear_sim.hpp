@@ -13,9 +13,10 @@
 // grain x displacement (mean_displacement()). A system without plate particles (riverbed) has
 // plate_residual() = 0 and an inert, massless Plate.
 // bottom_wall = "no_slip" (Params::no_slip_bottom(); the riverbed's default): a grain in contact
-// with a wall particle has no tangential motion: in pass 3 its velocity and net force along x (and z) are set to zero, i.e. the wall
-// supplies whatever tangential force holds it (infinite wall friction); the normal (y) balance is
-// unchanged and is all that such a grain contributes to the MS residual.
+// with a wall particle has no tangential motion: in pass 3 its velocity and net force along x
+// (and z) are set to zero, i.e. the wall supplies whatever tangential force holds it (infinite
+// wall friction); the normal (y) balance is unchanged and is all that such a grain contributes to
+// the MS residual.
 #pragma once
 #include <algorithm>
 #include <cmath>

@@ -30,13 +30,6 @@ if(YS_WITH_MPI)
   find_package(MPI COMPONENTS CXX)
 endif()
 
-execute_process(COMMAND git describe --always --dirty --tags
-  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} OUTPUT_VARIABLE YS_GIT_DESCRIBE
-  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT YS_GIT_DESCRIBE)
-  set(YS_GIT_DESCRIBE "unknown")
-endif()
-
 add_subdirectory(src)
 if(YS_BUILD_TESTS)
   enable_testing()

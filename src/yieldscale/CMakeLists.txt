@@ -1,7 +1,18 @@
 # The engine library: core, contact, neighbor, dynamics, geometry, protocol, measure and io in one
 # static library (ys_engine); the rooms are folders (ARCHITECTURE.md). campaign/ and analysis/
 # are libraries of their own.
-configure_file(version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/yieldscale/version.hpp @ONLY)
+# version.hpp carries `git describe`, refreshed on every build (cmake/ys_version.cmake), not only
+# when CMake configures: trials and campaign databases record it.
+set(YS_GENERATED_INCLUDE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+set(YS_VERSION_HPP ${YS_GENERATED_INCLUDE}/yieldscale/version.hpp)
+set(YS_VERSION_ARGS -DSRC_DIR=${PROJECT_SOURCE_DIR} -DIN=${CMAKE_CURRENT_SOURCE_DIR}/version.hpp.in
+  -DOUT=${YS_VERSION_HPP} -DPROJECT_VERSION=${PROJECT_VERSION}
+  -DPROJECT_SOURCE_DIR=${PROJECT_SOURCE_DIR})
+execute_process(COMMAND ${CMAKE_COMMAND} ${YS_VERSION_ARGS} -P
+  ${PROJECT_SOURCE_DIR}/cmake/ys_version.cmake)
+add_custom_target(ys_version
+  COMMAND ${CMAKE_COMMAND} ${YS_VERSION_ARGS} -P ${PROJECT_SOURCE_DIR}/cmake/ys_version.cmake
+  BYPRODUCTS ${YS_VERSION_HPP} VERBATIM)
 
 add_library(ys_engine STATIC
   neighbor/cell_list.cpp
@@ -17,8 +28,8 @@ add_library(ys_engine STATIC
   io/snapshot_lammps.cpp
 )
 add_library(ys_measure ALIAS ys_engine)
-target_include_directories(ys_engine PUBLIC ${PROJECT_SOURCE_DIR}/src
-  ${CMAKE_CURRENT_BINARY_DIR}/generated)
+add_dependencies(ys_engine ys_version)
+target_include_directories(ys_engine PUBLIC ${PROJECT_SOURCE_DIR}/src ${YS_GENERATED_INCLUDE})
 target_link_libraries(ys_engine PUBLIC fmt::fmt nlohmann_json::nlohmann_json
   tomlplusplus::tomlplusplus PRIVATE ys_warnings)
 # Threads inside one large system (ShearSim::set_threads, bench/bulk_scaling); off by default.

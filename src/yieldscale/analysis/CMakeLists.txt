@@ -22,6 +22,6 @@ target_include_directories(ys_analysis PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(ys_analysis
   PUBLIC nlohmann_json::nlohmann_json GSL::gsl
   PRIVATE fmt::fmt ys_warnings)
-# "version" in analysis.json; YS_GIT_DESCRIBE comes from the top-level CMakeLists.txt.
-set(YS_ANALYSIS_VERSION "yieldscale ${PROJECT_VERSION} (git ${YS_GIT_DESCRIBE})")
-target_compile_definitions(ys_analysis PRIVATE "YS_ANALYSIS_VERSION=\"${YS_ANALYSIS_VERSION}\"")
+# "version" in analysis.json: the build-time version.hpp of src/yieldscale/CMakeLists.txt.
+target_include_directories(ys_analysis PRIVATE ${YS_GENERATED_INCLUDE})
+add_dependencies(ys_analysis ys_version)

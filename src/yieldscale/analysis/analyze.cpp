@@ -13,10 +13,9 @@
 #include "yieldscale/analysis/nu_j.hpp"
 #include "yieldscale/analysis/points.hpp"
 #include "yieldscale/analysis/rng.hpp"
+#include "yieldscale/version.hpp"  // generated at build time (src/yieldscale/CMakeLists.txt)
 
-#ifndef YS_ANALYSIS_VERSION
-#define YS_ANALYSIS_VERSION "yieldscale (version unknown)"
-#endif
+#define YS_ANALYSIS_VERSION "yieldscale " YS_VERSION " (git " YS_GIT ")"
 
 namespace ys::analysis {
 

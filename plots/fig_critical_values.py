@@ -22,6 +22,21 @@ def panels(group):
             ("beta_over_nu", f"${group.beta}/\\nu$"), ("chi2_per_n", r"$\chi^2/n$")]
 
 
+def value_range(scan, key, ref):
+    """y range of panels (a)-(c): the values of the good fits (chi2/n < GOOD_CHI2) and the paper's
+    band, with a margin. A poor fit (nu = 50 +- 200 on a handful of points is common) or a large
+    error bar would otherwise set the scale and flatten the fits that matter; it is cut off."""
+    vals = [e[key] for e in scan if e.get(key) is not None and e.get("chi2_per_n") is not None
+            and e["chi2_per_n"] < GOOD_CHI2]
+    if ref:
+        vals += [ref[0] - ref[1], ref[0] + ref[1]]
+    if not vals:
+        return None
+    lo, hi = min(vals), max(vals)
+    pad = 0.3 * (hi - lo) if hi > lo else 0.1 * abs(hi) or 1.0
+    return lo - pad, hi + pad
+
+
 def draw(group):
     scan = [e for e in (group.fss or {}).get("scan") or [] if e.get("converged")]
     if not scan:
@@ -47,6 +62,10 @@ def draw(group):
             ax.axhspan(ref[0] - ref[1], ref[0] + ref[1], color="0.85", zorder=0, label="paper")
         if key == "chi2_per_n":
             ax.axhline(GOOD_CHI2, color="k", ls=":", lw=1)
+        else:
+            limits = value_range(scan, key, ref)
+            if limits:
+                ax.set_ylim(*limits)
         ax.set_ylabel(label)
         ax.set_title(f"({letter})", loc="left", fontsize=9)
     for ax in axes[1]:
@@ -59,5 +78,7 @@ def draw(group):
     fig.suptitle(f"{group.title}: critical values vs $L_{{\\rm min}}$", fontsize=10)
     fig.tight_layout(rect=(0, 0, 1, 0.92))
     caption = (f"Critical values and chi^2/n of the converged scan fits vs L_min per X_max "
-               f"({group.estimator}); grey: paper value +- uncertainty; dotted: chi^2/n = {GOOD_CHI2}.")
+               f"({group.estimator}); grey: paper value +- uncertainty; dotted: chi^2/n = {GOOD_CHI2}; "
+               f"the y ranges of (a)-(c) follow the good fits and the paper's band, points and "
+               f"error bars beyond them are cut off.")
     return Drawn(fig, n_data, caption)

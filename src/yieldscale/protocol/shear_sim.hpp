@@ -117,17 +117,19 @@ class ShearSim {
     auto fold = contact::PairKernel<D>::max_nan_sticky;  // NaN sticks
     const long n = static_cast<long>(sys_.size());
     double fmax2 = 0.0, min_ratio = 1.0;
+    // Pass B's per-particle end: body force, no-slip hold, the force, the grain's second half
+    // kick; returns the grain's |F|^2 for the MS residual (0 for wall and plate particles).
+    auto done = [&](std::size_t i, const Vec<D>& fc) {
+      Vec<D> f = body.enabled && i < n_grains ? fc + body.at<D>(mass[i], drag[i], pos[i]) : fc;
+      if (no_slip_ && i < n_grains) hold_if_on_wall(i, vel[i], f);
+      frc[i] = f;
+      if (i >= n_grains) return 0.0;
+      return Kick ? integrator_.kick_grain(i, vel[i], f) : norm2(f);
+    };
     if (threads_ <= 1) {  // no OpenMP runtime call on the default path (campaign threads)
       // Large systems go by blocks of rows: pass A on the block's pairs, then pass B on its
       // particles (their pairs all lie in rows up to theirs), so the pair forces are summed
       // while still in cache. Small ones (all in cache anyway) take one block.
-      auto done = [&](std::size_t i, const Vec<D>& fc) {
-        Vec<D> f = body.enabled && i < n_grains ? fc + body.at<D>(mass[i], drag[i], pos[i]) : fc;
-        if (no_slip_ && i < n_grains) hold_if_on_wall(i, vel[i], f);
-        frc[i] = f;
-        if (i >= n_grains) return 0.0;  // wall and plate particles: no residual of their own
-        return Kick ? integrator_.kick_grain(i, vel[i], f) : norm2(f);
-      };
       const long block = n > 32768 ? 2048 : std::max(n, 1L);
       for (long b0 = 0; b0 < n; b0 += block) {
         const long b1 = std::min(n, b0 + block);
@@ -138,14 +140,6 @@ class ShearSim {
       min_ratio = kernel_.evaluate(pos, nl, law_, threads_);
 #pragma omp parallel num_threads(threads_)
       {
-        double m = 0.0;
-        auto done = [&](std::size_t i, const Vec<D>& fc) {
-          Vec<D> f = body.enabled && i < n_grains ? fc + body.at<D>(mass[i], drag[i], pos[i]) : fc;
-          if (no_slip_ && i < n_grains) hold_if_on_wall(i, vel[i], f);
-          frc[i] = f;
-          if (i >= n_grains) return 0.0;
-          return Kick ? integrator_.kick_grain(i, vel[i], f) : norm2(f);
-        };
 #if defined(_OPENMP)
         const long t = omp_get_thread_num(), nt = omp_get_num_threads();
 #else
@@ -153,7 +147,7 @@ class ShearSim {
 #endif
         const long chunk = (n + nt - 1) / nt;
         const long p0 = std::min(n, t * chunk), p1 = std::min(n, p0 + chunk);
-        if (p0 < p1) m = kernel_.sum_forces(nl, p0, p1, done);
+        const double m = p0 < p1 ? kernel_.sum_forces(nl, p0, p1, done) : 0.0;
 #pragma omp critical(ys_fmax)
         fmax2 = fold(m, fmax2);
       }

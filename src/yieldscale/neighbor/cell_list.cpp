@@ -87,11 +87,11 @@ void CellList<D>::build(const System<D>& sys, double cutoff, NeighborList<D>& nl
   nl.j.clear();
   nl.image.clear();
   const double rc2 = cutoff * cutoff;
+  const bool per_pair = pair_skin >= 0.0;  // diameters are read only then
   for (std::size_t i = 0; i < n; ++i) {
     nl.offset[i] = static_cast<std::uint32_t>(nl.j.size());
     const Vec<D> pi = sys.pos[i];
     const Kind ki = sys.kind[i];
-    const bool per_pair = pair_skin >= 0.0;  // diameters are read only then
     const double ri = per_pair ? 0.5 * sys.diameter[i] : 0.0;
     for_stencil(sys.box, pi, [&](int cell, int code) {
       const Vec<D> sh = nl.shift[code];

@@ -33,6 +33,7 @@ void BM_ForceKernel(benchmark::State& state) {
 BENCHMARK(BM_ForceKernel)->Arg(4096)->Arg(100000);
 
 // The engine's kernel (contact/pair_kernel.hpp): per-pair 1/D_ij cached, flat branchless pass.
+// Second argument: pass A fused (0) or batched (1, the law at the CPU's widest vector width).
 void BM_PairKernel(benchmark::State& state) {
   ys::Params p;
   auto sys = make(state.range(0), p);
@@ -40,7 +41,9 @@ void BM_PairKernel(benchmark::State& state) {
   vl.rebuild(sys);
   const ys::contact::LinearSpring law{p.K()};
   ys::contact::PairKernel<3> kernel;
+  kernel.set_pass_a(state.range(1) ? ys::contact::PassA::batched : ys::contact::PassA::fused);
   kernel.prepare(vl.list(), sys.diameter.data(), sys.size(), 1);
+  state.SetLabel(state.range(1) ? ys::contact::simd_name(ys::contact::simd_width()) : "fused");
   const auto& nl = vl.list();
   for (auto _ : state) {
     benchmark::DoNotOptimize(kernel.evaluate(sys.pos.data(), nl, law, 1));
@@ -56,7 +59,7 @@ void BM_PairKernel(benchmark::State& state) {
   }
   state.SetItemsProcessed(state.iterations() * state.range(0));
 }
-BENCHMARK(BM_PairKernel)->Arg(4096)->Arg(100000);
+BENCHMARK(BM_PairKernel)->Args({4096, 0})->Args({4096, 1})->Args({100000, 0})->Args({100000, 1});
 
 void BM_NeighborRebuild(benchmark::State& state) {
   ys::Params p;

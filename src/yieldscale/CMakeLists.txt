@@ -15,6 +15,7 @@ add_custom_target(ys_version
   BYPRODUCTS ${YS_VERSION_HPP} VERBATIM)
 
 add_library(ys_engine STATIC
+  contact/spring_law_batch.cpp
   neighbor/cell_list.cpp
   geometry/simple_shear.cpp
   geometry/riverbed.cpp

@@ -2,12 +2,16 @@
 // F = -dU/dr numerically, and Newton's third law through the pair loop, in 2D and 3D.
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <limits>
+#include <vector>
 
 #include "yieldscale/contact/linear_spring.hpp"
 #include "yieldscale/contact/pair_kernel.hpp"
 #include "yieldscale/contact/pair_forces.hpp"
+#include "yieldscale/contact/spring_law_batch.hpp"
 #include "yieldscale/neighbor/brute_force.hpp"
 
 namespace ys {
@@ -99,4 +103,50 @@ TEST(PairKernel, ResidualMaximumKeepsNaN) {
   double m = 0.0;
   for (double v : {0.5, nan, 7.0, 0.0, inf}) m = K::max_nan_sticky(m, v);
   EXPECT_TRUE(std::isnan(m));
+}
+
+// The batched law stage (contact/spring_law_batch.hpp) at every width this CPU runs gives the
+// bits of the scalar law, f = K (1/sqrt(r2) - 1/D) for r2 < D^2 and +0 otherwise, with the
+// smallest r/D over contacts; on batches of every length around the vector widths (tails),
+// with contacts, non-contacts, r2 exactly D^2 (no contact) and NaN (no contact).
+TEST(SpringLawBatch, EveryWidthGivesTheScalarBits) {
+  using ys::contact::SimdWidth;
+  const double K = 1234.5;
+  std::vector<double> r2, d2, inv_d;
+  std::uint64_t state = 12345;
+  auto uniform = [&state] {
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    return static_cast<double>(state >> 11) * 0x1.0p-53;
+  };
+  for (int q = 0; q < 40; ++q) {
+    const double dij = q % 3 == 0 ? 1.0 : q % 3 == 1 ? 1.2 : 1.4;
+    d2.push_back(dij * dij);
+    inv_d.push_back(1.0 / dij);
+    const double r = dij * (0.8 + 0.4 * uniform());
+    r2.push_back(q == 7 ? dij * dij : q == 11 ? std::numeric_limits<double>::quiet_NaN() : r * r);
+  }
+  int checked = 0;
+  for (SimdWidth w : {SimdWidth::sse2, SimdWidth::avx2, SimdWidth::avx512}) {
+    if (!ys::contact::simd_supported(w)) continue;
+    ++checked;
+    for (std::size_t n = 0; n <= 19; ++n)
+      for (std::size_t start : {std::size_t{0}, std::size_t{1}, std::size_t{21}}) {
+        std::vector<double> f(n, -1.0);
+        const double mr = ys::contact::spring_f_over_r_at(w, r2.data() + start, d2.data() + start,
+                                                          inv_d.data() + start, K, f.data(), n);
+        double want_mr = 1.0;
+        for (std::size_t q = 0; q < n; ++q) {
+          const std::size_t k = start + q;
+          const bool contact = r2[k] < d2[k];
+          const double want = contact ? K * (1.0 / std::sqrt(r2[k]) - inv_d[k]) : 0.0;
+          if (contact) want_mr = std::min(want_mr, std::sqrt(r2[k]) * inv_d[k]);
+          EXPECT_EQ(std::bit_cast<std::uint64_t>(f[q]), std::bit_cast<std::uint64_t>(want))
+              << ys::contact::simd_name(w) << " n=" << n << " q=" << q;
+        }
+        EXPECT_EQ(mr, want_mr) << ys::contact::simd_name(w) << " n=" << n;
+      }
+  }
+  EXPECT_GE(checked, 1);
+  // The dispatcher's choice is one of the supported widths.
+  EXPECT_TRUE(ys::contact::simd_supported(ys::contact::simd_width()));
 }

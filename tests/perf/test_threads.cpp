@@ -79,5 +79,53 @@ void shear_case(int L) {
 TEST(Threads, Shear2DBitwiseIdentical) { shear_case<2>(6); }
 TEST(Threads, Shear3DBitwiseIdentical) { shear_case<3>(5); }
 
+// Pass A's two paths (contact/pair_kernel.hpp: fused SSE2 loop, or batched with the law at the
+// CPU's widest width) give bitwise the same trajectory: bulk with rebuilds, shear in 2D and 3D.
+TEST(PassA, BatchedAndFusedBitwiseIdentical) {
+  Params p;
+  p.dim = 3;
+  p.Gamma = 100.0;
+  const long n = 1001;
+  const double v_mean = 0.5 * std::numbers::pi / 6.0 * (1.0 + std::pow(p.ratio(), 3));
+  const double L = std::cbrt(static_cast<double>(n) * v_mean / 0.64);
+  protocol::ShearSim<3> a(p, bulk_system(n, L, p), dynamics::Plate<3>{});
+  protocol::ShearSim<3> b(p, bulk_system(n, L, p), dynamics::Plate<3>{});
+  a.set_pass_a(contact::PassA::fused);
+  b.set_pass_a(contact::PassA::batched);
+  ASSERT_FALSE(a.pass_a_batched());
+  ASSERT_TRUE(b.pass_a_batched());
+  for (int s = 0; s < 200; ++s) {
+    a.step();
+    b.step();
+  }
+  EXPECT_GT(a.verlet().n_builds(), 5);
+  expect_identical(a, b);
+}
+
+template <int D>
+void pass_a_shear_case(int L) {
+  Params p;
+  p.dim = D;
+  p.L = L;
+  p.seed = 78;
+  p.f_tol = 1e-3;
+  const protocol::Packing k = protocol::prepare(p);
+  ASSERT_EQ(k.prep.outcome, protocol::Outcome::ms) << k.prep.reason;
+  auto a = protocol::make_sim<D>(p, k, 0.1);
+  auto b = protocol::make_sim<D>(p, k, 0.1);
+  a.set_pass_a(contact::PassA::fused);
+  b.set_pass_a(contact::PassA::batched);
+  b.set_threads(2);
+  for (int s = 0; s < 3000; ++s) {
+    a.step();
+    b.step();
+  }
+  expect_identical(a, b);
+}
+
+TEST(PassA, Shear2DBatchedAndFusedBitwiseIdentical) { pass_a_shear_case<2>(6); }
+TEST(PassA, Shear3DBatchedAndFusedBitwiseIdentical) { pass_a_shear_case<3>(5); }
+
 }  // namespace
 }  // namespace ys
+

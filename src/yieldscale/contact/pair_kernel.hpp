@@ -9,6 +9,10 @@
 // the pairs, branchless (no mispredicted contact test, no row-end exits), two pairs at a time
 // with SSE2 (sqrtpd, divpd: correctly rounded, so SSE2 and scalar lanes agree bitwise). Pure
 // stores: no read-modify-write of forces, hence no store-to-load chains between pairs.
+// In cache (n <= in_cache_max) on a CPU with AVX2 or AVX-512, pass A runs batched instead: the
+// separations of 256 pairs are gathered first, then f/r of the batch is one contiguous pass at the
+// widest vector width (spring_law_batch.hpp), then d f is stored. The same IEEE operations on the
+// same numbers, so the forces are bitwise those of the fused loop (tests/contact, tests/perf).
 // Pass B (sum_forces): particle i sums its reverse entries (+f, pair order) and, apart, its own
 // row (0 - f ...), and adds the two. Both passes split over threads without changing a single
 // addition, so forces are bitwise identical for any thread count (tests/perf).
@@ -20,6 +24,7 @@
 #include <vector>
 
 #include "yieldscale/contact/linear_spring.hpp"
+#include "yieldscale/contact/spring_law_batch.hpp"
 #include "yieldscale/neighbor/neighbor_list.hpp"
 
 #if defined(__SSE2__)
@@ -31,13 +36,24 @@
 
 namespace ys::contact {
 
+// How pass A runs: automatic (batched in cache with AVX2/AVX-512, else fused), or forced
+// (tests compare the two, benchmarks time them); the forces are bitwise the same.
+enum class PassA { automatic, fused, batched };
+
 template <int D>
 class PairKernel {
  public:
   // After every rebuild. dia: diameters of all particles.
+  // Systems up to this many particles keep their pair data in L2 (measured, docs/performance.md):
+  // pass A runs batched there when the CPU has AVX2 or AVX-512; ShearSim interleaves the passes
+  // by blocks of rows above it.
+  static constexpr std::size_t in_cache_max = 32768;
+
   void prepare(const neighbor::NeighborList<D>& nl, const double* dia, std::size_t n,
                int threads) {
     const std::size_t m = nl.n_pairs();
+    batched_ = path_ == PassA::automatic ? n <= in_cache_max && simd_width() != SimdWidth::sse2
+                                         : path_ == PassA::batched;
     row_.resize(m);
     dij2_.resize(m);
     inv_dij_.resize(m);
@@ -125,14 +141,25 @@ class PairKernel {
     return run(pos, nl, law, b, e);
   }
 
+  // Takes effect at the next prepare().
+  void set_pass_a(PassA p) { path_ = p; }
+  bool batched() const { return batched_; }
+
   const Vec<D>* pair_force() const { return fv_.data(); }
   const std::uint32_t* row() const { return row_.data(); }
   const std::uint32_t* reverse_offset() const { return rev_off_.data(); }
   const std::uint32_t* reverse_pair() const { return rev_k_.data(); }
 
  private:
-  // Pairs [b, e).
+  // Pairs [b, e): batched when prepare() chose it, else fused; bitwise the same either way.
   double run(const Vec<D>* pos, const neighbor::NeighborList<D>& nl, const LinearSpring& law,
+             long b, long e) {
+    return batched_ ? run_batched(pos, nl, law, b, e) : run_fused(pos, nl, law, b, e);
+  }
+
+  // Pairs [b, e) in one fused loop, two pairs at a time (SSE2): the divider work overlaps the
+  // latency of the gathers, which is what counts past the caches or without AVX2.
+  double run_fused(const Vec<D>* pos, const neighbor::NeighborList<D>& nl, const LinearSpring& law,
              long b, long e) {
     const std::uint32_t* jj = nl.j.data();
     const std::uint8_t* img = nl.image.data();
@@ -193,6 +220,57 @@ class PairKernel {
     return min_ratio;
   }
 
+  // Pairs [b, e), by batches of `batch` pairs: (1) gather the separations d and r^2 into small
+  // stack buffers (SSE2, two pairs at a time), (2) f/r for the whole batch at the CPU's widest
+  // vector width (spring_law_batch.hpp: the divider stage, contiguous), (3) the pair forces d f.
+  double run_batched(const Vec<D>* pos, const neighbor::NeighborList<D>& nl, const LinearSpring& law,
+             long b, long e) {
+    const std::uint32_t* jj = nl.j.data();
+    const std::uint8_t* img = nl.image.data();
+    const Vec<D>* shift = nl.shift;
+    const std::uint32_t* row = row_.data();
+    Vec<D>* fv = fv_.data();
+    double min_ratio = 1.0;
+    alignas(64) double dbuf[D][batch], r2buf[batch], fbuf[batch];
+    for (long c0 = b; c0 < e; c0 += batch) {
+      const long n = std::min<long>(batch, e - c0);
+      long q = 0;
+#if defined(__SSE2__)
+      for (; q + 1 < n; q += 2) {
+        const long k = c0 + q;
+        const std::uint32_t i0 = row[k], i1 = row[k + 1], j0 = jj[k], j1 = jj[k + 1];
+        const Vec<D>& s0 = shift[img[k]];
+        const Vec<D>& s1 = shift[img[k + 1]];
+        __m128d r2 = _mm_setzero_pd();
+        for (int a = 0; a < D; ++a) {
+          const __m128d xj = _mm_set_pd(pos[j1][a], pos[j0][a]);
+          const __m128d xi = _mm_set_pd(pos[i1][a], pos[i0][a]);
+          const __m128d d = _mm_add_pd(_mm_sub_pd(xj, xi), _mm_set_pd(s1[a], s0[a]));
+          _mm_store_pd(&dbuf[a][q], d);
+          r2 = _mm_add_pd(r2, _mm_mul_pd(d, d));
+        }
+        _mm_store_pd(&r2buf[q], r2);
+      }
+#endif
+      for (; q < n; ++q) {
+        const long k = c0 + q;
+        const Vec<D> d = (pos[jj[k]] - pos[row[k]]) + shift[img[k]];
+        for (int a = 0; a < D; ++a) dbuf[a][q] = d[a];
+        r2buf[q] = norm2(d);
+      }
+      min_ratio = std::min(min_ratio, spring_f_over_r(r2buf, dij2_.data() + c0,
+                                                      inv_dij_.data() + c0, law.K, fbuf,
+                                                      static_cast<std::size_t>(n)));
+      for (long t = 0; t < n; ++t)
+        for (int a = 0; a < D; ++a) fv[c0 + t][a] = dbuf[a][t] * fbuf[t];
+    }
+    return min_ratio;
+  }
+
+  static constexpr long batch = 256;  // pairs per batch: buffers of 5 x 2 kB on the stack
+
+  PassA path_ = PassA::automatic;
+  bool batched_ = false;
   std::vector<std::uint32_t> row_;
   std::vector<double> dij2_, inv_dij_;
   std::vector<Vec<D>> fv_;

@@ -73,6 +73,13 @@ class ShearSim {
   }
   int threads() const { return threads_; }
 
+  // Forces pass A's path (contact/pair_kernel.hpp; tests and benchmarks): same trajectory.
+  void set_pass_a(contact::PassA path) {
+    kernel_.set_pass_a(path);
+    kernel_.prepare(verlet_.list(), sys_.diameter.data(), sys_.size(), threads_);
+  }
+  bool pass_a_batched() const { return kernel_.batched(); }
+
   // MS residuals (PROTOCOL.md): largest grain net force; plate net force per plate particle.
   double grain_residual() const { return std::sqrt(grain_fmax2_); }
   double plate_residual() const {
@@ -130,7 +137,8 @@ class ShearSim {
       // Large systems go by blocks of rows: pass A on the block's pairs, then pass B on its
       // particles (their pairs all lie in rows up to theirs), so the pair forces are summed
       // while still in cache. Small ones (all in cache anyway) take one block.
-      const long block = n > 32768 ? 2048 : std::max(n, 1L);
+      const long block =
+          n > static_cast<long>(contact::PairKernel<D>::in_cache_max) ? 2048 : std::max(n, 1L);
       for (long b0 = 0; b0 < n; b0 += block) {
         const long b1 = std::min(n, b0 + block);
         min_ratio = std::min(min_ratio, kernel_.evaluate_pairs(pos, nl, law_, off[b0], off[b1]));

@@ -52,6 +52,7 @@ class PairKernel {
   void prepare(const neighbor::NeighborList<D>& nl, const double* dia, std::size_t n,
                int threads) {
     const std::size_t m = nl.n_pairs();
+    prefetch_ = n > in_cache_max;
     batched_ = path_ == PassA::automatic ? n <= in_cache_max && simd_width() != SimdWidth::sse2
                                          : path_ == PassA::batched;
     row_.resize(m);
@@ -91,18 +92,7 @@ class PairKernel {
   // captured reference in a register across the force stores (it might alias them).
   template <class Done>
   double sum_forces(const neighbor::NeighborList<D>& nl, long p0, long p1, Done&& done) const {
-    const Vec<D>* fv = fv_.data();
-    const std::uint32_t* off = nl.offset.data();
-    const std::uint32_t* roff = rev_off_.data();
-    const std::uint32_t* rk = rev_k_.data();
-    std::uint64_t m = 0;
-    for (long i = p0; i < p1; ++i) {
-      Vec<D> acc{}, own{};
-      for (std::uint32_t q = roff[i]; q < roff[i + 1]; ++q) acc += fv[rk[q]];
-      for (std::uint32_t k = off[i]; k < off[i + 1]; ++k) own -= fv[k];
-      m = std::max(m, std::bit_cast<std::uint64_t>(done(static_cast<std::size_t>(i), acc + own)));
-    }
-    return std::bit_cast<double>(m);
+    return prefetch_ ? sum<true>(nl, p0, p1, done) : sum<false>(nl, p0, p1, done);
   }
 
   // Maximum of values >= 0 where a NaN wins: the IEEE bit patterns of +0 ... +inf order as
@@ -151,16 +141,45 @@ class PairKernel {
   const std::uint32_t* reverse_pair() const { return rev_k_.data(); }
 
  private:
+  // Past the caches the gathers of pass A (x_j) and pass B (reverse pair forces) wait on memory;
+  // these many entries ahead they are prefetched (measured: docs/performance.md, round 5). In
+  // cache, prefetching only costs instructions, so it is off there.
+  static constexpr long prefetch_ahead_a = 32;
+  static constexpr std::uint32_t prefetch_ahead_b = 24;
+
+  template <bool Prefetch, class Done>
+  double sum(const neighbor::NeighborList<D>& nl, long p0, long p1, Done& done) const {
+    const Vec<D>* fv = fv_.data();
+    const std::uint32_t* off = nl.offset.data();
+    const std::uint32_t* roff = rev_off_.data();
+    const std::uint32_t* rk = rev_k_.data();
+    const std::uint32_t last = roff[nl.offset.size() - 1] > 0 ? roff[nl.offset.size() - 1] - 1 : 0;
+    std::uint64_t m = 0;
+    for (long i = p0; i < p1; ++i) {
+      Vec<D> acc{}, own{};
+      for (std::uint32_t q = roff[i]; q < roff[i + 1]; ++q) {
+        if constexpr (Prefetch) __builtin_prefetch(&fv[rk[std::min(q + prefetch_ahead_b, last)]]);
+        acc += fv[rk[q]];
+      }
+      for (std::uint32_t k = off[i]; k < off[i + 1]; ++k) own -= fv[k];
+      m = std::max(m, std::bit_cast<std::uint64_t>(done(static_cast<std::size_t>(i), acc + own)));
+    }
+    return std::bit_cast<double>(m);
+  }
+
+
   // Pairs [b, e): batched when prepare() chose it, else fused; bitwise the same either way.
   double run(const Vec<D>* pos, const neighbor::NeighborList<D>& nl, const LinearSpring& law,
              long b, long e) {
-    return batched_ ? run_batched(pos, nl, law, b, e) : run_fused(pos, nl, law, b, e);
+    if (batched_) return run_batched(pos, nl, law, b, e);
+    return prefetch_ ? run_fused<true>(pos, nl, law, b, e) : run_fused<false>(pos, nl, law, b, e);
   }
 
   // Pairs [b, e) in one fused loop, two pairs at a time (SSE2): the divider work overlaps the
   // latency of the gathers, which is what counts past the caches or without AVX2.
+  template <bool Prefetch>
   double run_fused(const Vec<D>* pos, const neighbor::NeighborList<D>& nl, const LinearSpring& law,
-             long b, long e) {
+                   long b, long e) {
     const std::uint32_t* jj = nl.j.data();
     const std::uint8_t* img = nl.image.data();
     const Vec<D>* shift = nl.shift;
@@ -173,8 +192,10 @@ class PairKernel {
 #if defined(__SSE2__)
     const __m128d K = _mm_set1_pd(law.K), one = _mm_set1_pd(1.0);
     __m128d mr = one;
+    const long last = e - 1;
     for (; k + 1 < e; k += 2) {
       const std::uint32_t i0 = row[k], i1 = row[k + 1], j0 = jj[k], j1 = jj[k + 1];
+      if constexpr (Prefetch) __builtin_prefetch(&pos[jj[std::min(k + prefetch_ahead_a, last)]]);
       const Vec<D>& s0 = shift[img[k]];
       const Vec<D>& s1 = shift[img[k + 1]];
       __m128d d[D];
@@ -271,6 +292,7 @@ class PairKernel {
 
   PassA path_ = PassA::automatic;
   bool batched_ = false;
+  bool prefetch_ = false;
   std::vector<std::uint32_t> row_;
   std::vector<double> dij2_, inv_dij_;
   std::vector<Vec<D>> fv_;

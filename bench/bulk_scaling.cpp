@@ -85,10 +85,11 @@ void run(long n_req, int threads) {
   for (long s = 0; s < steps; ++s) sim.step();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::printf("BULK N=%ld threads=%d steps=%ld ns_per_grain_step=%.2f pairs_per_grain=%.2f "
-              "builds=%ld bytes_per_grain=%.0f\n",
+              "builds=%ld bytes_per_grain=%.0f pass_a=%s\n",
               n, threads, steps, 1e9 * wall / (static_cast<double>(n) * static_cast<double>(steps)),
               static_cast<double>(sim.verlet().list().n_pairs()) / static_cast<double>(n),
-              sim.verlet().n_builds() - b0, (resident_bytes() - rss0) / static_cast<double>(n));
+              sim.verlet().n_builds() - b0, (resident_bytes() - rss0) / static_cast<double>(n),
+              sim.pass_a_batched() ? ys::contact::simd_name(ys::contact::simd_width()) : "fused");
   std::fflush(stdout);
 }
 

@@ -116,10 +116,12 @@ int run(int L, long steps, const std::string& data, double sigma, double skin, d
   const double check_ns =
       1e9 * std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / reps;
   std::printf("YS_SHEAR dim=%d L=%d N=%.0f steps=%ld wall_s=%.4f grain_steps_per_s=%.4g builds=%ld "
-              "pairs=%zu gamma=%.5f prep_s=%.1f prep_steps=%ld ms_check_ns=%.1f step_ns=%.0f\n",
+              "pairs=%zu gamma=%.5f prep_s=%.1f prep_steps=%ld ms_check_ns=%.1f step_ns=%.0f "
+              "pass_a=%s\n",
               D, L, n, steps, wall, n * static_cast<double>(steps) / wall,
               sim.verlet().n_builds() - builds0, sim.verlet().list().n_pairs(), gamma, prep_s,
-              k.prep.steps, check_ns, 1e9 * wall / static_cast<double>(steps));
+              k.prep.steps, check_ns, 1e9 * wall / static_cast<double>(steps),
+              sim.pass_a_batched() ? ys::contact::simd_name(ys::contact::simd_width()) : "fused");
   return 0;
 }
 

@@ -43,12 +43,12 @@ enum class PassA { automatic, fused, batched };
 template <int D>
 class PairKernel {
  public:
-  // After every rebuild. dia: diameters of all particles.
   // Systems up to this many particles keep their pair data in L2 (measured, docs/performance.md):
-  // pass A runs batched there when the CPU has AVX2 or AVX-512; ShearSim interleaves the passes
-  // by blocks of rows above it.
+  // pass A runs batched there when the CPU has AVX2 or AVX-512; above it ShearSim interleaves the
+  // passes by blocks of rows and the gathers are prefetched.
   static constexpr std::size_t in_cache_max = 32768;
 
+  // After every rebuild. dia: diameters of all particles.
   void prepare(const neighbor::NeighborList<D>& nl, const double* dia, std::size_t n,
                int threads) {
     const std::size_t m = nl.n_pairs();
@@ -167,7 +167,6 @@ class PairKernel {
     return std::bit_cast<double>(m);
   }
 
-
   // Pairs [b, e): batched when prepare() chose it, else fused; bitwise the same either way.
   double run(const Vec<D>* pos, const neighbor::NeighborList<D>& nl, const LinearSpring& law,
              long b, long e) {
@@ -244,8 +243,8 @@ class PairKernel {
   // Pairs [b, e), by batches of `batch` pairs: (1) gather the separations d and r^2 into small
   // stack buffers (SSE2, two pairs at a time), (2) f/r for the whole batch at the CPU's widest
   // vector width (spring_law_batch.hpp: the divider stage, contiguous), (3) the pair forces d f.
-  double run_batched(const Vec<D>* pos, const neighbor::NeighborList<D>& nl, const LinearSpring& law,
-             long b, long e) {
+  double run_batched(const Vec<D>* pos, const neighbor::NeighborList<D>& nl,
+                     const LinearSpring& law, long b, long e) {
     const std::uint32_t* jj = nl.j.data();
     const std::uint8_t* img = nl.image.data();
     const Vec<D>* shift = nl.shift;

@@ -17,7 +17,7 @@ enum class SimdWidth { sse2, avx2, avx512 };
 double spring_f_over_r(const double* r2, const double* d2, const double* inv_d, double K,
                        double* f, std::size_t n);
 
-// The same at a given width (tests compare them); false from supported() if the CPU lacks it.
+// The same at a given width (tests compare them; simd_supported(w) must hold).
 bool simd_supported(SimdWidth w);
 double spring_f_over_r_at(SimdWidth w, const double* r2, const double* d2, const double* inv_d,
                           double K, double* f, std::size_t n);

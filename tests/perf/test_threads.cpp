@@ -34,16 +34,46 @@ void expect_identical(const protocol::ShearSim<D>& a, const protocol::ShearSim<D
   EXPECT_EQ(a.verlet().n_builds(), b.verlet().n_builds());
 }
 
-TEST(Threads, BulkBitwiseIdentical) {
+// The 3D periodic bulk (N = 1001: odd pair and particle counts, uneven thread chunks) from a
+// random start, so the first steps rebuild the list often.
+Params bulk_params() {
   Params p;
   p.dim = 3;
   p.Gamma = 100.0;
-  const long n = 1001;  // odd pair and particle counts: uneven thread chunks
+  return p;
+}
+protocol::ShearSim<3> bulk_sim(const Params& p) {
+  const long n = 1001;
   const double v_mean = 0.5 * std::numbers::pi / 6.0 * (1.0 + std::pow(p.ratio(), 3));
   const double L = std::cbrt(static_cast<double>(n) * v_mean / 0.64);
-  protocol::ShearSim<3> s1(p, bulk_system(n, L, p), dynamics::Plate<3>{});
-  protocol::ShearSim<3> s2(p, bulk_system(n, L, p), dynamics::Plate<3>{});
-  protocol::ShearSim<3> s3(p, bulk_system(n, L, p), dynamics::Plate<3>{});
+  return protocol::ShearSim<3>(p, bulk_system(n, L, p), dynamics::Plate<3>{});
+}
+
+// An MS packing of side L, and two shear sims from it set up by setup(a, b), stepped 3000 times
+// (mid(b) after 1500), then compared bit for bit.
+template <int D, class Setup, class Mid>
+void shear_pair(int L, unsigned seed, Setup setup, Mid mid) {
+  Params p;
+  p.dim = D;
+  p.L = L;
+  p.seed = seed;
+  p.f_tol = 1e-3;
+  const protocol::Packing k = protocol::prepare(p);
+  ASSERT_EQ(k.prep.outcome, protocol::Outcome::ms) << k.prep.reason;
+  auto a = protocol::make_sim<D>(p, k, 0.1);
+  auto b = protocol::make_sim<D>(p, k, 0.1);
+  setup(a, b);
+  for (int s = 0; s < 3000; ++s) {
+    a.step();
+    b.step();
+    if (s == 1500) mid(b);
+  }
+  expect_identical(a, b);
+}
+
+TEST(Threads, BulkBitwiseIdentical) {
+  const Params p = bulk_params();
+  auto s1 = bulk_sim(p), s2 = bulk_sim(p), s3 = bulk_sim(p);
   s2.set_threads(2);
   s3.set_threads(3);
   for (int s = 0; s < 200; ++s) {
@@ -58,22 +88,9 @@ TEST(Threads, BulkBitwiseIdentical) {
 
 template <int D>
 void shear_case(int L) {
-  Params p;
-  p.dim = D;
-  p.L = L;
-  p.seed = 77;
-  p.f_tol = 1e-3;
-  const protocol::Packing k = protocol::prepare(p);
-  ASSERT_EQ(k.prep.outcome, protocol::Outcome::ms) << k.prep.reason;
-  auto s1 = protocol::make_sim<D>(p, k, 0.1);
-  auto s2 = protocol::make_sim<D>(p, k, 0.1);
-  s2.set_threads(2);
-  for (int s = 0; s < 3000; ++s) {
-    s1.step();
-    s2.step();
-    if (s == 1500) s2.set_threads(3);  // changing the count mid-run changes nothing either
-  }
-  expect_identical(s1, s2);
+  shear_pair<D>(
+      L, 77, [](auto&, auto& b) { b.set_threads(2); },
+      [](auto& b) { b.set_threads(3); });  // changing the count mid-run changes nothing either
 }
 
 TEST(Threads, Shear2DBitwiseIdentical) { shear_case<2>(6); }
@@ -82,14 +99,8 @@ TEST(Threads, Shear3DBitwiseIdentical) { shear_case<3>(5); }
 // Pass A's two paths (contact/pair_kernel.hpp: fused SSE2 loop, or batched with the law at the
 // CPU's widest width) give bitwise the same trajectory: bulk with rebuilds, shear in 2D and 3D.
 TEST(PassA, BatchedAndFusedBitwiseIdentical) {
-  Params p;
-  p.dim = 3;
-  p.Gamma = 100.0;
-  const long n = 1001;
-  const double v_mean = 0.5 * std::numbers::pi / 6.0 * (1.0 + std::pow(p.ratio(), 3));
-  const double L = std::cbrt(static_cast<double>(n) * v_mean / 0.64);
-  protocol::ShearSim<3> a(p, bulk_system(n, L, p), dynamics::Plate<3>{});
-  protocol::ShearSim<3> b(p, bulk_system(n, L, p), dynamics::Plate<3>{});
+  const Params p = bulk_params();
+  auto a = bulk_sim(p), b = bulk_sim(p);
   a.set_pass_a(contact::PassA::fused);
   b.set_pass_a(contact::PassA::batched);
   ASSERT_FALSE(a.pass_a_batched());
@@ -104,23 +115,14 @@ TEST(PassA, BatchedAndFusedBitwiseIdentical) {
 
 template <int D>
 void pass_a_shear_case(int L) {
-  Params p;
-  p.dim = D;
-  p.L = L;
-  p.seed = 78;
-  p.f_tol = 1e-3;
-  const protocol::Packing k = protocol::prepare(p);
-  ASSERT_EQ(k.prep.outcome, protocol::Outcome::ms) << k.prep.reason;
-  auto a = protocol::make_sim<D>(p, k, 0.1);
-  auto b = protocol::make_sim<D>(p, k, 0.1);
-  a.set_pass_a(contact::PassA::fused);
-  b.set_pass_a(contact::PassA::batched);
-  b.set_threads(2);
-  for (int s = 0; s < 3000; ++s) {
-    a.step();
-    b.step();
-  }
-  expect_identical(a, b);
+  shear_pair<D>(
+      L, 78,
+      [](auto& a, auto& b) {
+        a.set_pass_a(contact::PassA::fused);
+        b.set_pass_a(contact::PassA::batched);
+        b.set_threads(2);
+      },
+      [](auto& b) { b.set_pass_a(contact::PassA::fused); });  // switching mid-run, too
 }
 
 TEST(PassA, Shear2DBatchedAndFusedBitwiseIdentical) { pass_a_shear_case<2>(6); }
@@ -128,4 +130,3 @@ TEST(PassA, Shear3DBatchedAndFusedBitwiseIdentical) { pass_a_shear_case<3>(5); }
 
 }  // namespace
 }  // namespace ys
-

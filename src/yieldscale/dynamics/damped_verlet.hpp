@@ -50,16 +50,26 @@ class DampedVerlet {
     const double* ex = explicit_.data();
     const double* kk = kick_.data();
     const long n = static_cast<long>(sys.n_grains);
+    const double dt = dt_;  // a local: the stores to pos and vel could alias the member
     auto body = [&](long i, double& disp2) {
       const Vec<D> v = vel[i] * ex[i] + frc[i] * kk[i];
       vel[i] = v;
-      pos[i] += v * dt_;
+      pos[i] += v * dt;
       const double d2 = norm2(pos[i] - ref[i]);
       disp2 = d2 > disp2 ? d2 : disp2;
     };
     double disp2 = 0.0;
     if (threads <= 1) {  // no OpenMP runtime call on the default path (campaign threads)
-      for (long i = 0; i < n; ++i) body(i, disp2);
+      // Two running maxima (grains even and odd), so consecutive grains do not wait on one
+      // another's compare; the maximum is the same (ignoring NaN either way, as before).
+      double odd = 0.0;
+      long i = 0;
+      for (; i + 1 < n; i += 2) {
+        body(i, disp2);
+        body(i + 1, odd);
+      }
+      if (i < n) body(i, disp2);
+      disp2 = odd > disp2 ? odd : disp2;
     } else {
 #pragma omp parallel for schedule(static) num_threads(threads) reduction(max : disp2)
       for (long i = 0; i < n; ++i) body(i, disp2);

@@ -35,6 +35,13 @@ double tail(const double* r2, const double* d2, const double* inv_d, double K, d
   return min_ratio;
 }
 
+// The smallest of a vector register's lanes, stored to v[0, n).
+double lane_min(const double* v, int n) {
+  double m = v[0];
+  for (int l = 1; l < n; ++l) m = v[l] < m ? v[l] : m;
+  return m;
+}
+
 #if defined(YS_X86)
 double batch_sse2(const double* r2, const double* d2, const double* inv_d, double K, double* f,
                   std::size_t n) {
@@ -52,7 +59,7 @@ double batch_sse2(const double* r2, const double* d2, const double* inv_d, doubl
   }
   double lanes[2];
   _mm_storeu_pd(lanes, mr);
-  return tail(r2, d2, inv_d, K, f, q, n, lanes[0] < lanes[1] ? lanes[0] : lanes[1]);
+  return tail(r2, d2, inv_d, K, f, q, n, lane_min(lanes, 2));
 }
 
 __attribute__((target("avx2"))) double batch_avx2(const double* r2, const double* d2,
@@ -71,9 +78,7 @@ __attribute__((target("avx2"))) double batch_avx2(const double* r2, const double
   }
   double lanes[4];
   _mm256_storeu_pd(lanes, mr);
-  double m = lanes[0];
-  for (int l = 1; l < 4; ++l) m = lanes[l] < m ? lanes[l] : m;
-  return tail(r2, d2, inv_d, K, f, q, n, m);
+  return tail(r2, d2, inv_d, K, f, q, n, lane_min(lanes, 4));
 }
 
 // GCC 12's AVX-512 intrinsics pass _mm512_undefined_pd() as the masked-off source, which
@@ -97,9 +102,7 @@ __attribute__((target("avx512f"))) double batch_avx512(const double* r2, const d
   }
   double lanes[8];
   _mm512_storeu_pd(lanes, mr);
-  double m = lanes[0];
-  for (int l = 1; l < 8; ++l) m = lanes[l] < m ? lanes[l] : m;
-  return tail(r2, d2, inv_d, K, f, q, n, m);
+  return tail(r2, d2, inv_d, K, f, q, n, lane_min(lanes, 8));
 }
 #pragma GCC diagnostic pop
 #endif

@@ -69,14 +69,14 @@ class ShearSim {
   // gives bitwise the same trajectory (contact/pair_kernel.hpp); used by bench/bulk_scaling.
   void set_threads(int threads) {
     threads_ = std::max(1, threads);
-    kernel_.prepare(verlet_.list(), sys_.diameter.data(), sys_.size(), threads_);
+    prepare_kernel();
   }
   int threads() const { return threads_; }
 
   // Forces pass A's path (contact/pair_kernel.hpp; tests and benchmarks): same trajectory.
   void set_pass_a(contact::PassA path) {
     kernel_.set_pass_a(path);
-    kernel_.prepare(verlet_.list(), sys_.diameter.data(), sys_.size(), threads_);
+    prepare_kernel();
   }
   bool pass_a_batched() const { return kernel_.batched(); }
 
@@ -104,6 +104,11 @@ class ShearSim {
  private:
   void rebuild() {
     verlet_.rebuild(sys_);
+    prepare_kernel();
+  }
+  // The kernel's per-pair data for the current list (after a rebuild, or a new thread count or
+  // pass-A path).
+  void prepare_kernel() {
     kernel_.prepare(verlet_.list(), sys_.diameter.data(), sys_.size(), threads_);
   }
 

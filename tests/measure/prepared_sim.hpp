@@ -27,7 +27,7 @@ Prepared<D> prepare_sim(const Params& p) {
   const auto grains = geometry::place_sparse<D>(p, diameters, h0, rng);
   dynamics::Plate<D> plate;
   System<D> sys = geometry::assemble<D>(p, grains, diameters, 0.0, h0, plate);
-  plate.set_load(0.0, 1.0, static_cast<double>(sys.n_plate()));
+  plate.set_load(0.0, 1.0, p.boundary_area());
   Prepared<D> r;
   r.sim = std::make_unique<protocol::ShearSim<D>>(p, std::move(sys), plate);
   const protocol::StageLimits lim{p.f_tol, p.t_max, std::numeric_limits<double>::infinity()};

@@ -140,16 +140,21 @@ std::string config_difference(const nlohmann::json& stored, const nlohmann::json
       if (std::find(keys.begin(), keys.end(), k) == keys.end()) keys.push_back(k);
   // A key the database lacks was added to the key table after it was made: the database ran
   // with that key's default, so a campaign file at the default asks for the same physics.
-  const nlohmann::json defaults = io::params_to_json(Params{});
+  // A key whose default changed the physics records the value those databases ran with
+  // (KeySpec::legacy).
+  nlohmann::json defaults = io::params_to_json(Params{});
+  for (const auto& spec : io::param_keys())
+    if (spec.legacy) std::visit([&](const auto& x) { defaults[spec.name] = x; }, *spec.legacy);
   for (const auto& k : keys) {
     const nlohmann::json b = requested.contains(k) ? requested[k] : nlohmann::json();
     const bool added_later = !stored.contains(k) && requested.contains(k) &&
                              io::find_param_key(k) && defaults.contains(k);
     if (added_later && b == defaults[k]) continue;
     if (added_later)
-      return fmt::format("key '{}': the database predates the key (it ran with the default {}), "
+      return fmt::format("key '{}': the database predates the key (it ran with {}{}), "
                          "the campaign file has {}",
-                         k, show(defaults[k]), show(b));
+                         k, io::find_param_key(k)->legacy ? "" : "the default ", show(defaults[k]),
+                         show(b));
     const nlohmann::json a = stored.contains(k) ? stored[k] : nlohmann::json();
     if (a != b)
       return fmt::format("key '{}': the database has {}, the campaign file has {}", k, show(a),

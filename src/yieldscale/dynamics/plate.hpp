@@ -15,14 +15,15 @@ struct Plate {
   Vec<D> f_ext{};
   double mass = 1.0;
   double drag = 1.0;
+  double area = 1.0;   // L^(d-1): the MS criterion's plate force is per D^(d-1) of this area
 
   Vec<D> net_force() const { return f_contact + f_ext; }
 
   // Sets f_ext for the applied load per area (tau along x, p along -y) over area L^(d-1).
-  void set_load(double tau, double p, double area) {
+  void set_load(double tau, double p, double over_area) {
     f_ext = Vec<D>{};
-    f_ext[0] = tau * area;
-    f_ext[1] = -p * area;
+    f_ext[0] = tau * over_area;
+    f_ext[1] = -p * over_area;
   }
 
   void gather_contact_force(const System<D>& sys) {

@@ -87,29 +87,34 @@ System<D> assemble(const Params& p, const std::vector<Vec<D>>& grains,
     sys.add(x, d, m, b, Kind::grain);
   }
   sys.n_grains = n;
-  const int nz = D == 3 ? p.L : 1;
-  auto lattice_layer = [&](double y, double xoff, double zoff, Kind k) {
+  // A square lattice of small particles at height y, n = Params::lattice_count(s) per periodic
+  // direction, spacing a = L/n <= s (s = 1: the touching lattice, x = ix + 0.5 exactly as before
+  // the spacing keys).
+  auto lattice_layer = [&](double s, double y, double xoff, double zoff, Kind k) {
+    const int nx = p.lattice_count(s), nz = D == 3 ? nx : 1;
+    const double a = static_cast<double>(p.L) / nx;
     for (int iz = 0; iz < nz; ++iz)
-      for (int ix = 0; ix < p.L; ++ix) {
+      for (int ix = 0; ix < nx; ++ix) {
         Vec<D> x{};
-        x[0] = ix + 0.5 + xoff;
+        x[0] = (ix + 0.5) * a + xoff;
         x[1] = y;
-        if constexpr (D == 3) x[2] = iz + 0.5 + zoff;
+        if constexpr (D == 3) x[2] = (iz + 0.5) * a + zoff;
         sys.box.wrap(x);
         sys.add(x, 1.0, 1.0, B, k);
       }
   };
   sys.wall_begin = sys.size();
-  lattice_layer(0.0, 0.0, 0.0, Kind::wall);
+  lattice_layer(p.wall_spacing_effective(), 0.0, 0.0, 0.0, Kind::wall);
   sys.plate_begin = sys.size();
-  lattice_layer(plate_y, plate_x, plate_z, Kind::plate);
-  const double n_plate = static_cast<double>(sys.n_plate());
+  lattice_layer(p.plate_spacing_effective(), plate_y, plate_x, plate_z, Kind::plate);
+  const double area = p.boundary_area();
   plate = dynamics::Plate<D>{};
   plate.x[0] = plate_x;
   plate.x[1] = plate_y;
   if constexpr (D == 3) plate.x[2] = plate_z;
-  plate.mass = n_plate;      // M = m L^(d-1)
-  plate.drag = B * n_plate;  // B_plate = B L^(d-1)
+  plate.area = area;
+  plate.mass = area;      // M = m L^(d-1), whatever the particle count
+  plate.drag = B * area;  // B_plate = B L^(d-1)
   return sys;
 }
 

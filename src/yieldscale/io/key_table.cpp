@@ -4,6 +4,7 @@
 #include <fstream>
 #include <limits>
 #include <sstream>
+#include <tuple>
 
 #include <fmt/format.h>
 #include <toml++/toml.h>
@@ -31,7 +32,8 @@ KeySpec real_key(std::string name, T Params::*m, double lo, double hi, bool lo_o
                    p.*m = x;
                    return true;
                  },
-                 [=](const Params& p) { return Value{static_cast<double>(p.*m)}; }};
+                 [=](const Params& p) { return Value{static_cast<double>(p.*m)}; },
+                 std::nullopt};
 }
 
 template <class T>
@@ -45,7 +47,8 @@ KeySpec int_key(std::string name, T Params::*m, long long lo, long long hi, std:
                    p.*m = static_cast<T>(*i);
                    return true;
                  },
-                 [=](const Params& p) { return Value{static_cast<long long>(p.*m)}; }};
+                 [=](const Params& p) { return Value{static_cast<long long>(p.*m)}; },
+                 std::nullopt};
 }
 
 KeySpec choice_key(std::string name, std::string Params::*m, std::vector<std::string> choices,
@@ -63,7 +66,8 @@ KeySpec choice_key(std::string name, std::string Params::*m, std::vector<std::st
                      }
                    return false;
                  },
-                 [=](const Params& p) { return Value{p.*m}; }};
+                 [=](const Params& p) { return Value{p.*m}; },
+                 std::nullopt};
 }
 
 std::vector<KeySpec> make_keys() {
@@ -89,6 +93,25 @@ std::vector<KeySpec> make_keys() {
                            "motion of a grain while it touches them [rough for shear, no_slip "
                            "for the riverbed, as in the paper]");
     b.get = [](const Params& p) { return Value{p.bottom_wall_effective()}; };  // resolved
+    k.push_back(std::move(b));
+  }
+  for (auto [name, member, what] :
+       {std::tuple{"plate_spacing", &Params::plate_spacing, "plate"},
+        std::tuple{"wall_spacing", &Params::wall_spacing, "bottom wall"}}) {
+    const bool plate = std::string(name) == "plate_spacing";
+    KeySpec b = real_key(
+        name, member, 0.0, 4.0, false, true,
+        fmt::format("centre spacing of the {}'s small particles (units D; the largest L/n <= it is used; "
+                    "0 = the measured no-slip default ({:g} in 2D, {:g} in 3D{}); 1 = "
+                    "touching particles, the geometry before this key (docs/boundaries.md)",
+                    what, plate ? Params::default_plate_spacing(2) : Params::default_wall_spacing(2),
+                    plate ? Params::default_plate_spacing(3) : Params::default_wall_spacing(3),
+                    plate ? "" : "; riverbed 1"));
+    if (plate)
+      b.get = [](const Params& p) { return Value{p.plate_spacing_effective()}; };  // resolved
+    else
+      b.get = [](const Params& p) { return Value{p.wall_spacing_effective()}; };
+    b.legacy = Value{1.0};
     k.push_back(std::move(b));
   }
   k.push_back(real_key("fluid_height", &Params::fluid_height, 0.0, inf, true, true,
@@ -222,6 +245,18 @@ void validate(const Params& p, const std::string& where) {
         "{}: key 'fluid_height' = {} applies only to geometry = 'riverbed' (this is '{}'; the "
         "shear geometries have no fluid)",
         where, fmt_num(p.fluid_height), p.geometry));
+  // A boundary lattice must stop grains passing through it: the gap between neighbouring
+  // particles (2D) or the hole of a square cell (3D, diagonal) smaller than a small grain.
+  for (auto [key, s] : {std::pair{"plate_spacing", p.plate_spacing_effective()},
+                        std::pair{"wall_spacing", p.wall_spacing_effective()}}) {
+    const double a = static_cast<double>(p.L) / p.lattice_count(s);
+    const double hole = p.dim == 2 ? a : a * std::sqrt(2.0);  // centre distance across the hole
+    if (hole >= 2.0)
+      throw ConfigError(fmt::format(
+          "{}: key '{}' = {:g} leaves holes a small grain passes through (spacing used {:g}; "
+          "allowed: spacing < 2 in 2D, < sqrt(2) = 1.414 in 3D)",
+          where, key, s, a));
+  }
   const double contact_max = p.ratio() > 1.0 ? p.ratio() : 1.0;
   if (p.L <= contact_max + p.skin)
     throw ConfigError(fmt::format(

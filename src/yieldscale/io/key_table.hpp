@@ -36,6 +36,9 @@ struct KeySpec {
   bool physics = true;  // changing it changes the physics (campaigns refuse to mix)
   std::function<bool(Params&, const Value&)> set;  // false: value not allowed
   std::function<Value(const Params&)> get;
+  // The value a database made before this key existed ran with, when that is not today's
+  // default (a key whose default changed the physics, e.g. the boundary spacings).
+  std::optional<Value> legacy;
 };
 
 const std::vector<KeySpec>& param_keys();

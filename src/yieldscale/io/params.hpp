@@ -3,6 +3,7 @@
 // (io/key_table.hpp) from TOML or the command line; never filled field by field by callers that
 // skip validation.
 #pragma once
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <numbers>
@@ -23,6 +24,10 @@ struct Params {
   std::string bottom_wall;              // rough: fixed small disks only | no_slip: a grain touching
                                         // them has no tangential motion (shear_sim.hpp); unset =
                                         // by geometry (bottom_wall_effective)
+  double plate_spacing = 0.0;           // centre spacing of the plate's particles, units D; 0 = the
+                                        // default by dimension (plate_spacing_effective)
+  double wall_spacing = 0.0;            // centre spacing of the bottom wall's particles, units D;
+                                        // 0 = the default by geometry (wall_spacing_effective)
   double fluid_height = 5.0;            // riverbed: H, the height (units D, above the wall centres)
                                         // where the fluid velocity is v0 (PROTOCOL.md: 5)
   double f_tol = 1e-5;                  // MS tolerance on net forces, units p D^(d-1) (validation.md)
@@ -55,6 +60,27 @@ struct Params {
     return !bottom_wall.empty() ? bottom_wall : riverbed() ? "no_slip" : "rough";
   }
   bool no_slip_bottom() const { return bottom_wall_effective() == "no_slip"; }
+  // Boundary lattices (docs/boundaries.md): the wall's and plate's small particles sit on a
+  // square lattice with the fewest particles per periodic direction whose spacing L / count
+  // is at most the nominal spacing. The first version of the protocol put them touching (spacing 1):
+  // the plate then slides over the grains in flow. The defaults are the measured no-slip
+  // designs; spacing 1 is the old geometry (and what databases made before these keys ran).
+  double plate_spacing_effective() const {
+    return plate_spacing > 0.0 ? plate_spacing : default_plate_spacing(dim);
+  }
+  double wall_spacing_effective() const {
+    return wall_spacing > 0.0 ? wall_spacing : riverbed() ? 1.0 : default_wall_spacing(dim);
+  }
+  static double default_plate_spacing(int d) { return d == 2 ? 1.0 : 1.0; }
+  static double default_wall_spacing(int d) { return d == 2 ? 1.0 : 1.0; }
+  // Particles per periodic direction of a boundary lattice of nominal spacing s: the fewest whose
+  // spacing L / count is at most s (s = 1: L, the touching lattice).
+  int lattice_count(double s) const {
+    return std::max(1, static_cast<int>(std::ceil(static_cast<double>(L) / s - 1e-9)));
+  }
+  // Area of the plate (and wall), L^(d-1): the plate's mass, drag and load scale with it, not
+  // with its particle count (PROTOCOL.md "Simple-shear geometry").
+  double boundary_area() const { return dim == 2 ? L : static_cast<double>(L) * L; }
   long n_grains() const {
     if (riverbed()) return 5L * L;  // N = 5L
     long n = 1;

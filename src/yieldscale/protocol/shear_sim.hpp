@@ -80,11 +80,13 @@ class ShearSim {
   }
   bool pass_a_batched() const { return kernel_.batched(); }
 
-  // MS residuals (PROTOCOL.md): largest grain net force; plate net force per plate particle.
+  // MS residuals (PROTOCOL.md): largest grain net force; plate net force per D^(d-1) of plate
+  // area (= per plate particle of a touching lattice; docs/boundaries.md), so the criterion does
+  // not change with the plate's particle spacing.
   double grain_residual() const { return std::sqrt(grain_fmax2_); }
   double plate_residual() const {
     if (sys_.n_plate() == 0) return 0.0;  // riverbed: no plate
-    return norm(plate_.net_force()) / static_cast<double>(sys_.n_plate());
+    return norm(plate_.net_force()) / plate_.area;
   }
   // Mean unwrapped x displacement of the grains since construction (only with a body force).
   double mean_displacement() const { return mean_dx_; }

@@ -79,7 +79,7 @@ Packing prepare_d(const Params& p, const Progress& progress) {
         return riverbed_sim(p, geometry::assemble_riverbed(p, grains, diameters, plate), plate,
                             0.0);
     System<D> sys = geometry::assemble<D>(p, grains, diameters, 0.0, h0, plate);
-    plate.set_load(0.0, 1.0, static_cast<double>(sys.n_plate()));
+    plate.set_load(0.0, 1.0, p.boundary_area());
     return ShearSim<D>(p, std::move(sys), plate);
   };
   ShearSim<D> sim = build();
@@ -168,7 +168,7 @@ ShearSim<D> make_sim(const Params& p, const Packing& k, double sigma) {
                           plate, sigma);
   System<D> sys =
       geometry::assemble<D>(p, unpack<D>(k), k.diameter, k.plate_x, k.plate_y, plate, k.plate_z);
-  plate.set_load(sigma * 1.0, 1.0, static_cast<double>(sys.n_plate()));  // tau = Sigma p, p = 1
+  plate.set_load(sigma * 1.0, 1.0, p.boundary_area());  // tau = Sigma p, p = 1
   return ShearSim<D>(p, std::move(sys), plate);
 }
 template ShearSim<2> make_sim<2>(const Params&, const Packing&, double);

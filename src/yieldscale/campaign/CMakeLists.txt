@@ -1,16 +1,19 @@
 # The campaign room: grids of trials in one SQLite database, run by threads or MPI ranks.
 add_library(ys_campaign STATIC
   campaign_spec.cpp
+  cost_model.cpp
   packing_blob.cpp
   progress.cpp
   report.cpp
   run_campaign.cpp
   sqlite_db.cpp
   store.cpp
+  store_dump.cpp
   thread_runner.cpp
   trial_records.cpp
   work_plan.cpp)
-target_link_libraries(ys_campaign PUBLIC ys_engine SQLite::SQLite3 PRIVATE ys_warnings)
+find_package(ZLIB REQUIRED)
+target_link_libraries(ys_campaign PUBLIC ys_engine SQLite::SQLite3 PRIVATE ys_warnings ZLIB::ZLIB)
 find_package(Threads REQUIRED)
 target_link_libraries(ys_campaign PUBLIC Threads::Threads)
 # MPI is optional: without it `campaign run` is the thread runner and everything else works.

@@ -20,3 +20,9 @@ KeyArgs parse_key_args(const std::vector<std::string>& args,
                        const std::vector<std::string>& bool_options);
 
 }  // namespace ys::cli
+
+namespace ys::cli {
+// `campaign estimate` (cli/campaign_estimate.cpp): the predicted cost of a campaign's missing
+// trials before anything runs.
+int estimate_command(const std::vector<std::string>& args);
+}  // namespace ys::cli

@@ -1,0 +1,208 @@
+#include "yieldscale/campaign/cost_model.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+#include <zlib.h>
+
+#include "yieldscale/campaign/sqlite_db.hpp"
+#include "yieldscale/campaign/store.hpp"
+#include "yieldscale/io/key_table.hpp"
+
+namespace ys::campaign {
+namespace {
+
+// Least-squares line log(y) = log_a + e log(L) over the sizes (one size: slope 2, the measured
+// growth of the step counts with L below Sigma_c).
+PowerLaw fit(const std::map<int, std::pair<double, long>>& by_L) {
+  double sx = 0, sy = 0, sxx = 0, sxy = 0, n = 0;
+  for (const auto& [L, v] : by_L) {
+    if (v.second == 0 || !(v.first > 0.0)) continue;
+    const double x = std::log(static_cast<double>(L)), y = std::log(v.first / static_cast<double>(v.second));
+    sx += x, sy += y, sxx += x * x, sxy += x * y, n += 1;
+  }
+  PowerLaw p;
+  if (n == 0) return p;
+  if (n >= 2 && n * sxx - sx * sx > 1e-12) p.exponent = (n * sxy - sx * sy) / (n * sxx - sx * sx);
+  p.log_a = (sy - p.exponent * sx) / n;
+  return p;
+}
+
+double interpolate(const std::map<double, PowerLaw>& m, double sigma, double L) {
+  if (m.empty()) return 0.0;
+  auto hi = m.lower_bound(sigma);
+  if (hi == m.end()) return std::prev(hi)->second.at(L);
+  if (hi == m.begin() || hi->first == sigma) return hi->second.at(L);
+  const auto lo = std::prev(hi);
+  const double w = (sigma - lo->first) / (hi->first - lo->first);
+  return (1 - w) * lo->second.at(L) + w * hi->second.at(L);
+}
+
+}  // namespace
+
+double PowerLaw::at(double L) const { return std::exp(log_a + exponent * std::log(L)); }
+
+CostModel::CostModel() {
+  // Measured on this project's reference machine (docs/campaigns.md "Planning"): the engine's
+  // cost per particle-step and the step counts' growth with L.
+  PerDim d2, d3;
+  d2.sec_per_particle_step = 1.4e-8;
+  d2.prep = {std::log(400.0), 2.0};
+  d2.shear[0.0] = {std::log(300.0), 2.0};
+  d3.sec_per_particle_step = 2.6e-8;
+  d3.prep = {std::log(600.0), 2.0};
+  d3.shear[0.0] = {std::log(500.0), 2.0};
+  dims_[2] = d2;
+  dims_[3] = d3;
+}
+
+CostModel::CostModel(const std::vector<CostSample>& samples, double gamma_max) : CostModel() {
+  std::map<int, std::vector<const CostSample*>> by_dim;
+  for (const auto& s : samples) by_dim[s.dim].push_back(&s);
+  for (const auto& [dim, ss] : by_dim) {
+    PerDim d = dims_.count(dim) ? dims_[dim] : PerDim{};
+    std::vector<double> rate;
+    std::map<int, std::pair<double, long>> prep;
+    std::map<double, std::map<int, std::pair<double, long>>> shear;
+    for (const CostSample* s : ss) {
+      const double steps = static_cast<double>(s->prep_steps + s->shear_steps);
+      if (steps > 0 && s->particles > 0 && s->cpu_s > 0)
+        rate.push_back(s->cpu_s / (steps * static_cast<double>(s->particles)));
+      prep[s->L].first += static_cast<double>(s->prep_steps);
+      ++prep[s->L].second;
+      // Shear steps at the target cap: a censored trial keeps flowing (steps ~ strain); an MS
+      // trial beyond the cap would have been stopped at it.
+      double sh = static_cast<double>(s->shear_steps);
+      if (s->censored && s->gamma_max > 0) sh *= gamma_max / s->gamma_max;
+      else if (!s->censored && std::abs(s->gamma) > gamma_max) sh *= gamma_max / std::abs(s->gamma);
+      auto& cell = shear[s->sigma][s->L];
+      cell.first += std::max(sh, 1.0);
+      ++cell.second;
+    }
+    if (!rate.empty()) {
+      std::nth_element(rate.begin(), rate.begin() + rate.size() / 2, rate.end());
+      d.sec_per_particle_step = rate[rate.size() / 2];
+    }
+    d.prep = fit(prep);
+    d.shear.clear();
+    for (const auto& [sigma, by_L] : shear) d.shear[sigma] = fit(by_L);
+    d.n = static_cast<long>(ss.size());
+    dims_[dim] = d;
+  }
+}
+
+const CostModel::PerDim& CostModel::at(int dim) const {
+  const auto it = dims_.find(dim);
+  return it != dims_.end() ? it->second : dims_.begin()->second;
+}
+
+double CostModel::particles(const Params& p) const {
+  double n = static_cast<double>(p.n_grains());
+  if (!p.riverbed()) {
+    const double nw = p.lattice_count(p.wall_spacing_effective()),
+                 np = p.lattice_count(p.plate_spacing_effective());
+    n += p.dim == 2 ? nw + np : nw * nw + np * np;
+  } else {
+    n += p.L;
+  }
+  return n;
+}
+
+double CostModel::prep_seconds(const Params& p) const {
+  const PerDim& d = at(p.dim);
+  return d.sec_per_particle_step * particles(p) * d.prep.at(p.L);
+}
+
+double CostModel::shear_seconds(const Params& p) const {
+  const PerDim& d = at(p.dim);
+  return d.sec_per_particle_step * particles(p) * interpolate(d.shear, p.sigma, p.L);
+}
+
+double CostModel::trial_seconds(const Params& p) const { return prep_seconds(p) + shear_seconds(p); }
+
+long CostModel::samples(int dim) const {
+  const auto it = dims_.find(dim);
+  return it != dims_.end() ? it->second.n : 0;
+}
+
+std::string CostModel::describe(int dim) const {
+  const PerDim& d = at(dim);
+  std::string s = fmt::format("{}D: {:.3g} us per particle-step; preparation {:.3g} L^{:.2f} steps; "
+                              "shear steps",
+                              dim, 1e6 * d.sec_per_particle_step, std::exp(d.prep.log_a),
+                              d.prep.exponent);
+  for (const auto& [sigma, law] : d.shear)
+    s += fmt::format(" {}{:.3g} L^{:.2f}", d.n ? fmt::format("[Sigma {:g}] ", sigma) : "",
+                     std::exp(law.log_a), law.exponent);
+  s += d.n ? fmt::format(" (fitted to {} stored trials)", d.n) : " (built-in)";
+  return s;
+}
+
+std::vector<CostSample> load_cost_samples(const std::string& path) {
+  std::vector<CostSample> out;
+  auto add = [&](const nlohmann::json& r) {
+    const auto& p = r.at("params");
+    CostSample s;
+    s.dim = p.at("dim").get<int>();
+    s.L = p.at("L").get<int>();
+    s.sigma = p.at("sigma").get<double>();
+    s.gamma_max = p.value("gamma_max", 10.0);
+    s.censored = r.value("censored", false);
+    s.gamma = r.at("gamma_ms").is_number() ? r.at("gamma_ms").get<double>() : 0.0;
+    s.prep_steps = r.at("prepare").value("steps", 0L);
+    s.shear_steps = r.at("shear").value("steps", 0L);
+    s.cpu_s = r.value("wall_s", 0.0);
+    Params q;
+    for (const char* k : {"dim", "L", "geometry"})
+      if (p.contains(k)) {
+        if (p[k].is_string()) io::set_param(q, k, p[k].get<std::string>(), path);
+        else io::set_param(q, k, p[k].get<long long>(), path);
+      }
+    for (const char* k : {"plate_spacing", "wall_spacing"})
+      if (p.contains(k)) io::set_param(q, k, p[k].get<double>(), path);
+      else io::set_param(q, k, 1.0, path);  // stores made before the keys: touching lattices
+    s.particles = q.n_grains() + (q.riverbed() ? q.L : 0);
+    if (!q.riverbed()) {
+      const long nw = q.lattice_count(q.wall_spacing_effective()),
+                 np = q.lattice_count(q.plate_spacing_effective());
+      s.particles += q.dim == 2 ? nw + np : nw * nw + np * np;
+    }
+    out.push_back(s);
+  };
+  // A dump (gzip or plain JSONL) or a campaign database.
+  std::string head;
+  {
+    gzFile f = gzopen(path.c_str(), "rb");
+    if (!f) throw io::ConfigError(fmt::format("{}: cannot read", path));
+    char buf[16] = {};
+    gzread(f, buf, 15);
+    head = buf;
+    gzclose(f);
+  }
+  if (head.rfind("SQLite format", 0) == 0) {
+    const auto store = Store::open(path, true);
+    Stmt q(store->db(), "SELECT result FROM trials WHERE status != 'failed'");
+    while (q.step()) add(nlohmann::json::parse(q.column_text(0)));
+    return out;
+  }
+  gzFile f = gzopen(path.c_str(), "rb");
+  std::string line;
+  char buf[65536];
+  long n = 0;
+  while (gzgets(f, buf, sizeof buf)) {
+    line += buf;
+    if (line.back() != '\n') continue;
+    if (++n > 1) {
+      const auto r = nlohmann::json::parse(line);
+      if (r.value("status", "") != "failed") add(r);
+    }
+    line.clear();
+  }
+  gzclose(f);
+  return out;
+}
+
+}  // namespace ys::campaign

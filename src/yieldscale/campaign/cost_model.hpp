@@ -1,0 +1,67 @@
+// What a trial costs, for planning (`campaign estimate`) and for the progress line's time left
+// (docs/campaigns.md "Planning"). A trial's CPU time is
+//   t = c_d * (N + n_boundary) * (steps_prep + steps_shear)   [c_d: seconds per particle-step]
+// with the step counts modelled as power laws in L, per dimension and Sigma:
+//   steps_prep  = a_d L^q_d,
+//   steps_shear = b_d(Sigma) L^r_d(Sigma) * (censoring at gamma_max: a stored censored trial's
+//                 steps scale with gamma_max / its own gamma_max, an MS trial's are cut at
+//                 gamma_max / gamma_ms),
+// fitted to stored trials (a campaign database or dump of the same dimension and boundaries):
+// per stored Sigma a least-squares line of log(mean steps) against log L, linear interpolation
+// in Sigma between stored values and the nearest outside them. Without calibration data the
+// model is the built-in one measured on this project's reference machine (cost_model.cpp).
+#pragma once
+#include <map>
+#include <string>
+#include <vector>
+
+#include "yieldscale/io/params.hpp"
+
+namespace ys::campaign {
+
+struct CostSample {  // one stored trial, as the model reads it
+  int dim = 2, L = 10;
+  double sigma = 0.1, gamma = 0.0, gamma_max = 10.0;
+  bool censored = false;
+  long particles = 0, prep_steps = 0, shear_steps = 0;
+  double cpu_s = 0.0;  // the trial's wall time on one thread
+};
+
+struct PowerLaw {
+  double log_a = 0.0, exponent = 2.0;
+  double at(double L) const;
+};
+
+class CostModel {
+ public:
+  // The built-in model (no data): measured constants of docs/campaigns.md "Planning".
+  CostModel();
+  // Fitted to stored trials, for trials censored at gamma_max (each sample's shear steps are
+  // rescaled to that cap before the fit).
+  CostModel(const std::vector<CostSample>& samples, double gamma_max);
+
+  // Predicted CPU seconds of one trial with these parameters (including its preparation, which a
+  // campaign does once per (L, trial) and shares between the Sigma values: see prep_seconds).
+  double trial_seconds(const Params& p) const;
+  double prep_seconds(const Params& p) const;
+  double shear_seconds(const Params& p) const;
+  // Number of stored trials the model was fitted to, per dimension (0: built-in).
+  long samples(int dim) const;
+  std::string describe(int dim) const;  // one line: the fitted constants
+
+ private:
+  struct PerDim {
+    double sec_per_particle_step = 2e-8;
+    PowerLaw prep;
+    std::map<double, PowerLaw> shear;  // by Sigma (built-in: one law for every Sigma)
+    long n = 0;
+  };
+  const PerDim& at(int dim) const;
+  double particles(const Params& p) const;
+  std::map<int, PerDim> dims_;
+};
+
+// Trials of a campaign database or dump file as cost samples.
+std::vector<CostSample> load_cost_samples(const std::string& path);
+
+}  // namespace ys::campaign

@@ -1,0 +1,100 @@
+// yieldscale campaign estimate campaign.toml [--jobs N] [--from DB_OR_DUMP ...]: the predicted
+// CPU time of the trials a `campaign run` would still run, per size and in all, and the wall time
+// on N workers (campaign/cost_model.hpp). Nothing is run or written.
+#include <filesystem>
+#include <iostream>
+#include <map>
+
+#include <fmt/format.h>
+
+#include "yieldscale/campaign/campaign_spec.hpp"
+#include "yieldscale/campaign/cost_model.hpp"
+#include "yieldscale/campaign/store.hpp"
+#include "yieldscale/campaign/work_plan.hpp"
+#include "yieldscale/cli/commands.hpp"
+#include "yieldscale/io/key_table.hpp"
+
+namespace ys::cli {
+
+int estimate_command(const std::vector<std::string>& args) {
+  std::string file;
+  std::vector<std::string> from;
+  int jobs = 1;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    if (a == "--jobs" || a == "--from") {
+      if (i + 1 >= args.size())
+        throw io::ConfigError(fmt::format("command line: '{}' needs a value", a));
+      const std::string v = args[++i];
+      if (a == "--from") {
+        from.push_back(v);
+        continue;
+      }
+      std::size_t used = 0;
+      try {
+        jobs = std::stoi(v, &used);
+      } catch (const std::exception&) {
+        used = 0;
+      }
+      if (used == 0 || used != v.size() || jobs < 1 || jobs > 1000000)
+        throw io::ConfigError(fmt::format(
+            "command line: --jobs '{}' is not allowed (allowed: integer, 1 <= jobs <= 1000000)", v));
+    } else if (a.rfind("--", 0) == 0) {
+      throw io::ConfigError(fmt::format("command line: 'campaign estimate' has no option '{}' "
+                                        "(allowed: --jobs N, --from DB_OR_DUMP)", a));
+    } else if (file.empty()) {
+      file = a;
+    } else {
+      throw io::ConfigError(fmt::format("command line: unexpected argument '{}'", a));
+    }
+  }
+  if (file.empty()) throw io::ConfigError("command line: 'campaign estimate' needs a campaign file");
+  const campaign::CampaignSpec spec = campaign::load_campaign(file);
+  // Calibration: the given stores or dumps, and this campaign's own database when it exists.
+  std::vector<campaign::CostSample> samples;
+  std::set<campaign::TrialKey> done;
+  std::set<std::pair<int, int>> packings;
+  if (std::filesystem::exists(spec.db_path)) {
+    const auto store = campaign::Store::open(spec.db_path, true);
+    done = store->done_trials();
+    packings = store->stored_packings();
+    from.push_back(spec.db_path);
+  }
+  for (const auto& f : from) {
+    auto s = campaign::load_cost_samples(f);
+    samples.insert(samples.end(), s.begin(), s.end());
+  }
+  const campaign::CostModel model(samples, spec.base.gamma_max);
+  const auto tasks = campaign::plan_work(spec, done, packings);
+  std::map<int, std::pair<long, double>> by_L;  // pending trials, CPU seconds
+  double total = 0.0, longest = 0.0;
+  for (const auto& t : tasks) {
+    double task_s = 0.0;
+    for (double sigma : t.sigmas) {
+      const Params p = spec.trial_params(t.L, sigma, t.trial);
+      task_s += model.shear_seconds(p);
+      ++by_L[t.L].first;
+    }
+    if (!t.stored) task_s += model.prep_seconds(spec.trial_params(t.L, t.sigmas.front(), t.trial));
+    by_L[t.L].second += task_s;
+    total += task_s;
+    longest = std::max(longest, task_s);
+  }
+  std::cout << fmt::format("campaign estimate: {} ({}D, {} of {} trials to run)\n", spec.name,
+                           spec.base.dim, campaign::pending_trials(tasks), spec.total_trials());
+  std::cout << "model: " << model.describe(spec.base.dim) << "\n";
+  if (model.samples(spec.base.dim) == 0)
+    std::cout << "  (no stored trials of this dimension to calibrate with: pass --from a "
+                 "campaign database or dump of the same boundaries, or run a few trials first)\n";
+  for (const auto& [L, v] : by_L)
+    std::cout << fmt::format("  L = {:>3}: {:>7} trials  {:>9.3f} CPU-hours\n", L, v.first,
+                             v.second / 3600.0);
+  const double wall = std::max(total / jobs, longest);
+  std::cout << fmt::format("total: {:.3f} CPU-hours; wall time on {} worker{}: {:.2f} hours "
+                           "(the longest single packing task: {:.2f} hours)\n",
+                           total / 3600.0, jobs, jobs == 1 ? "" : "s", wall / 3600.0,
+                           longest / 3600.0);
+  return 0;
+}
+
+}  // namespace ys::cli

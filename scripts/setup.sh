@@ -4,7 +4,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 PKGS=(cmake ninja-build g++ git libgtest-dev libbenchmark-dev libfmt-dev nlohmann-json3-dev libtomlplusplus-dev
-      libgsl-dev libsqlite3-dev sqlite3 libopenmpi-dev openmpi-bin python3-matplotlib
+      libgsl-dev libsqlite3-dev sqlite3 zlib1g-dev libopenmpi-dev openmpi-bin python3-matplotlib
       python3-numpy lammps)
 missing=()
 for p in "${PKGS[@]}"; do dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p"); done

@@ -20,3 +20,4 @@ foreach(room measure campaign analysis report perf)
     add_subdirectory(${room})
   endif()
 endforeach()
+

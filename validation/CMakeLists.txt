@@ -2,4 +2,9 @@
 add_executable(riverbed_profile riverbed_profile.cpp)
 target_link_libraries(riverbed_profile PRIVATE ys_engine)
 add_executable(shear_profile shear_profile.cpp)
-target_link_libraries(shear_profile PRIVATE ys_engine)
+target_link_libraries(shear_profile PRIVATE ys_engine ys_analysis)
+
+# Validation: the default wall and plate do not slip in flow (docs/boundaries.md; ~2 min).
+add_test(NAME validation.boundary_slip
+         COMMAND ${PROJECT_SOURCE_DIR}/tests/protocol/boundary_slip.sh $<TARGET_FILE:shear_profile>)
+set_tests_properties(validation.boundary_slip PROPERTIES LABELS validation TIMEOUT 900)

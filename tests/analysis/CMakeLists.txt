@@ -3,6 +3,7 @@ add_executable(test_analysis
   test_analyze.cpp
   test_collapse_quality.cpp
   test_ensemble_stats.cpp
+  test_flow_profile.cpp
   test_fss_scan.cpp
   test_kaplan_meier.cpp
   test_scaling_fit.cpp)

@@ -40,6 +40,11 @@ protocol::Packing jammed_packing(Params& p) {
   p.L = D == 2 ? 8 : 4;
   p.f_tol = 1e-6;
   p.seed = 11;
+  // The bounds below were calibrated on this packing between touching wall and plate lattices.
+  // (With the default gapped lattices the 3D fixture's head-to-tail difference is 2.2e-3 at
+  // dt_frac 0.05 and 1.6e-4 at 0.025, below its 3.5e-3 fluctuation: noise, not a drift.)
+  p.plate_spacing = 1.0;
+  p.wall_spacing = 1.0;
   return protocol::prepare(p);
 }
 

@@ -94,7 +94,9 @@ void round_trip(int dim, int L) {
   std::getline(in, l1);
   std::getline(in, l2);
   std::getline(in, first);
-  EXPECT_EQ(std::stol(l1), static_cast<long>(k.n_grains()) + (dim == 2 ? L : L * L) * 2);
+  const long nw = p.lattice_count(p.wall_spacing_effective()),
+             np = p.lattice_count(p.plate_spacing_effective());
+  EXPECT_EQ(std::stol(l1), static_cast<long>(k.n_grains()) + (dim == 2 ? nw + np : nw * nw + np * np));
   EXPECT_NE(l2.find("Properties=species:S:1:radius:R:1:pos:R:3:velo:R:3:force:R:3:kind:I:1"),
             std::string::npos);
   EXPECT_NE(l2.find("pbc=\"T F T\""), std::string::npos);
@@ -190,7 +192,8 @@ TEST(Snapshot, LammpsDataLayout) {
   const fs::path f = tmp("pk.data");
   io::write_lammps_data(f.string(), k, params_for(2, 6));
   const std::string t = slurp(f);
-  EXPECT_NE(t.find("\n48 atoms\n4 atom types\n"), std::string::npos);  // 36 grains + 6 + 6
+  // 36 grains + 4 wall + 4 plate particles (spacing 6/4 = 1.5 <= the default 1.8)
+  EXPECT_NE(t.find("\n44 atoms\n4 atom types\n"), std::string::npos);
   EXPECT_NE(t.find("\n0 6 xlo xhi\n-1 "), std::string::npos);
   EXPECT_NE(t.find("\n-0.5 0.5 zlo zhi\n"), std::string::npos);
   std::istringstream in(t.substr(t.find("Atoms # sphere")));
@@ -198,7 +201,7 @@ TEST(Snapshot, LammpsDataLayout) {
   std::getline(in, line);
   std::getline(in, line);
   int counts[5] = {0, 0, 0, 0, 0};
-  for (std::size_t i = 0; i < k.n_grains() + 12; ++i) {
+  for (std::size_t i = 0; i < k.n_grains() + 8; ++i) {
     std::getline(in, line);
     std::istringstream ls(line);
     long id;
@@ -215,8 +218,8 @@ TEST(Snapshot, LammpsDataLayout) {
     if (type == 3) { EXPECT_EQ(y, 0.0); }
     if (type == 4) { EXPECT_EQ(y, k.plate_y); }
   }
-  EXPECT_EQ(counts[3], 6);
-  EXPECT_EQ(counts[4], 6);
+  EXPECT_EQ(counts[3], 4);
+  EXPECT_EQ(counts[4], 4);
   EXPECT_EQ(counts[1] + counts[2], 36);
 }
 

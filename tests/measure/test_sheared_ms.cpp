@@ -37,8 +37,12 @@ void check_sheared(int L, double sigma) {
   const auto r = protocol::run_trial(p);
   ASSERT_EQ(r.outcome, protocol::Outcome::ms);
   EXPECT_DOUBLE_EQ(r.micro_final["sigma_xy_over_yy"].get<double>(), ratio);
-  // The isotropic start carries no mean shear stress: only finite-size noise (|.| ~ 0.002 here).
-  EXPECT_NEAR(r.micro_initial["sigma_xy_over_yy"].get<double>(), 0.0, 0.25 * sigma);
+  // The isotropic start carries no shear stress: exactly (to f_tol) with the boundary contacts,
+  // up to finite-size noise without them. Between the gapped wall and plate lattices part of the
+  // load runs through the grains nested in them, and that noise is larger: rms 0.015 at 3D L = 4
+  // over seeds 1-8 (0.003 between touching lattices); seed 5 has 0.027 (docs/boundaries.md).
+  EXPECT_NEAR(r.micro_initial["sigma_all_xy_over_yy"].get<double>(), 0.0, 1e-6);
+  EXPECT_NEAR(r.micro_initial["sigma_xy_over_yy"].get<double>(), 0.0, 0.5 * sigma);
   EXPECT_GT(r.micro_final["Z"].get<double>(), D == 2 ? 3.0 : 4.5);
 }
 

@@ -19,9 +19,12 @@ void check_ms_balance(const Params& p) {
   ASSERT_EQ(st.outcome, protocol::Outcome::ms) << st.reason;
   const auto& s = sim.system();
   for (std::size_t i = 0; i < s.n_grains; ++i) EXPECT_LE(norm(s.force[i]), p.f_tol) << i;
-  const double area = static_cast<double>(s.n_plate());
+  // The plate: round up L/spacing particles per periodic direction; its load is per unit area.
+  const double area = p.boundary_area();
   EXPECT_EQ(area, std::pow(p.L, D - 1));
-  // Force of the grains on the plate = -(tau, -p) L^(d-1) up to f_tol per plate particle.
+  EXPECT_EQ(static_cast<double>(s.n_plate()), std::pow(p.lattice_count(p.plate_spacing_effective()), D - 1));
+  EXPECT_LT(s.n_plate(), area);  // the default plate has gaps (docs/boundaries.md)
+  // Force of the grains on the plate = -(tau, -p) L^(d-1) up to f_tol per D^(d-1) of area.
   const auto& pl = sim.plate();
   EXPECT_NEAR(pl.f_contact[0], -p.sigma * area, p.f_tol * area);
   EXPECT_NEAR(pl.f_contact[1], 1.0 * area, p.f_tol * area);
@@ -97,6 +100,32 @@ TEST(Trial, CensoredAtGammaMax) {
   EXPECT_GE(r.gamma_ms, 0.3);
   EXPECT_LT(r.gamma_ms, 0.31);
   EXPECT_NE(r.reason.find("gamma_max"), std::string::npos);
+}
+
+// A flowing trial records its displacement profile by height (protocol/flow_profile.hpp): 8
+// bands, the plate's displacement, grains carried between the wall (at rest) and the plate.
+TEST(Trial, RecordsTheFlowProfile) {
+  Params p;
+  p.dim = 2;
+  p.L = 8;
+  p.sigma = 0.5;
+  p.gamma_max = 1.0;
+  p.seed = 2;
+  const auto r = protocol::run_trial(p);
+  const auto& f = r.flow_profile;
+  ASSERT_TRUE(f.is_object());
+  EXPECT_EQ(f["bands"].get<int>(), 8);
+  EXPECT_DOUBLE_EQ(f["plate_dx"].get<double>(), r.plate_dx);
+  const auto& d = f["disp"];
+  ASSERT_EQ(d.size(), 8u);
+  for (const auto& v : d) {
+    ASSERT_TRUE(v.is_number());
+    EXPECT_GT(v.get<double>(), -0.05 * r.plate_dx);
+    EXPECT_LT(v.get<double>(), 1.05 * r.plate_dx);
+  }
+  EXPECT_LT(d[0].get<double>(), 0.25 * r.plate_dx);  // the wall holds the bottom band
+  EXPECT_GT(d[7].get<double>(), 0.75 * r.plate_dx);  // the plate carries the top band
+  EXPECT_TRUE(protocol::to_json(r).contains("flow_profile"));
 }
 
 TEST(Trial, FailureIsAResultNotACrash) {

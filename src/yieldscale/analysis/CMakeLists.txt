@@ -7,6 +7,7 @@ add_library(ys_analysis STATIC
   estimator.cpp
   exponential_gof.cpp
   fss_entry.cpp
+  flow_profile.cpp
   fss_scan.cpp
   kaplan_meier.cpp
   lm_fit.cpp

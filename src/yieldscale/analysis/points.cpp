@@ -6,6 +6,7 @@
 
 #include "yieldscale/analysis/ensemble_stats.hpp"
 #include "yieldscale/analysis/exponential_gof.hpp"
+#include "yieldscale/analysis/flow_profile.hpp"
 #include "yieldscale/analysis/json_util.hpp"
 #include "yieldscale/analysis/kaplan_meier.hpp"
 #include "yieldscale/analysis/micro.hpp"
@@ -27,6 +28,7 @@ std::vector<PointGroup> group_points(const std::vector<TrialRecord>& records) {
     g.trials.gammas.push_back(r.gamma);
     g.trials.censored.push_back(r.status == TrialStatus::censored);
     if (r.status == TrialStatus::ms) g.ms_fields.push_back(&r.fields);
+    if (!r.flow.disp.empty()) g.flows.push_back(&r.flow);
   }
   std::vector<PointGroup> out;
   out.reserve(groups.size());
@@ -52,6 +54,8 @@ nlohmann::json point_json(const PointGroup& p, const AnalysisOptions& opt, std::
   for (const auto& [key, m] : micro_averages(p.ms_fields)) {
     micro[key] = {{"mean", num(m.mean)}, {"sem", num(m.sem)}, {"n", m.n}};
   }
+  nlohmann::json flow;  // null unless the trials recorded profiles
+  if (const auto pooled = pool_profiles(p.flows)) flow = to_json(*pooled);
   nlohmann::json cens = nlohmann::json::array();
   for (bool b : c) cens.push_back(b);
   const int n = static_cast<int>(g.size());
@@ -77,7 +81,8 @@ nlohmann::json point_json(const PointGroup& p, const AnalysisOptions& opt, std::
           {"gammas", num_array(g)},
           {"censored", cens},
           {"km", {{"t", num_array(km.t)}, {"S", num_array(km.S)}}},
-          {"micro", micro}};
+          {"micro", micro},
+          {"flow_profile", flow}};
 }
 
 }  // namespace ys::analysis

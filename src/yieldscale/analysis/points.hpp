@@ -17,6 +17,7 @@ struct PointGroup {
   PointTrials trials;  // MS and censored trials; failed ones are only counted
   int n_failed = 0;
   std::vector<const std::map<std::string, double>*> ms_fields;
+  std::vector<const FlowSample*> flows;  // MS and censored trials that recorded a profile
 };
 
 // Sorted by (geometry, dim, L, sigma).

@@ -4,6 +4,8 @@
 #include <map>
 #include <string>
 
+#include "yieldscale/analysis/flow_profile.hpp"
+
 namespace ys::analysis {
 
 enum class TrialStatus { ms, censored, failed };
@@ -22,6 +24,9 @@ struct TrialRecord {
   // R_xy_over_yy, lambda_x, lambda_z, rho_x, rho_z, Z, Sigma_i, and the same with suffix "_initial"
   // for the isotropic packing.
   std::map<std::string, double> fields;
+  // Simple shear: the stage's displacement by height band (analysis/flow_profile.hpp); empty
+  // when not recorded (riverbed, stores made before it was).
+  FlowSample flow;
 };
 
 }  // namespace ys::analysis

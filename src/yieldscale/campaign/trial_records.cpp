@@ -51,6 +51,7 @@ std::vector<analysis::TrialRecord> load_trial_records(const std::string& db_path
       r.geometry = it->value("geometry", r.geometry);
     add_scalars(result.value("micro_final", nlohmann::json()), "", r.fields);
     add_scalars(result.value("micro_initial", nlohmann::json()), "_initial", r.fields);
+    analysis::read_flow_sample(result.value("flow_profile", nlohmann::json()), r.flow);
     out.push_back(std::move(r));
   }
   return out;

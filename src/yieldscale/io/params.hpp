@@ -71,8 +71,8 @@ struct Params {
   double wall_spacing_effective() const {
     return wall_spacing > 0.0 ? wall_spacing : riverbed() ? 1.0 : default_wall_spacing(dim);
   }
-  static double default_plate_spacing(int d) { return d == 2 ? 1.0 : 1.0; }
-  static double default_wall_spacing(int d) { return d == 2 ? 1.0 : 1.0; }
+  static double default_plate_spacing(int d) { return d == 2 ? 1.8 : 1.35; }
+  static double default_wall_spacing(int d) { return d == 2 ? 1.8 : 1.35; }
   // Particles per periodic direction of a boundary lattice of nominal spacing s: the fewest whose
   // spacing L / count is at most s (s = 1: L, the touching lattice).
   int lattice_count(double s) const {

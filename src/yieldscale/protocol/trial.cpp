@@ -1,6 +1,7 @@
 #include "yieldscale/protocol/trial.hpp"
 
 #include <chrono>
+#include <numeric>
 
 #include "yieldscale/core/rng.hpp"
 #include "yieldscale/geometry/riverbed.hpp"
@@ -9,6 +10,7 @@
 #include "yieldscale/io/snapshot_extxyz.hpp"
 #include "yieldscale/io/snapshot_lammps.hpp"
 #include "yieldscale/measure/microstructure.hpp"
+#include "yieldscale/protocol/flow_profile.hpp"
 #include "yieldscale/version.hpp"
 
 namespace ys::protocol {
@@ -138,19 +140,28 @@ TrialResult shear_d(const Params& p, const Packing& k, const TrialOptions& opt) 
   auto strain = [x0, y0, river](const ShearSim<D>& s) {
     return river ? s.mean_displacement() : plate_strain(s, x0, y0);
   };
-  std::function<void(const ShearSim<D>&)> every;
-  if (!stem.empty() && opt.snapshot_every > 0)
-    every = [&](const ShearSim<D>& s) {
+  // Every `period` steps: the flow profile's sample (simple shear) and the snapshots.
+  const bool snapshots = !stem.empty() && opt.snapshot_every > 0;
+  FlowProfile profile;
+  const long every_profile = river ? 0 : FlowProfile::kSample;
+  const long period = snapshots ? (every_profile ? std::gcd(every_profile, opt.snapshot_every)
+                                                 : opt.snapshot_every)
+                                : every_profile;
+  auto every = [&](const ShearSim<D>& s) {
+    if (every_profile && s.steps() % every_profile == 0) profile.sample(s);
+    if (snapshots && s.steps() % opt.snapshot_every == 0)
       write_snapshot<D>(fmt::format("{}_step{:09d}", stem, s.steps()), s, p, "running");
-    };
+  };
   const StageLimits lim{p.f_tol, p.t_max, p.gamma_max};
-  r.shear = run_to_ms<D>(sim, lim, strain, stage_progress<D>(opt.progress, "shear"), every,
-                         opt.snapshot_every);
+  r.shear = run_to_ms<D>(sim, lim, strain, stage_progress<D>(opt.progress, "shear"),
+                         period > 0 ? std::function<void(const ShearSim<D>&)>(every) : nullptr,
+                         period);
   r.outcome = r.shear.outcome;
   r.reason = r.shear.reason;
   r.y_final = packing_height(sim, p);
   r.plate_dx = sim.plate().x[0] - x0;  // riverbed: 0 (no plate)
   r.gamma_ms = strain(sim);
+  if (!river) r.flow_profile = profile.to_json(sim.time(), r.plate_dx);
   if (opt.measure && r.outcome == Outcome::ms) r.micro_final = measure_state<D>(sim, p);
   if (!stem.empty()) write_snapshot<D>(stem + "_final", sim, p, to_string(r.outcome));
   return r;
@@ -235,6 +246,7 @@ nlohmann::json to_json(const TrialResult& r) {
   j["wall_s"] = r.wall_s;
   if (!r.micro_initial.is_null()) j["micro_initial"] = r.micro_initial;
   if (!r.micro_final.is_null()) j["micro_final"] = r.micro_final;
+  if (!r.flow_profile.is_null()) j["flow_profile"] = r.flow_profile;
   j["params"] = io::params_to_json(r.params);
   return j;
 }

@@ -46,6 +46,7 @@ struct TrialResult {
   StageResult prep, shear;
   double wall_s = 0.0;
   nlohmann::json micro_initial, micro_final;  // microstructure of the two MS packings (if measured)
+  nlohmann::json flow_profile;  // simple shear: displacement by height band (flow_profile.hpp)
 
   bool censored() const { return outcome == Outcome::censored; }
 };

@@ -1,13 +1,25 @@
-// Cross-check of our contact forces and virial against LAMMPS (label lammps). The packing (the
-// MS packing of the preparation stage, and the same packing compressed by 2 % in y so that the
-// per-grain net forces are large) is exported with io::write_lammps_data and run with `run 0`:
-//  * pair_style granular, normal hooke with k_n = K / D_ij per type pair, no damping, no
-//    tangential force: F = k_n (D_ij - r) = K (1 - r/D_ij), evaluated analytically -> per-contact
-//    forces, per-atom forces and the virial must agree to 1e-10 relative.
-//  * pair_style table linear with our law tabulated per D_ij: LAMMPS re-tabulates F/r on a grid
-//    uniform in r^2 and interpolates linearly, which is not exact for a law linear in r; the test
-//    prints the deviation reached (about 1e-11 with 2^20 points from 0.7 D_ij) and asserts 1e-10.
-// Skips (GTEST_SKIP) if lmp is not on PATH.
+// Cross-check of the engine against LAMMPS (label lammps). Skips (GTEST_SKIP) if lmp is not on
+// PATH. The packing (the MS packing of the preparation stage, and the same packing compressed by
+// 2 % in y so that the per-grain net forces are large) is exported with io::write_lammps_data.
+//  * Forces, `run 0`: the per-atom forces compared are the engine kernel's (the ShearSim the
+//    packing is loaded into evaluates them with contact/pair_kernel.hpp, passes A and B, as in a
+//    trial); per-contact forces and the virial are the measurement room's (measure::
+//    find_contacts, compute_microstructure). The masses LAMMPS assigns from the data file
+//    (atom_style sphere density) must equal the engine's.
+//    - pair_style granular, normal hooke with k_n = K / D_ij per type pair, no damping, no
+//      tangential force: F = k_n (D_ij - r) = K (1 - r/D_ij), evaluated analytically -> must
+//      agree to 1e-10 relative.
+//    - pair_style table linear with our law tabulated per D_ij: LAMMPS re-tabulates F/r on a grid
+//      uniform in r^2 and interpolates linearly, which is not exact for a law linear in r; the
+//      test prints the deviation reached (about 1e-11 with 2^20 points from 0.7 D_ij) and asserts
+//      1e-10.
+//  * Trajectory: the compressed packing under a shear load Sigma = 0.3 (above yield) is run
+//    kTrajSteps steps by the engine (ShearSim::step) and by LAMMPS from our data file with the
+//    same dt and drag (fix nve + fix viscous per type on the grains; the plate a fix rigid single
+//    body without rotation, with fix viscous and fix addforce for its drag and load). LAMMPS's
+//    fix viscous is explicit in both half kicks where ours is implicit in the second, a
+//    difference of O(dt B/m) relative in the velocities: positions must agree to
+//    kTrajTol times the largest grain displacement of the run (the test prints what it reached).
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -20,7 +32,7 @@
 #include "yieldscale/contact/pair_forces.hpp"
 #include "yieldscale/io/snapshot_lammps.hpp"
 #include "yieldscale/measure/microstructure.hpp"
-#include "yieldscale/neighbor/brute_force.hpp"
+#include "yieldscale/protocol/shear_sim.hpp"
 
 namespace ys {
 namespace {
@@ -31,19 +43,37 @@ bool have_lmp() { return std::system("command -v lmp > /dev/null 2>&1") == 0; }
 
 struct LmpResult {
   std::map<long, std::array<double, 3>> f;                            // id -> force
+  std::map<long, double> mass;                                        // id -> mass
   std::map<std::pair<long, long>, std::array<double, 3>> pair_force;  // (i, j) -> force on i
   std::array<double, 6> virial{};  // W_xx, yy, zz, xy, xz, yz = P * vol
 };
 
+// LAMMPS type of particle i (1 small, 2 large, 3 wall, 4 plate), as io::write_lammps_data
+// assigns them.
+template <int D>
+int lammps_type(const System<D>& sys, std::size_t i) {
+  double dmin = 1e300;
+  for (std::size_t k = 0; k < sys.n_grains; ++k) dmin = std::min(dmin, sys.diameter[k]);
+  return sys.kind[i] == Kind::wall ? 3 : sys.kind[i] == Kind::plate ? 4 : sys.diameter[i] > dmin ? 2 : 1;
+}
+
+// Per type: the diameter of its particles, read from the System (asserted unique per type).
+template <int D>
+std::array<double, 5> type_diameters(const System<D>& sys) {
+  std::array<double, 5> dt{};
+  for (std::size_t i = 0; i < sys.size(); ++i) {
+    const int t = lammps_type(sys, i);
+    if (dt[t] == 0.0) dt[t] = sys.diameter[i];
+    EXPECT_EQ(dt[t], sys.diameter[i]) << "type " << t << " holds two diameters";
+  }
+  for (int t = 1; t <= 4; ++t)
+    if (dt[t] == 0.0) dt[t] = dt[1];  // an absent type (e.g. monodisperse): any valid diameter
+  return dt;
+}
+
 template <int D>
 std::string type_diameters_input(const System<D>& sys, double K, bool table, const fs::path& dir) {
-  // Type diameters: 1 small, 2 large, 3 wall, 4 plate (as io::write_lammps_data assigns them).
-  double dmin = 1e300, dmax = 0;
-  for (std::size_t i = 0; i < sys.n_grains; ++i) {
-    dmin = std::min(dmin, sys.diameter[i]);
-    dmax = std::max(dmax, sys.diameter[i]);
-  }
-  const double dt[5] = {0, dmin, dmax, 1.0, 1.0};
+  const std::array<double, 5> dt = type_diameters(sys);
   std::string s;
   if (!table) {
     s += "pair_style granular\n";
@@ -94,7 +124,7 @@ LmpResult run_lammps(const System<D>& sys, const dynamics::Plate<D>& plate, doub
      << type_diameters_input(sys, K, table, dir)
      << "neighbor 0.3 bin\nneigh_modify exclude type 3 3 exclude type 4 4 exclude type 3 4\n"
      << "compute pl all pair/local fx fy fz\ncompute pp all property/local patom1 patom2\n"
-     << "dump d1 all custom 1 " << (dir / "atoms.dump").string() << " id fx fy fz\n"
+     << "dump d1 all custom 1 " << (dir / "atoms.dump").string() << " id mass fx fy fz\n"
      << "dump_modify d1 format float %.17g sort id\n"
      << "dump d2 all local 1 " << (dir / "pairs.dump").string()
      << " c_pp[1] c_pp[2] c_pl[1] c_pl[2] c_pl[3]\n"
@@ -124,7 +154,7 @@ LmpResult run_lammps(const System<D>& sys, const dynamics::Plate<D>& plate, doub
   }
   for (long id; af >> id;) {
     std::array<double, 3> f{};
-    af >> f[0] >> f[1] >> f[2];
+    af >> r.mass[id] >> f[0] >> f[1] >> f[2];
     r.f[id] = f;
   }
   std::ifstream pf(dir / "pairs.dump");
@@ -139,16 +169,23 @@ LmpResult run_lammps(const System<D>& sys, const dynamics::Plate<D>& plate, doub
 }
 
 template <int D>
-void compare(const System<D>& sys0, const dynamics::Plate<D>& plate, double K, bool table,
+void compare(const Params& p, const System<D>& sys0, const dynamics::Plate<D>& plate0, bool table,
              const std::string& tag, double tol) {
-  System<D> sys = sys0;
-  neighbor::NeighborList<D> nl;
-  neighbor::build_brute_force(sys, 1.5, nl);
-  contact::compute_contact_forces(sys, nl, contact::LinearSpring{K});  // the engine's kernel
+  // Loaded into a ShearSim, as a trial loads a packing: its constructor evaluates the forces with
+  // the engine kernel (and sorts the grains: the exported order is the sim's).
+  const protocol::ShearSim<D> sim(p, sys0, plate0);
+  const System<D>& sys = sim.system();
+  const dynamics::Plate<D>& plate = sim.plate();
+  const double K = p.K();
   const auto c = measure::find_contacts(sys, K);
   const auto m = measure::compute_microstructure(sys, plate.x[1], K);
   const LmpResult r = run_lammps(sys, plate, K, table, tag);
   ASSERT_EQ(r.f.size(), sys.size());
+  // Masses read from the data file (atom_style sphere: diameter and density).
+  double dmass = 0.0;
+  for (std::size_t i = 0; i < sys.size(); ++i)
+    dmass = std::max(dmass, std::abs(r.mass.at(static_cast<long>(i) + 1) / sys.mass[i] - 1.0));
+  EXPECT_LT(dmass, 1e-14) << "LAMMPS masses differ from the engine's (relative " << dmass << ")";
   // Per contact (LAMMPS reports the force on patom1).
   double fscale = 0.0;
   std::size_t n_c = 0;
@@ -200,14 +237,136 @@ void crosscheck(int L, bool table, double tol) {
   const auto pr = testing_ms::prepare_sim<D>(p);
   ASSERT_EQ(pr.st.outcome, protocol::Outcome::ms);
   const std::string kind = table ? "table" : "granular";
-  compare<D>(pr.sim->system(), pr.sim->plate(), p.K(), table,
-             fmt::format("{}d_L{}_ms_{}", D, L, kind), tol);
+  compare<D>(p, pr.sim->system(), pr.sim->plate(), table, fmt::format("{}d_L{}_ms_{}", D, L, kind),
+             tol);
   // Compressed by 2 % in y (grains and plate): large net forces per grain.
   System<D> s = pr.sim->system();
   dynamics::Plate<D> plate = pr.sim->plate();
   for (auto& x : s.pos) x[1] *= 0.98;
   plate.x[1] *= 0.98;
-  compare<D>(s, plate, p.K(), table, fmt::format("{}d_L{}_compressed_{}", D, L, kind), tol);
+  compare<D>(p, s, plate, table, fmt::format("{}d_L{}_compressed_{}", D, L, kind), tol);
+}
+
+
+constexpr long kTrajSteps = 400;
+constexpr double kTrajTol = 2e-2;  // see the header: explicit (LAMMPS) vs implicit (ours) drag
+
+// The engine and LAMMPS run kTrajSteps steps from the same state (the compressed MS packing at rest
+// under the shear load Sigma); grains are compared by position (the engine sorts its grains at
+// neighbour rebuilds, swapping only grains of the same diameter), the plate by its displacement.
+template <int D>
+void trajectory(int L) {
+  if (!have_lmp()) GTEST_SKIP() << "lmp (LAMMPS) is not on PATH";
+  const Params p = testing_ms::small_params(D, L);
+  const auto pr = testing_ms::prepare_sim<D>(p);
+  ASSERT_EQ(pr.st.outcome, protocol::Outcome::ms);
+  System<D> s0 = pr.sim->system();
+  dynamics::Plate<D> plate0 = pr.sim->plate();
+  for (auto& x : s0.pos) x[1] *= 0.98;
+  plate0.x[1] *= 0.98;
+  for (auto& v : s0.vel) v = Vec<D>{};
+  plate0.v = Vec<D>{};
+  const double sigma = 0.3;
+  plate0.set_load(sigma, 1.0, static_cast<double>(s0.n_plate()));
+  protocol::ShearSim<D> sim(p, s0, plate0);
+  const System<D> start = sim.system();  // the order LAMMPS ids follow
+  const Vec<D> plate_start = sim.plate().x;
+  const std::string tag = fmt::format("traj{}d_L{}", D, L);
+  const fs::path dir = fs::temp_directory_path() / ("ys_lammps_" + tag);
+  fs::create_directories(dir);
+  io::write_lammps_data<D>((dir / "pk.data").string(), start, sim.plate());
+
+  // Per-type drag and the plate's per-atom share of its mass, drag and load.
+  std::array<double, 5> drag{};
+  for (std::size_t i = 0; i < start.n_grains; ++i) {
+    const int t = lammps_type(start, i);
+    if (drag[t] == 0.0) drag[t] = start.drag[i];
+    ASSERT_EQ(drag[t], start.drag[i]) << "drag differs within type " << t;
+  }
+  if (drag[2] == 0.0) drag[2] = drag[1];
+  const double np = static_cast<double>(start.n_plate());
+  for (std::size_t k = start.plate_begin; k < start.size(); ++k)
+    ASSERT_DOUBLE_EQ(start.mass[k] * np, sim.plate().mass) << "plate mass = sum of its particles'";
+  const Vec<D> fext = sim.plate().f_ext;
+  std::ofstream in(dir / "in.traj");
+  in << "units lj\ndimension " << D << "\nboundary p f p\natom_style sphere\n"
+     << "atom_modify map array\ncomm_modify vel yes\n"
+     << "read_data " << (dir / "pk.data").string() << "\n"
+     << type_diameters_input(start, p.K(), false, dir)
+     << "neighbor " << p.skin << " bin\nneigh_modify delay 0 every 1 check yes "
+     << "exclude type 3 3 exclude type 4 4 exclude type 3 4\n"
+     << "group grains type 1 2\ngroup plate type 4\n"
+     << fmt::format("timestep {:.17g}\n", p.dt())
+     << "fix integrate grains nve\n"
+     << fmt::format("fix drag grains viscous {:.17g} scale 2 {:.17g}\n", drag[1], drag[2] / drag[1])
+     << fmt::format("fix pdrag plate viscous {:.17g}\n", sim.plate().drag / np)
+     << fmt::format("fix pload plate addforce {:.17g} {:.17g} {:.17g}\n", fext[0] / np,
+                    fext[1] / np, D == 3 ? fext[D == 3 ? 2 : 0] / np : 0.0)
+     << "fix rigid plate rigid single force * on on " << (D == 3 ? "on" : "off")
+     << " torque * off off off\n"
+     << (D == 2 ? "fix flat all enforce2d\n" : "")
+     << "compute pcm plate com\nthermo_style custom step c_pcm[1] c_pcm[2] c_pcm[3]\n"
+     << "thermo_modify format float %.17g\n"
+     << "variable x0 equal c_pcm[1]\nvariable y0 equal c_pcm[2]\nvariable z0 equal c_pcm[3]\n"
+     << "run 0\nprint \"PLATE0 $(v_x0:%.17g) $(v_y0:%.17g) $(v_z0:%.17g)\"\n"
+     << "run " << kTrajSteps << "\n"
+     << "print \"PLATE1 $(v_x0:%.17g) $(v_y0:%.17g) $(v_z0:%.17g)\"\n"
+     << "write_dump all custom " << (dir / "final.dump").string()
+     << " id xu yu zu modify format float %.17g sort id\n";
+  in.close();
+  const std::string cmd = fmt::format(
+      "cd '{}' && lmp -echo none -screen none -log log.lammps -in in.traj", dir.string());
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << "lmp failed; see " << (dir / "log.lammps");
+  for (long n = 0; n < kTrajSteps; ++n) sim.step();
+
+  std::array<double, 3> pc0{}, pc1{};
+  std::ifstream log(dir / "log.lammps");
+  for (std::string line; std::getline(log, line);) {
+    std::istringstream ls(line.size() > 7 ? line.substr(7) : std::string());
+    if (line.rfind("PLATE0 ", 0) == 0) ls >> pc0[0] >> pc0[1] >> pc0[2];
+    if (line.rfind("PLATE1 ", 0) == 0) ls >> pc1[0] >> pc1[1] >> pc1[2];
+  }
+  std::map<long, std::array<double, 3>> xl;
+  std::ifstream df(dir / "final.dump");
+  std::string line;
+  while (std::getline(df, line) && line.rfind("ITEM: ATOMS", 0) != 0) {
+  }
+  for (long id; df >> id;) df >> xl[id][0] >> xl[id][1] >> xl[id][2];
+  ASSERT_EQ(xl.size(), start.size());
+
+  // Each LAMMPS grain against the engine grain of the same diameter nearest to it (periodic x, z).
+  const System<D>& now = sim.system();
+  auto dist = [&](const Vec<D>& a, const std::array<double, 3>& b) {
+    double d2 = 0.0;
+    for (int k = 0; k < D; ++k) {
+      double dx = a[k] - b[k];
+      if (k != 1) dx -= now.box.L * std::round(dx / now.box.L);
+      d2 += dx * dx;
+    }
+    return std::sqrt(d2);
+  };
+  double err = 0.0, moved = 0.0;
+  for (std::size_t i = 0; i < start.n_grains; ++i) {
+    const auto& xi = xl.at(static_cast<long>(i) + 1);
+    moved = std::max(moved, dist(start.pos[i], xi));
+    double best = 1e300;
+    for (std::size_t j = 0; j < now.n_grains; ++j)
+      if (now.diameter[j] == start.diameter[i]) best = std::min(best, dist(now.pos[j], xi));
+    err = std::max(err, best);
+  }
+  double perr = 0.0, pmoved = 0.0;
+  for (int k = 0; k < D; ++k) {
+    const int lk = k;  // LAMMPS com components x, y, z
+    const double ours = sim.plate().x[k] - plate_start[k], theirs = pc1[lk] - pc0[lk];
+    perr = std::max(perr, std::abs(ours - theirs));
+    pmoved = std::max(pmoved, std::abs(ours));
+  }
+  std::printf("[ %s ] %ld steps, dt %.4g: largest grain displacement %.3e, max |x_lammps - x_ours| "
+              "%.3e (%.3e of it); plate moved %.3e, |dx_plate| %.3e (%.3e of it)\n",
+              tag.c_str(), kTrajSteps, p.dt(), moved, err, err / moved, pmoved, perr, perr / pmoved);
+  EXPECT_GT(moved, 0.01) << "the run must move the grains for the check to mean anything";
+  EXPECT_LT(err, kTrajTol * moved);
+  EXPECT_LT(perr, kTrajTol * pmoved);
 }
 
 TEST(Lammps, Granular2D) { crosscheck<2>(6, false, 1e-10); }
@@ -215,6 +374,8 @@ TEST(Lammps, Granular3D) { crosscheck<3>(4, false, 1e-10); }
 // Tabulated: LAMMPS interpolates F/r linearly in r^2 (2^20 points from 0.7 D_ij): reaches ~1e-11.
 TEST(Lammps, Table2D) { crosscheck<2>(6, true, 1e-10); }
 TEST(Lammps, Table3D) { crosscheck<3>(4, true, 1e-10); }
+TEST(Lammps, Trajectory2D) { trajectory<2>(6); }
+TEST(Lammps, Trajectory3D) { trajectory<3>(4); }
 
 }  // namespace
 }  // namespace ys

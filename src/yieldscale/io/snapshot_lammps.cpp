@@ -1,5 +1,6 @@
 #include "yieldscale/io/snapshot_lammps.hpp"
 
+#include <algorithm>
 #include <numbers>
 
 #include "yieldscale/io/snapshot_common.hpp"
@@ -15,11 +16,19 @@ void write_lammps_data(const std::string& path, const System<D>& sys,
   double dmin = 0.0;
   for (std::size_t i = 0; i < sys.n_grains; ++i)
     dmin = i == 0 ? sys.diameter[i] : std::min(dmin, sys.diameter[i]);
+  // y extent from the particles themselves (no assumption on the wall and plate lattices): one
+  // largest diameter of room below the lowest and above the highest particle.
+  double ylo = 0.0, yhi = 0.0;
+  for (std::size_t i = 0; i < sys.size(); ++i) {
+    const double lo = sys.pos[i][1] - sys.diameter[i], hi = sys.pos[i][1] + sys.diameter[i];
+    ylo = i == 0 ? lo : std::min(ylo, lo);
+    yhi = i == 0 ? hi : std::max(yhi, hi);
+  }
   std::string out = fmt::format(
       "LAMMPS data file (yieldscale snapshot, dim {}, L {}, plate_x {}, plate_y {}; atom_style "
-      "sphere)\n\n{} atoms\n4 atom types\n\n",
+      "sphere; density = m / (pi d^3 / 6) in 2D too)\n\n{} atoms\n4 atom types\n\n",
       D, real(L), real(plate.x[0]), real(plate.x[1]), sys.size());
-  out += fmt::format("0 {} xlo xhi\n{} {} ylo yhi\n", real(L), real(-1.0), real(plate.x[1] + 1.0));
+  out += fmt::format("0 {} xlo xhi\n{} {} ylo yhi\n", real(L), real(ylo), real(yhi));
   out += D == 3 ? fmt::format("0 {} zlo zhi\n", real(L)) : std::string("-0.5 0.5 zlo zhi\n");
   out += "\nAtoms # sphere\n\n";
   for (std::size_t i = 0; i < sys.size(); ++i) {
@@ -30,7 +39,9 @@ void write_lammps_data(const std::string& path, const System<D>& sys,
                      : sys.kind[i] == Kind::plate ? 4
                      : d > dmin                   ? 2
                                                   : 1;
-    const double density = sys.mass[i] / measure::sphere_volume(D, d);
+    // read_data sets m = density * (4/3) pi r^3 whatever the dimension (LAMMPS 29 Sep 2021, the
+    // Debian 12 package 20220106): the density of a disk is per sphere volume as well.
+    const double density = sys.mass[i] / measure::sphere_volume(3, d);
     out += fmt::format("{} {} {} {} {} {} {}\n", i + 1, type, real(d), real(density), real(x[0]),
                        real(x[1]), D == 3 ? real(x[D == 3 ? 2 : 0]) : std::string("0"));
   }

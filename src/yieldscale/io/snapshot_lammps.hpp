@@ -1,10 +1,14 @@
 // LAMMPS data file of a packing (read_data; atom_style sphere: id type diameter density x y z),
-// for cross-checks and for running the same packing in LAMMPS (shared/bench/lammps).
+// for cross-checks and for running the same packing in LAMMPS (bench/lammps).
 //   types: 1 small grain, 2 large grain (diameter > the smallest grain diameter), 3 wall, 4 plate;
-//   density = m / v_d(D) with m = D^d (v_d the sphere volume; in 2D LAMMPS reads the density of
-//   atom_style sphere as mass per area), so the LAMMPS masses equal the engine's.
-//   box: x in [0, L], y in [-1, plate_y + 1] (use boundary p f p), z in [0, L] (3D) or
-//   [-0.5, 0.5] (2D, every z = 0). A Velocities section follows (id vx vy vz 0 0 0).
+//   density = m / (pi d^3 / 6) in 2D and 3D: LAMMPS read_data (atom_style sphere) sets the mass
+//   to density * (4/3) pi r^3 in either dimension (checked with LAMMPS 29 Sep 2021 update 2, the
+//   Debian 12 package 20220106, by tests/io/test_lammps_crosscheck.cpp), so the LAMMPS masses
+//   equal the engine's (m = d^d for grains). A LAMMPS that read 2D densities per area would need
+//   `set type N mass M` after read_data.
+//   box: x in [0, L], y from one largest diameter below the lowest particle to one above the
+//   highest (use boundary p f p), z in [0, L] (3D) or [-0.5, 0.5] (2D, every z = 0). A
+//   Velocities section follows (id vx vy vz 0 0 0).
 // Atom id = engine index + 1. Reals with %.17g. A trivial text format: plain C++.
 #pragma once
 #include <string>

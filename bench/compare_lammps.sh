@@ -1,14 +1,14 @@
 #!/bin/bash
-# Side-by-side throughput of the shear stage: yieldscale and LAMMPS (Debian package lammps, scripts
-# of ../shared/bench/lammps) on the same MS packing, same dt (t_c/20), same skin, Sigma = 0.1,
-# one core each, in one invocation. Prints grain-steps per second for both and the ratio.
+# Side-by-side throughput of the shear stage: yieldscale and LAMMPS (Debian package lammps, the
+# inputs in bench/lammps: same law, plate, drag, dt = t_c/20 and skin) on the same MS packing,
+# Sigma = 0.1, one core each, in one invocation. Prints grain-steps per second for both and the
+# ratio.
 #   bench/compare_lammps.sh [build_dir] [cases]     cases: "dim:L:steps ..." (default below)
 set -eu
 here=$(cd "$(dirname "$0")" && pwd)
 build=${1:-$here/../build}
 CASES=${2:-"2:20:200000 2:40:50000 3:10:50000 3:16:20000"}
-peer=${PEER_DIR:-$here/../../shared/bench/lammps}
-[ -d "$peer" ] || peer=$here/../shared/bench/lammps
+peer=${PEER_DIR:-$here/lammps}
 command -v lmp >/dev/null || { echo "lmp not found: apt-get install lammps"; exit 2; }
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT

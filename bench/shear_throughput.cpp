@@ -1,5 +1,5 @@
 // Whole-run throughput of the plate-driven shear stage (issue #2/#6 workload): prepare an MS
-// packing (or reuse one), write it as a LAMMPS data file for the peer (../shared/bench/lammps,
+// packing (or reuse one), write it as a LAMMPS data file for the peer (bench/lammps/in.shear,
 // atom_style atomic, types 1 small, 2 large, 3 wall, 4 plate), then time a fixed number of shear
 // steps at Sigma from that packing and print grain-steps per second.
 //   shear_throughput DIM L STEPS OUT_DATA [SIGMA=0.1] [SKIN=0.1] [PREP_FTOL=1e-4]
@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <algorithm>
 #include <fstream>
 #include <string>
 
@@ -52,10 +53,15 @@ void write_lammps_atomic(const std::string& path, const ys::protocol::ShearSim<D
   std::ofstream out(path);
   const double L = s.box.L;
   const double ytop = sim.plate().x[1] + 0.5 * L + 5.0;
+  double ylo = 0.0;  // one diameter below the lowest particle (no assumption on the wall lattice)
+  for (std::size_t i = 0; i < s.size(); ++i) ylo = std::min(ylo, s.pos[i][1] - s.diameter[i]);
   out << "yieldscale packing for the LAMMPS peer\n\n" << s.size() << " atoms\n4 atom types\n\n";
-  out << fmt::format("0 {:.17g} xlo xhi\n-1 {:.17g} ylo yhi\n", L, ytop);
+  out << fmt::format("0 {:.17g} xlo xhi\n{:.17g} {:.17g} ylo yhi\n", L, ylo, ytop);
   out << (D == 3 ? fmt::format("0 {:.17g} zlo zhi\n", L) : std::string("-0.5 0.5 zlo zhi\n"));
-  out << fmt::format("\nMasses\n\n1 1\n2 {:.17g}\n3 1\n4 1\n\nAtoms # atomic\n\n", std::pow(ratio, D));
+  // Plate particles share the plate mass M = m L^(d-1) (bench/lammps/in.shear also spreads the
+  // plate's drag and load over however many particles it has).
+  out << fmt::format("\nMasses\n\n1 1\n2 {:.17g}\n3 1\n4 {:.17g}\n\nAtoms # atomic\n\n",
+                     std::pow(ratio, D), sim.plate().mass / static_cast<double>(s.n_plate()));
   for (std::size_t i = 0; i < s.size(); ++i) {
     int type = s.kind[i] == ys::Kind::wall ? 3 : s.kind[i] == ys::Kind::plate ? 4 : (s.diameter[i] > 1.0 ? 2 : 1);
     auto x = s.pos[i];

@@ -1,5 +1,5 @@
 """Kaplan-Meier survival S(gamma_ms) = P(gamma_ms > gamma), beyond the paper: the
-censoring-aware view of the Fig. 2a,b distributions (PROTOCOL.md, "Ensemble analysis").
+censoring-aware view of the Fig. 2a,b distributions (docs/protocol.md, "Ensemble analysis").
 
 Same two Sigma values as Fig. 2a,b; one step curve per L from points[].km, the KM median
 marked, and the exponential survival exp(-g/<g>_ML) dashed for comparison.

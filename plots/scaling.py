@@ -1,4 +1,4 @@
-"""The fitted finite-size-scaling form, as a report draws it (PROTOCOL.md, analysis-json.md).
+"""The fitted finite-size-scaling form, as a report draws it (docs/protocol.md, analysis-json.md).
 
 One branch (paper Eq. B1, Fig. 7):  <g>^-1 = L^(-beta/nu) G(x),  x = (Sigma - Sigma_c) L^(1/nu),
 with log G = a0 + a1 x + a2 x^2 + a3 x^3 (natural log) from fss.best.poly.

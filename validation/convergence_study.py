@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Convergence study of PROTOCOL.md: ensemble mean gamma_ms (with standard error) for one 2D
+"""Convergence study of docs/protocol.md: ensemble mean gamma_ms (with standard error) for one 2D
 (Sigma, L) near Sigma_c at f_tol = 1e-5 .. 1e-8 and at dt and dt/2.
 
     validation/convergence_study.py [--ys build/yieldscale] [--trials 60] [--jobs 2]

@@ -1,4 +1,4 @@
-// The contact law against analytic values (PROTOCOL.md: F = K (1 - r/D_ij), zero beyond contact),
+// The contact law against analytic values (docs/protocol.md: F = K (1 - r/D_ij), zero beyond contact),
 // F = -dU/dr numerically, and Newton's third law through the pair loop, in 2D and 3D.
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// The riverbed geometry (PROTOCOL.md "Riverbed geometry (2D)"): body force b_i = -m_i g' y_hat +
+// The riverbed geometry (docs/protocol.md "Riverbed geometry (2D)"): body force b_i = -m_i g' y_hat +
 // B_i v0 (y_i/H) x_hat with the integrator's drag -B_i v_i, no plate. A settled bed carries its
 // weight on the wall; the fluid force at rest is B v0 y/H; a free grain relaxes to the fluid
 // velocity v0 y/H at rate B/m; small Sigma' stops, large Sigma' is censored at the displacement
@@ -303,7 +303,7 @@ TEST(Riverbed, NoSlipBedAtMsHoldsItsBottomLayer) {
 
 TEST(Riverbed, BottomWallChoiceIsValidated) {
   // Unset, the bottom follows the geometry: the paper's no-slip boundary for the riverbed,
-  // PROTOCOL.md's fixed disks for simple shear; a value set wins; results record what ran.
+  // docs/protocol.md's fixed disks for simple shear; a value set wins; results record what ran.
   Params shear;
   EXPECT_EQ(shear.bottom_wall_effective(), "rough");
   EXPECT_FALSE(shear.no_slip_bottom());

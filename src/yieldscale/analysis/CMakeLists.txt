@@ -1,4 +1,4 @@
-# Ensemble analysis and finite-size scaling (PROTOCOL.md "Ensemble analysis").
+# Ensemble analysis and finite-size scaling (docs/protocol.md "Ensemble analysis").
 add_library(ys_analysis STATIC
   analyze.cpp
   bootstrap.cpp

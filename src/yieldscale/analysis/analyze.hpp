@@ -1,5 +1,5 @@
 // `yieldscale analyze`: per-point ensemble statistics, finite-size-scaling fits, and the
-// analysis.json contract (docs/analysis-json.md; PROTOCOL.md "Ensemble analysis").
+// analysis.json contract (docs/analysis-json.md; docs/protocol.md "Ensemble analysis").
 #pragma once
 #include <cstdint>
 #include <map>

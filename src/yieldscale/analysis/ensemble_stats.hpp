@@ -1,4 +1,4 @@
-// Per-point ensemble statistics (PROTOCOL.md "Ensemble analysis"; censoring rule in
+// Per-point ensemble statistics (docs/protocol.md "Ensemble analysis"; censoring rule in
 // "Mechanically stable (MS) criterion": censored trials are kept and treated honestly).
 #pragma once
 #include <limits>

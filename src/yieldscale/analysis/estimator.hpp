@@ -1,5 +1,5 @@
 // The per-point mean that the finite-size-scaling fits use, and its standard error e_i
-// (PROTOCOL.md "Ensemble analysis": say which estimator each fit used).
+// (docs/protocol.md "Ensemble analysis": say which estimator each fit used).
 #pragma once
 #include <string>
 #include <vector>

@@ -1,4 +1,4 @@
-// Check of the exponential form P(g) = <g>^-1 exp(-g/<g>) (PROTOCOL.md "Ensemble analysis").
+// Check of the exponential form P(g) = <g>^-1 exp(-g/<g>) (docs/protocol.md "Ensemble analysis").
 // Statistic: Kolmogorov-Smirnov distance between the Kaplan-Meier CDF (the empirical CDF when
 // nothing is censored) and the exponential CDF with the censored MLE mean, over the observed
 // range. The mean is estimated from the data, so the p-value comes from a parametric bootstrap

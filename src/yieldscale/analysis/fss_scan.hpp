@@ -1,4 +1,4 @@
-// Scan of the fit window (paper App. B; PROTOCOL.md "Ensemble analysis"): X_max over
+// Scan of the fit window (paper App. B; docs/protocol.md "Ensemble analysis"): X_max over
 // X = |Sigma - Sigma_c|/Sigma_c and L_min over the sizes; summary over the good fits.
 #pragma once
 #include <cstddef>

@@ -1,5 +1,5 @@
 // Kaplan-Meier estimate of the survival S(t) = P(gamma_ms > t) with right-censored trials
-// (PROTOCOL.md "Ensemble analysis": estimators that assume no distributional form).
+// (docs/protocol.md "Ensemble analysis": estimators that assume no distributional form).
 #pragma once
 #include <vector>
 

@@ -1,4 +1,4 @@
-// Ensemble averages of the microstructure fields of the MS packings (PROTOCOL.md
+// Ensemble averages of the microstructure fields of the MS packings (docs/protocol.md
 // "Measurements at every MS packing"): mean, sem and count of each field over the MS trials
 // of a point that carry it.
 #pragma once

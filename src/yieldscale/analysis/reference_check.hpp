@@ -22,7 +22,7 @@ struct ReferenceCheck {
   double x_max = 0.0;
 };
 
-// PROTOCOL.md "Reference values": {"shear2": {"sigma_c": [value, uncertainty], ...}, ...}.
+// docs/protocol.md "Reference values": {"shear2": {"sigma_c": [value, uncertainty], ...}, ...}.
 nlohmann::json reference_table();
 
 // The reference (Sigma_c, nu, beta/nu) values for a geometry ("shear", "riverbed") and dim.

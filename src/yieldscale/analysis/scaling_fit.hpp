@@ -1,4 +1,4 @@
-// Finite-size-scaling fit of the per-point means (PROTOCOL.md "Ensemble analysis", paper
+// Finite-size-scaling fit of the per-point means (docs/protocol.md "Ensemble analysis", paper
 // App. B): <g>^-1 = L^(-beta/nu) G(x), x = (Sigma - Sigma_c) L^(1/nu), with
 // log(<g>^-1 L^(beta/nu)) = a0 + a1 x + a2 x^2 + a3 x^3. (The appendix prints L^(-1/nu) in
 // x; the main-text form (1) and docs/analysis-json.md give L^(+1/nu), which is used here.)

@@ -1,4 +1,4 @@
-// yieldscale report campaign.db -o DIR: analysis plus the figures of PROTOCOL.md and a
+// yieldscale report campaign.db -o DIR: analysis plus the figures of docs/protocol.md and a
 // self-contained HTML page (DIR/index.html), drawn by plots/make_report.py with matplotlib.
 #include <cstdlib>
 #include <filesystem>

@@ -2,7 +2,7 @@
 // (2003); Clark et al., App. A, Eq. for F^c_ij):
 //   F_ij = K (1 - r_ij/D_ij) theta(1 - r_ij/D_ij) r_hat_ij,   U_ij = (K D_ij / 2) (1 - r_ij/D_ij)^2
 // with D_ij the mean diameter and the force on i pointing away from j. The paper also writes
-// K (D_ij/r_ij - 1); PROTOCOL.md fixes the linear-in-overlap form used here, and
+// K (D_ij/r_ij - 1); docs/protocol.md fixes the linear-in-overlap form used here, and
 // tests/contact pins it. Grain-grain, grain-wall and grain-plate contacts all use this law.
 #pragma once
 

@@ -1,5 +1,5 @@
 // The simulation cell: periodic with length L in x (and z in 3D), open in y (the loading
-// direction, bounded by the wall and the plate). PROTOCOL.md "Simple-shear geometry".
+// direction, bounded by the wall and the plate). docs/protocol.md "Simple-shear geometry".
 // `bulk` makes y periodic too (a cube of side L without wall or plate: benchmarks and bulk
 // studies); the shear geometry never sets it.
 #pragma once

@@ -1,4 +1,4 @@
-// Position-dependent body force of the riverbed (PROTOCOL.md "Riverbed geometry (2D)"; paper
+// Position-dependent body force of the riverbed (docs/protocol.md "Riverbed geometry (2D)"; paper
 // App. A.2), in the units g' = 1, B = Gamma', v0 = Sigma'/Gamma':
 //   b_i = -m_i g' y_hat + B_i v0 (y_i / H) x_hat,   H = 5 D, y_i = height above the wall centres.
 // The fluid drag -B_i v_i is the integrator's own (implicit) drag, so b_i is the fluid force on

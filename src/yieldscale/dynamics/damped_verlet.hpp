@@ -1,5 +1,5 @@
 // Velocity Verlet with linear drag -B v, drag explicit in the first and implicit in the second
-// half kick (PROTOCOL.md "Integration"); second order in dt, exact energy decay rate B/m for a
+// half kick (docs/protocol.md "Integration"); second order in dt, exact energy decay rate B/m for a
 // free particle to O(dt^2):
 //   v(t+dt/2) = v(t) (1 - dt B/2m) + (dt/2m) F(t)
 //   x(t+dt)   = x(t) + dt v(t+dt/2)

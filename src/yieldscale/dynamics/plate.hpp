@@ -1,5 +1,5 @@
 // The stress-controlled top plate: a rigid body made of the system's plate particles, translating
-// in every direction, no rotation (PROTOCOL.md; App. A, Eq. "Wall Motion"):
+// in every direction, no rotation (docs/protocol.md; App. A, Eq. "Wall Motion"):
 //   M a = sum_contacts F + F_ext - B_plate v,   M = m L^(d-1), B_plate = B L^(d-1),
 //   F_ext = (tau x_hat - p y_hat) L^(d-1).
 #pragma once

@@ -1,4 +1,4 @@
-// Builder for the 2D riverbed geometry (PROTOCOL.md "Riverbed geometry (2D)"): x periodic with
+// Builder for the 2D riverbed geometry (docs/protocol.md "Riverbed geometry (2D)"): x periodic with
 // length L, the same rough fixed bottom wall of L small particles at y = 0 as simple shear, no top
 // boundary (zero plate particles), N = 5L grains, floor(N/2) small (D = 1) and the rest large
 // (ratio 1.4), m_i = D_i^2. The sparse start reuses geometry::place_sparse below a virtual lid

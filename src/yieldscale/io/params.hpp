@@ -1,4 +1,4 @@
-// Every physical and numerical parameter of one trial, with the paper's defaults (PROTOCOL.md),
+// Every physical and numerical parameter of one trial, with the paper's defaults (docs/protocol.md),
 // in the simulation units p = D = m = 1 (so K = kappa, B = Gamma). Set through the key table
 // (io/key_table.hpp) from TOML or the command line; never filled field by field by callers that
 // skip validation.
@@ -24,7 +24,7 @@ struct Params {
                                         // them has no tangential motion (shear_sim.hpp); unset =
                                         // by geometry (bottom_wall_effective)
   double fluid_height = 5.0;            // riverbed: H, the height (units D, above the wall centres)
-                                        // where the fluid velocity is v0 (PROTOCOL.md: 5)
+                                        // where the fluid velocity is v0 (docs/protocol.md: 5)
   double f_tol = 1e-5;                  // MS tolerance on net forces, units p D^(d-1) (validation.md)
   double dt_frac = 0.05;                // dt = dt_frac * t_c, t_c = pi sqrt(m_eff/K), small pair
   double gamma_max = 10.0;              // censor the shear stage at this strain (riverbed: at
@@ -39,16 +39,16 @@ struct Params {
   double K() const { return kappa; }
   double B() const { return Gamma; }
   double ratio() const { return size_ratio > 0.0 ? size_ratio : (dim == 2 ? 1.4 : 1.2); }
-  // Binary collision time of two small grains, m_eff = m/2 (PROTOCOL.md "Integration").
+  // Binary collision time of two small grains, m_eff = m/2 (docs/protocol.md "Integration").
   double t_c() const { return std::numbers::pi * std::sqrt(0.5 / K()); }
   double dt() const { return dt_frac * t_c(); }
   bool riverbed() const { return geometry == "riverbed"; }
-  // Riverbed (PROTOCOL.md "Riverbed geometry"): g' = 1, fluid velocity v0 = Sigma'/Gamma' at y = H.
+  // Riverbed (docs/protocol.md "Riverbed geometry"): g' = 1, fluid velocity v0 = Sigma'/Gamma' at y = H.
   // H = fluid_height (5 D by default). Only Sigma'/H enters the equations of motion, so a bed
   // run at (Sigma', H) is the bed at (Sigma' 5/H, 5): H relabels the Sigma' axis.
   double riverbed_H() const { return fluid_height; }
   double v0() const { return sigma / B(); }
-  // The bottom boundary in use: the one set, else PROTOCOL.md's fixed small disks ("rough") for
+  // The bottom boundary in use: the one set, else docs/protocol.md's fixed small disks ("rough") for
   // simple shear and, for the riverbed, those disks with the paper's "no-slip condition for any
   // grain contacting" them (a rough wall alone lets the bed slide: docs/validation.md).
   std::string bottom_wall_effective() const {

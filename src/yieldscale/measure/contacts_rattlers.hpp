@@ -1,4 +1,4 @@
-// Contacts of one configuration and the rattler analysis of an MS packing (PROTOCOL.md
+// Contacts of one configuration and the rattler analysis of an MS packing (docs/protocol.md
 // "Measurements at every MS packing"; docs/microstructure.md).
 //
 // A contact is a pair with r < D_ij, the support of the linear spring (contact/linear_spring.hpp).

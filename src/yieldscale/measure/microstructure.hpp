@@ -1,4 +1,4 @@
-// Microstructure of one MS packing (PROTOCOL.md "Measurements at every MS packing"; Clark et al.
+// Microstructure of one MS packing (docs/protocol.md "Measurements at every MS packing"; Clark et al.
 // Sec. III B). Definitions, signs and normalisations: docs/microstructure.md.
 #pragma once
 #include <nlohmann/json.hpp>

@@ -1,4 +1,4 @@
-// Packing fraction of an MS packing (PROTOCOL.md): phi_ms = grain volume / (L^(d-1) H), H the
+// Packing fraction of an MS packing (docs/protocol.md): phi_ms = grain volume / (L^(d-1) H), H the
 // plate height above the wall centres (the plate's y coordinate; the wall sits at y = 0).
 #pragma once
 #include "yieldscale/core/system.hpp"

@@ -80,7 +80,7 @@ class ShearSim {
   }
   bool pass_a_batched() const { return kernel_.batched(); }
 
-  // MS residuals (PROTOCOL.md): largest grain net force; plate net force per plate particle.
+  // MS residuals (docs/protocol.md): largest grain net force; plate net force per plate particle.
   double grain_residual() const { return std::sqrt(grain_fmax2_); }
   double plate_residual() const {
     if (sys_.n_plate() == 0) return 0.0;  // riverbed: no plate

@@ -1,5 +1,5 @@
 // Integrate one stage until the MS criterion holds, or a censoring limit or a failure stops it
-// (PROTOCOL.md "Mechanically stable (MS) criterion", "Integration"). A stopped stage is a result
+// (docs/protocol.md "Mechanically stable (MS) criterion", "Integration"). A stopped stage is a result
 // with a reason, never an exception.
 #pragma once
 #include <chrono>

@@ -18,8 +18,9 @@
 //    same dt and drag (fix nve + fix viscous per type on the grains; the plate a fix rigid single
 //    body without rotation, with fix viscous and fix addforce for its drag and load). LAMMPS's
 //    fix viscous is explicit in both half kicks where ours is implicit in the second, a
-//    difference of O(dt B/m) relative in the velocities: positions must agree to
-//    kTrajTol times the largest grain displacement of the run (the test prints what it reached).
+//    difference of O(dt B/m) relative in the velocities: positions (grains and plate) must agree
+//    to kTrajTol = 1.5e-2 times the largest displacement of the run (the test prints what it
+//    reached: about 5e-3 for the grains).
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -249,7 +250,10 @@ void crosscheck(int L, bool table, double tol) {
 
 
 constexpr long kTrajSteps = 400;
-constexpr double kTrajTol = 2e-2;  // see the header: explicit (LAMMPS) vs implicit (ours) drag
+// Explicit (LAMMPS) vs implicit (ours) drag: measured 5.7e-3 (2D L = 6) and 5.4e-3 (3D L = 4) of
+// the largest grain displacement, the plate 1.6e-3 and 2.6e-3 of its own; with the drag B ten and
+// a hundred times smaller the plate's deviation falls as B (1.6e-4, 2.9e-5 in 2D).
+constexpr double kTrajTol = 1.5e-2;
 
 // The engine and LAMMPS run kTrajSteps steps from the same state (the compressed MS packing at rest
 // under the shear load Sigma); grains are compared by position (the engine sorts its grains at

@@ -14,6 +14,17 @@ gtest_discover_tests(test_engine PROPERTIES LABELS engine DISCOVERY_TIMEOUT 60)
 
 add_test(NAME cli.bad_input COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input.sh $<TARGET_FILE:yieldscale>)
 set_tests_properties(cli.bad_input PROPERTIES LABELS cli)
+add_test(NAME cli.help COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/help.sh $<TARGET_FILE:yieldscale>
+  ${PROJECT_SOURCE_DIR}/docs/yieldscale.1)
+set_tests_properties(cli.help PROPERTIES LABELS cli)
+
+# Snapshots and trajectories of real trials read back by ASE (Debian's python3-ase; skipped if it
+# is absent) and checked against OVITO's documented extended XYZ columns (always).
+foreach(reader ovito ase)
+  add_test(NAME io.extxyz_${reader} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/io/extxyz_readers.sh
+    $<TARGET_FILE:yieldscale> ${reader})
+  set_tests_properties(io.extxyz_${reader} PROPERTIES LABELS measure SKIP_RETURN_CODE 77)
+endforeach()
 
 foreach(room measure campaign analysis report perf)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${room}/CMakeLists.txt AND NOT room IN_LIST YS_SKIP_ROOMS)

@@ -95,22 +95,98 @@ void round_trip(int dim, int L) {
   std::getline(in, l2);
   std::getline(in, first);
   EXPECT_EQ(std::stol(l1), static_cast<long>(k.n_grains()) + (dim == 2 ? L : L * L) * 2);
-  EXPECT_NE(l2.find("Properties=species:S:1:radius:R:1:pos:R:3:velo:R:3:force:R:3:kind:I:1"),
+  EXPECT_NE(l2.find("Properties=species:S:1:radius:R:1:pos:R:3:velo:R:3:force:R:3:kind:I:1:class:S:1"),
             std::string::npos);
   EXPECT_NE(l2.find("pbc=\"T F T\""), std::string::npos);
-  const std::string lat = fmt::format("Lattice=\"{} 0 0 0 {:.17g} 0 0 0 {}\"", L, k.plate_y + 1.0,
-                                      dim == 3 ? L : 1);
-  EXPECT_NE(l2.find(lat), std::string::npos) << l2;
+  // The cell at Origin holds every particle whole (the wall disks reach below y = 0).
+  auto triple = [&](const std::string& key, int n) {
+    const auto a = l2.find(key + "=\"");
+    EXPECT_NE(a, std::string::npos) << key;
+    std::istringstream ts(l2.substr(a + key.size() + 2));
+    std::vector<double> v(n);
+    for (double& x : v) ts >> x;
+    return v;
+  };
+  const auto lat = triple("Lattice", 9), org = triple("Origin", 3);
+  EXPECT_EQ(lat[0], L);
+  EXPECT_EQ(lat[8], dim == 3 ? L : 1);
+  EXPECT_EQ(org[0], 0.0);
+  EXPECT_EQ(org[2], dim == 3 ? 0.0 : -0.5);
+  std::istringstream body(slurp(f1));
+  std::string line;
+  std::getline(body, line);
+  std::getline(body, line);
+  double ymin = 1e300, ymax = -1e300;
+  while (std::getline(body, line)) {
+    std::istringstream ls(line);
+    std::string sp;
+    double r, x, y, z;
+    ls >> sp >> r >> x >> y >> z;
+    EXPECT_TRUE(sp == "S" || sp == "La" || sp == "W" || sp == "Pt") << sp;
+    ymin = std::min(ymin, y - r);
+    ymax = std::max(ymax, y + r);
+    EXPECT_GE(x, 0.0);
+    EXPECT_LT(x, L);
+  }
+  EXPECT_LE(org[1], ymin);
+  EXPECT_GE(org[1] + lat[4], ymax);
+  EXPECT_LT(org[1], 0.0);  // the wall disks reach below y = 0
   if (dim == 2) {  // z column is 0
     std::istringstream ls(first);
-    std::string w[12];
+    std::string w[13];
     for (auto& x : w) ls >> x;
     EXPECT_EQ(w[4], "0");
     EXPECT_EQ(w[11], "0");
+    EXPECT_TRUE(w[12] == "small" || w[12] == "large") << w[12];
   }
 }
 
 TEST(Snapshot, RoundTrip2D) { round_trip(2, 6); }
+
+// Numbers in the shortest form that reads back: the large grains' radius 0.7 is "0.7".
+TEST(Snapshot, ShortestNumbers) {
+  const auto k = random_packing(2, 6, 5);
+  const fs::path f = tmp("short.extxyz");
+  io::write_extxyz(f.string(), k, params_for(2, 6));
+  const std::string t = slurp(f);
+  EXPECT_NE(t.find(" 0.7 "), std::string::npos);
+  EXPECT_EQ(t.find("0.69999999999999996"), std::string::npos);
+  EXPECT_NE(t.find(" sigma=0.0875"), std::string::npos);
+}
+
+// A multi-frame file (a trajectory) reads as its first frame; files without the class column
+// (written before it existed) still read.
+TEST(Snapshot, MultiFrameAndOldFormat) {
+  const auto k = random_packing(2, 6, 13);
+  const Params p = params_for(2, 6);
+  const fs::path one = tmp("one.extxyz"), two = tmp("two.extxyz"), old = tmp("old.extxyz");
+  io::write_extxyz(one.string(), k, p);
+  const std::string frame = slurp(one);
+  {
+    std::ofstream out(two, std::ios::binary);
+    out << frame << frame;
+  }
+  const auto back = io::read_snapshot(two.string());
+  EXPECT_TRUE(same_bits(back.pos, k.pos));
+  // The old format: no class column, species small/large/wall/plate.
+  std::istringstream in(frame);
+  std::string line, text;
+  std::getline(in, line);
+  text += line + "\n";
+  std::getline(in, line);
+  line.replace(line.find(":class:S:1"), 10, "");
+  text += line + "\n";
+  while (std::getline(in, line)) {
+    line = line.substr(0, line.rfind(' '));
+    text += line + "\n";
+  }
+  {
+    std::ofstream out(old, std::ios::binary);
+    out << text;
+  }
+  const auto back_old = io::read_snapshot(old.string());
+  EXPECT_TRUE(same_bits(back_old.pos, k.pos));
+}
 TEST(Snapshot, RoundTrip3D) { round_trip(3, 4); }
 
 // The force column of a Packing snapshot holds the contact forces (Newton's third law: sum 0).
@@ -191,7 +267,9 @@ TEST(Snapshot, LammpsDataLayout) {
   io::write_lammps_data(f.string(), k, params_for(2, 6));
   const std::string t = slurp(f);
   EXPECT_NE(t.find("\n48 atoms\n4 atom types\n"), std::string::npos);  // 36 grains + 6 + 6
-  EXPECT_NE(t.find("\n0 6 xlo xhi\n-1 "), std::string::npos);
+  EXPECT_NE(t.find("\n0 6 xlo xhi\n"), std::string::npos);
+  double ylo = 0, yhi = 0;
+  std::istringstream(t.substr(t.find("xlo xhi\n") + 8)) >> ylo >> yhi;
   EXPECT_NE(t.find("\n-0.5 0.5 zlo zhi\n"), std::string::npos);
   std::istringstream in(t.substr(t.find("Atoms # sphere")));
   std::string line;
@@ -208,8 +286,10 @@ TEST(Snapshot, LammpsDataLayout) {
     ASSERT_TRUE(ls) << line;
     EXPECT_EQ(id, static_cast<long>(i) + 1);
     ++counts[type];
-    // mass = rho * pi d^2 / 4 = d^2  (2D area density)
-    EXPECT_NEAR(rho * std::numbers::pi / 4.0 * d * d, d * d, 1e-14);
+    // LAMMPS (29 Sep 2021) read_data: mass = rho * pi d^3 / 6 in 2D too; ours m = d^2
+    EXPECT_NEAR(rho * std::numbers::pi / 6.0 * d * d * d, d * d, 1e-14);
+    EXPECT_LT(ylo, y - 0.5 * d);
+    EXPECT_GT(yhi, y + 0.5 * d);
     EXPECT_EQ(z, 0.0);
     if (type == 2) { EXPECT_EQ(d, 1.4); }
     if (type == 3) { EXPECT_EQ(y, 0.0); }

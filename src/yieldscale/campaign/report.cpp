@@ -1,5 +1,6 @@
 #include "yieldscale/campaign/report.hpp"
 
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <vector>
@@ -63,6 +64,15 @@ void print_status(const std::string& target, std::ostream& out) {
     const CampaignSpec spec = load_campaign(target);
     db_path = spec.db_path;
     grid = spec.grid();
+    if (!std::filesystem::exists(db_path)) {
+      long total = 0;
+      for (std::size_t i = 0; i < grid.at("L").size(); ++i)
+        total += static_cast<long>(grid.at("sigma").size()) * grid.at("trials").get<long>();
+      out << fmt::format("campaign '{}' ({}): its database {} does not exist yet, so no trial has "
+                         "run (0/{} done); start it with: yieldscale campaign run {}\n",
+                         spec.name, target, db_path, total, target);
+      return;
+    }
   }
   const auto store = Store::open(db_path, true);
   if (grid.is_null() && !store->meta("grid").empty()) grid = nlohmann::json::parse(store->meta("grid"));

@@ -57,7 +57,12 @@ std::pair<std::string, std::vector<std::pair<std::string, std::string>>> parse_d
     const std::string& a = args[i];
     if (a == "-o" || a == "--output" || a == "--estimator" || a == "--bootstrap") {
       if (i + 1 >= args.size()) throw io::ConfigError("option '" + a + "' needs a value");
-      opts.emplace_back(a == "-o" || a == "--output" ? "output" : a.substr(2), args[++i]);
+      const std::string key = a == "-o" || a == "--output" ? "output" : a.substr(2);
+      for (const auto& [k, v] : opts)
+        if (k == key)
+          throw io::ConfigError("option '" + a + "' given twice ('" + v + "' and '" + args[i + 1] +
+                                "'); give it once");
+      opts.emplace_back(key, args[++i]);
     } else if (a.rfind("-", 0) == 0) {
       throw io::ConfigError("unknown option '" + a + "' (usage: " + usage + ")");
     } else if (db.empty()) {

@@ -9,17 +9,12 @@
 #include "yieldscale/campaign/run_campaign.hpp"
 #include "yieldscale/cli/command_registry.hpp"
 #include "yieldscale/cli/commands.hpp"
+#include "yieldscale/cli/help_text.hpp"
 #include "yieldscale/io/key_table.hpp"
 #include "yieldscale/io/suggest.hpp"
 
 namespace ys::cli {
 namespace {
-
-constexpr const char* kUsage =
-    "usage: yieldscale campaign run campaign.toml [--jobs N] [--quiet]\n"
-    "       yieldscale campaign status campaign.toml|file.db\n"
-    "       yieldscale campaign export file.db --format csv|json [-o FILE]\n"
-    "see docs/campaigns.md\n";
 
 // Options only: the campaign keys live in the campaign file, never on the command line.
 KeyArgs parse(const std::vector<std::string>& args, const std::vector<std::string>& flags,
@@ -31,7 +26,8 @@ KeyArgs parse(const std::vector<std::string>& args, const std::vector<std::strin
     throw io::ConfigError(fmt::format("command line: '--{}' is a key of the campaign file, not an "
                                       "option of 'campaign {}'", ka.keys.front().first, what));
   if (ka.config_file.empty())
-    throw io::ConfigError(fmt::format("command line: 'campaign {}' needs a file\n{}", what, kUsage));
+    throw io::ConfigError(fmt::format("command line: 'campaign {}' needs a file\n{}", what,
+                                      usage_text(*find_command_help("campaign"))));
   return ka;
 }
 
@@ -77,8 +73,8 @@ int export_(const std::vector<std::string>& args) {
 }
 
 int campaign_command(const std::vector<std::string>& args) {
-  if (args.empty() || args[0] == "--help" || args[0] == "help") {
-    std::cout << kUsage;
+  if (args.empty() || args[0] == "help") {  // --help anywhere: main.cpp (cli/help_text.cpp)
+    std::cout << usage_text(*find_command_help("campaign"));
     return args.empty() ? 2 : 0;
   }
   const std::vector<std::string> rest(args.begin() + 1, args.end());

@@ -35,6 +35,11 @@ int demo_command(const std::vector<std::string>& args) {
       return 0;
     }
     if ((args[i] == "-o" || args[i] == "--output" || args[i] == "--jobs") && i + 1 < args.size()) {
+      const bool is_jobs = args[i] == "--jobs";
+      for (std::size_t j = 0; j < i; ++j)
+        if ((args[j] == "--jobs") == is_jobs &&
+            (args[j] == "-o" || args[j] == "--output" || args[j] == "--jobs"))
+          throw io::ConfigError("demo: option '" + args[i] + "' given twice; give it once");
       if (args[i] == "--jobs") {
         try {
           jobs = std::stoi(args[++i]);

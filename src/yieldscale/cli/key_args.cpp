@@ -10,6 +10,7 @@ KeyArgs parse_key_args(const std::vector<std::string>& args,
                        const std::vector<std::string>& flag_options,
                        const std::vector<std::string>& bool_options) {
   KeyArgs out;
+  std::vector<std::pair<std::string, std::string>> seen;  // key, value: a key given twice is refused
   auto is_in = [](const std::vector<std::string>& v, const std::string& s) {
     return std::find(v.begin(), v.end(), s) != v.end();
   };
@@ -29,7 +30,15 @@ KeyArgs parse_key_args(const std::vector<std::string>& args,
       value = key.substr(eq + 1);
       key = key.substr(0, eq);
     }
+    auto once = [&](const std::string& v) {
+      for (const auto& [k, old] : seen)
+        if (k == key)
+          throw io::ConfigError("command line: option '--" + key + "' given twice ('" + old +
+                                "' and '" + v + "'); give it once");
+      seen.emplace_back(key, v);
+    };
     if (is_in(bool_options, key)) {
+      once(has_eq ? value : "true");
       out.options.emplace_back(key, has_eq ? value : "true");
       continue;
     }
@@ -46,6 +55,7 @@ KeyArgs parse_key_args(const std::vector<std::string>& args,
         throw io::ConfigError("command line: option '--" + key + "' needs a value");
       value = args[++i];
     }
+    once(value);
     (is_option ? out.options : out.keys).emplace_back(key, value);
   }
   return out;

@@ -1,5 +1,5 @@
 // yieldscale trial [config.toml] [--key value ...]: one trial, JSON result on stdout,
-// progress on stderr.
+// progress on stderr (its --help: cli/help_text.cpp).
 #include <cstdio>
 #include <filesystem>
 #include <optional>
@@ -19,34 +19,36 @@ namespace {
 
 int trial_command(const std::vector<std::string>& args) {
   const KeyArgs ka = parse_key_args(
-      args, {"output", "snapshot-dir", "snapshot-every", "from-snapshot"}, {"quiet", "help"});
+      args, {"output", "snapshot-dir", "snapshot-every", "from-snapshot", "thermo", "thermo-every"},
+      {"quiet"});
   bool quiet = false;
   std::string output, from_snapshot;
   protocol::TrialOptions opt;
+  auto steps = [](const std::string& k, const std::string& v, long min) {
+    long n = -1;
+    std::size_t used = 0;
+    try {
+      n = std::stol(v, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == 0 || used != v.size() || n < min)
+      throw io::ConfigError(fmt::format("command line: option '--{}' = '{}' is not allowed "
+                                        "(allowed: integer >= {}, steps between {})",
+                                        k, v, min, k == "thermo-every" ? "rows" : "snapshots"));
+    return n;
+  };
   for (const auto& [k, v] : ka.options) {
     if (k == "quiet") quiet = v != "false";
     if (k == "output") output = v;
     if (k == "snapshot-dir") opt.snapshot_dir = v;
     if (k == "from-snapshot") from_snapshot = v;
-    if (k == "snapshot-every") {
-      try {
-        opt.snapshot_every = std::stol(v);
-      } catch (const std::exception&) {
-        opt.snapshot_every = -1;
-      }
-      if (opt.snapshot_every < 0)
-        throw io::ConfigError("command line: option '--snapshot-every' = '" + v +
-                              "' is not allowed (allowed: integer >= 0, steps between snapshots)");
-    }
-    if (k == "help") {
-      std::cout << "usage: yieldscale trial [config.toml] [--key value ...] [--output FILE] "
-                   "[--quiet]\n  [--snapshot-dir DIR [--snapshot-every K]] [--from-snapshot FILE]\n"
-                   "  --from-snapshot starts the shear stage from a stored MS packing (extxyz)\n"
-                   "\nkeys:\n"
-                << io::describe_keys();
-      return 0;
-    }
+    if (k == "snapshot-every") opt.snapshot_every = steps(k, v, 0);
+    if (k == "thermo") opt.thermo_path = v;
+    if (k == "thermo-every") opt.thermo_every = steps(k, v, 1);
   }
+  if (opt.snapshot_every > 0 && opt.snapshot_dir.empty())
+    throw io::ConfigError("command line: '--snapshot-every' needs '--snapshot-dir DIR'");
   // A snapshot fixes dim and L unless the configuration sets them (then they must agree).
   Params p;
   std::optional<protocol::Packing> snapshot;

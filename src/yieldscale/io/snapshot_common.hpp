@@ -13,12 +13,8 @@
 
 namespace ys::io::snapshot_detail {
 
-// %.17g: shortest form that always round-trips a double through strtod.
-inline std::string real(double x) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g", x);
-  return buf;
-}
+// The shortest text that reads back (strtod) as the same double: 0.7, not 0.69999999999999996.
+inline std::string real(double x) { return fmt::format("{}", x); }
 
 // The System of a stored Packing (as protocol::shear builds it). p.dim and p.L must match.
 template <int D>
@@ -32,9 +28,9 @@ System<D> assemble_packing(const protocol::Packing& k, const Params& p, dynamics
   return geometry::assemble<D>(p, x, k.diameter, k.plate_x, k.plate_y, plate, k.plate_z);
 }
 
-// Writes text to path or throws ConfigError.
-inline void write_text(const std::string& path, const std::string& text) {
-  std::FILE* f = std::fopen(path.c_str(), "wb");
+// Writes (or appends) text to path or throws ConfigError.
+inline void write_text(const std::string& path, const std::string& text, bool append = false) {
+  std::FILE* f = std::fopen(path.c_str(), append ? "ab" : "wb");
   if (!f) throw ConfigError(fmt::format("cannot open '{}' for writing", path));
   const bool ok = std::fwrite(text.data(), 1, text.size(), f) == text.size();
   if (std::fclose(f) != 0 || !ok) throw ConfigError(fmt::format("error writing '{}'", path));

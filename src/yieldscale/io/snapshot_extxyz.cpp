@@ -16,6 +16,9 @@ namespace {
 using snapshot_detail::real;
 
 constexpr const char* kProperties =
+    "species:S:1:radius:R:1:pos:R:3:velo:R:3:force:R:3:kind:I:1:class:S:1";
+// Files written before the class column (and with species small/large/wall/plate) still read.
+constexpr const char* kPropertiesV1 =
     "species:S:1:radius:R:1:pos:R:3:velo:R:3:force:R:3:kind:I:1";
 
 std::string params_fields(const Params& p) {
@@ -46,35 +49,43 @@ template <int D>
 std::string render(const System<D>& sys, const dynamics::Plate<D>& plate, const Params& p,
                    const std::string& outcome, const std::vector<Vec<D>>& force) {
   const double L = sys.box.L;
-  // Cell height: above the plate, or above the highest particle (riverbed: no plate).
-  double ytop = plate.x[1];
-  for (const auto& x : sys.pos) ytop = std::max(ytop, x[1]);
-  const double Ly = ytop + 1.0;
+  // The cell holds every particle whole: along y from the lowest particle's bottom to the highest
+  // particle's top (the wall disks reach below y = 0), and at least up to the plate plus one.
+  // Origin gives its lower corner; in 2D the cell spans z in [-0.5, 0.5] around z = 0.
+  double ylo = 0.0, yhi = plate.x[1] + 1.0;
+  for (std::size_t i = 0; i < sys.size(); ++i) {
+    const double r = 0.5 * sys.diameter[i];
+    ylo = std::min(ylo, sys.pos[i][1] - r);
+    yhi = std::max(yhi, sys.pos[i][1] + r);
+  }
+  const double Ly = yhi - ylo;
   const double Lz = D == 3 ? L : 1.0;
   double dmin = 0.0;
   for (std::size_t i = 0; i < sys.n_grains; ++i)
     dmin = i == 0 ? sys.diameter[i] : std::min(dmin, sys.diameter[i]);
   std::string out = fmt::format("{}\n", sys.size());
   out += fmt::format(
-      "Lattice=\"{} 0 0 0 {} 0 0 0 {}\" Properties={} pbc=\"T F T\" dim={} L={} plate_x={} "
-      "plate_y={} plate_z={} outcome={} n_grains={}",
-      real(L), real(Ly), real(Lz), kProperties, D, real(L), real(plate.x[0]), real(plate.x[1]),
-      real(D == 3 ? plate.x[D - 1] : 0.0), outcome, sys.n_grains);
+      "Lattice=\"{} 0 0 0 {} 0 0 0 {}\" Origin=\"0 {} {}\" Properties={} pbc=\"T F T\" dim={} "
+      "L={} plate_x={} plate_y={} plate_z={} outcome={} n_grains={}",
+      real(L), real(Ly), real(Lz), real(ylo), D == 3 ? "0" : "-0.5", kProperties, D, real(L),
+      real(plate.x[0]), real(plate.x[1]), real(D == 3 ? plate.x[D - 1] : 0.0), outcome,
+      sys.n_grains);
   out += params_fields(p);
   out += '\n';
   for (std::size_t i = 0; i < sys.size(); ++i) {
     Vec<D> x = sys.pos[i];
     sys.box.wrap(x);
     const Kind k = sys.kind[i];
-    const char* species = k == Kind::wall    ? "wall"
-                          : k == Kind::plate ? "plate"
-                          : sys.diameter[i] > dmin ? "large"
-                                                   : "small";
+    const bool large = k == Kind::grain && sys.diameter[i] > dmin;
+    // Stand-in chemical symbols (ASE and OVITO type particles by element): S small grain,
+    // La large grain, W wall, Pt plate; the class column names them.
+    const char* species = k == Kind::wall ? "W" : k == Kind::plate ? "Pt" : large ? "La" : "S";
+    const char* cls = k == Kind::wall ? "wall" : k == Kind::plate ? "plate" : large ? "large" : "small";
     auto v3 = [](const Vec<D>& v) {
       return fmt::format("{} {} {}", real(v[0]), real(v[1]), D == 3 ? real(v[D == 3 ? 2 : 0]) : "0");
     };
-    out += fmt::format("{} {} {} {} {} {}\n", species, real(0.5 * sys.diameter[i]), v3(x),
-                       v3(sys.vel[i]), v3(force[i]), static_cast<int>(k));
+    out += fmt::format("{} {} {} {} {} {} {}\n", species, real(0.5 * sys.diameter[i]), v3(x),
+                       v3(sys.vel[i]), v3(force[i]), static_cast<int>(k), cls);
   }
   return out;
 }
@@ -138,8 +149,8 @@ long to_long(const std::string& tok, const std::string& path, std::size_t line,
 
 template <int D>
 void write_extxyz(const std::string& path, const System<D>& sys, const dynamics::Plate<D>& plate,
-                  const Params& p, const std::string& outcome) {
-  snapshot_detail::write_text(path, render(sys, plate, p, outcome, sys.force));
+                  const Params& p, const std::string& outcome, bool append) {
+  snapshot_detail::write_text(path, render(sys, plate, p, outcome, sys.force), append);
 }
 
 void write_extxyz(const std::string& path, const protocol::Packing& k, const Params& p) {
@@ -178,8 +189,10 @@ protocol::Packing read_snapshot(const std::string& path, nlohmann::json* params)
     if (it == kv.end()) fail(path, 2, fmt::format("comment line lacks '{}'", key));
     return it->second;
   };
-  if (need("Properties") != kProperties)
+  const bool v1 = need("Properties") == kPropertiesV1;
+  if (need("Properties") != kProperties && !v1)
     fail(path, 2, fmt::format("Properties={} (expected {})", need("Properties"), kProperties));
+  const std::size_t n_cols = v1 ? 12 : 13;
   protocol::Packing k;
   k.dim = static_cast<int>(to_long(need("dim"), path, 2, "dim"));
   if (k.dim != 2 && k.dim != 3) fail(path, 2, fmt::format("dim {} is not 2 or 3", k.dim));
@@ -209,9 +222,9 @@ protocol::Packing read_snapshot(const std::string& path, nlohmann::json* params)
     std::istringstream ls(line);
     std::vector<std::string> t;
     for (std::string w; ls >> w;) t.push_back(w);
-    if (t.size() != 12)
-      fail(path, ln, fmt::format("{} columns (expected 12: species radius pos*3 velo*3 force*3 kind)",
-                                 t.size()));
+    if (t.size() != n_cols)
+      fail(path, ln, fmt::format("{} columns (expected {}: species radius pos*3 velo*3 force*3 kind{})",
+                                 t.size(), n_cols, v1 ? "" : " class"));
     const long kind = to_long(t[11], path, ln, "kind");
     if (kind < 0 || kind > 2) fail(path, ln, fmt::format("kind {} is not 0, 1 or 2", kind));
     const double radius = to_double(t[1], path, ln, "radius");
@@ -223,8 +236,14 @@ protocol::Packing read_snapshot(const std::string& path, nlohmann::json* params)
     for (int a = 0; a < k.dim; ++a) k.pos.push_back(x[a]);
     k.diameter.push_back(2.0 * radius);
   }
-  if (std::getline(in, line) && line.find_first_not_of(" \t\r") != std::string::npos)
-    fail(path, static_cast<std::size_t>(n) + 3, "extra content after the particle lines");
+  // A multi-frame file (a trajectory): the next frame starts with its particle count.
+  if (std::getline(in, line) && line.find_first_not_of(" \t\r") != std::string::npos) {
+    const std::string t = line.substr(0, line.find_last_not_of(" \t\r") + 1);
+    char* end = nullptr;
+    (void)std::strtol(t.c_str(), &end, 10);
+    if (t.empty() || end != t.c_str() + t.size())
+      fail(path, static_cast<std::size_t>(n) + 3, "extra content after the particle lines");
+  }
   if (const auto it = kv.find("n_grains"); it != kv.end()) {
     const long ng = to_long(it->second, path, 2, "n_grains");
     if (ng != static_cast<long>(k.n_grains()))
@@ -233,7 +252,7 @@ protocol::Packing read_snapshot(const std::string& path, nlohmann::json* params)
   if (params) {
     nlohmann::json j;
     for (const auto& [key, val] : kv) {
-      if (key == "Lattice" || key == "Properties" || key == "pbc" || key == "plate_x" ||
+      if (key == "Lattice" || key == "Origin" || key == "Properties" || key == "pbc" || key == "plate_x" ||
           key == "plate_y" || key == "plate_z" || key == "outcome" || key == "n_grains")
         continue;
       char* end = nullptr;
@@ -254,8 +273,8 @@ protocol::Packing read_snapshot(const std::string& path, nlohmann::json* params)
 }
 
 template void write_extxyz<2>(const std::string&, const System<2>&, const dynamics::Plate<2>&,
-                              const Params&, const std::string&);
+                              const Params&, const std::string&, bool);
 template void write_extxyz<3>(const std::string&, const System<3>&, const dynamics::Plate<3>&,
-                              const Params&, const std::string&);
+                              const Params&, const std::string&, bool);
 
 }  // namespace ys::io

@@ -1,12 +1,18 @@
 // Snapshots of a packing as extended XYZ (OVITO, ASE), written and read back exactly.
 //
 // Line 1: number of particles (grains, wall, plate). Line 2 (comment):
-//   Lattice="L 0 0 0 Ly 0 0 0 Lz" Properties=species:S:1:radius:R:1:pos:R:3:velo:R:3:force:R:3:kind:I:1
+//   Lattice="L 0 0 0 Ly 0 0 0 Lz" Origin="0 ylo zlo"
+//   Properties=species:S:1:radius:R:1:pos:R:3:velo:R:3:force:R:3:kind:I:1:class:S:1
 //   pbc="T F T" dim=.. L=.. plate_x=.. plate_y=.. outcome=ms n_grains=.. <params key=value ...>
-// with Ly = plate_y + 1, Lz = L in 3D and 1 in 2D (z = 0 for every particle in 2D; pos keeps
-// three columns, the OVITO convention). kind: 0 grain, 1 wall, 2 plate; species: small, large,
-// wall, plate. Reals are written with %.17g so they round-trip exactly; positions are wrapped
-// into [0, L) along the periodic axes. extxyz is a trivial text format, so this is plain C++.
+// The cell holds every particle whole: ylo is the bottom of the lowest particle (the wall disks
+// reach below y = 0), ylo + Ly the top of the highest (at least plate_y + 1); Lz = L, zlo = 0 in
+// 3D, Lz = 1, zlo = -0.5 in 2D (z = 0 for every particle; pos keeps three columns, the OVITO
+// convention). species: stand-in chemical symbols, since ASE and OVITO type particles by element
+// (S small grain, La large grain, W wall, Pt plate); class names them (small, large, wall,
+// plate); kind: 0 grain, 1 wall, 2 plate. Reals in the shortest form that reads back as the same
+// double (0.7, not 0.69999999999999996); positions are wrapped into [0, L) along the periodic
+// axes. Several frames may follow one another in one file (a trajectory, append = true).
+// extxyz is a trivial text format, so this is plain C++.
 #pragma once
 #include <string>
 
@@ -20,24 +26,27 @@
 namespace ys::io {
 
 // The System as it is (velocities and forces as stored in sys). outcome: the stage outcome the
-// snapshot belongs to ("ms", "censored", "failed"); read_snapshot restores it as Packing::prep.
+// snapshot belongs to ("ms", "censored", "failed", "running"); read_snapshot restores it as
+// Packing::prep. append: add the frame at the end of path (a multi-frame trajectory).
 template <int D>
 void write_extxyz(const std::string& path, const System<D>& sys, const dynamics::Plate<D>& plate,
-                  const Params& p, const std::string& outcome = "ms");
+                  const Params& p, const std::string& outcome = "ms", bool append = false);
 
 // A stored Packing: the system is assembled with geometry::assemble (wall and plate lattices),
 // velocities are zero and the force column holds the contact forces of the configuration.
 void write_extxyz(const std::string& path, const protocol::Packing& k, const Params& p);
 
-// Reads an extxyz written above back into a Packing (dim, L, grain positions and diameters,
+// Reads an extxyz written above (its first frame) back into a Packing (dim, L, grain positions and diameters,
 // plate_x, plate_y bitwise; prep.outcome from "outcome", default ms). If params is non-null it
 // receives the remaining comment keys (the yieldscale params) as JSON. Malformed files throw
 // io::ConfigError naming the file and line.
 protocol::Packing read_snapshot(const std::string& path, nlohmann::json* params = nullptr);
 
 extern template void write_extxyz<2>(const std::string&, const System<2>&,
-                                     const dynamics::Plate<2>&, const Params&, const std::string&);
+                                     const dynamics::Plate<2>&, const Params&, const std::string&,
+                                     bool);
 extern template void write_extxyz<3>(const std::string&, const System<3>&,
-                                     const dynamics::Plate<3>&, const Params&, const std::string&);
+                                     const dynamics::Plate<3>&, const Params&, const std::string&,
+                                     bool);
 
 }  // namespace ys::io

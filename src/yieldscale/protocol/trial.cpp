@@ -1,6 +1,8 @@
 #include "yieldscale/protocol/trial.hpp"
 
 #include <chrono>
+#include <cstdio>
+#include <numeric>
 
 #include "yieldscale/core/rng.hpp"
 #include "yieldscale/geometry/riverbed.hpp"
@@ -102,6 +104,20 @@ Packing prepare_d(const Params& p, const Progress& progress) {
   return k;
 }
 
+// One row of the thermo CSV (thermo_columns()); numbers in the shortest round-trip form.
+template <int D>
+std::string thermo_row(const ShearSim<D>& sim, const Params& p, double strain) {
+  const auto& s = sim.system();
+  double ke = 0.0;
+  for (std::size_t i = 0; i < s.n_grains; ++i) ke += 0.5 * s.mass[i] * norm2(s.vel[i]);
+  ke += 0.5 * sim.plate().mass * norm2(sim.plate().v);
+  const auto c = measure::find_contacts(s, p.K());
+  const std::size_t contacts = c.grain.size() + c.wall.size() + c.plate.size();
+  return fmt::format("{},{},{},{},{},{},{},{},{},{}\n", sim.steps(), sim.time(), strain,
+                     sim.plate().x[0], sim.plate().x[1], sim.plate().v[0], sim.plate().v[1],
+                     sim.grain_residual(), ke, contacts);
+}
+
 template <int D>
 void write_snapshot(const std::string& stem, const ShearSim<D>& sim, const Params& p,
                     const std::string& outcome) {
@@ -138,14 +154,38 @@ TrialResult shear_d(const Params& p, const Packing& k, const TrialOptions& opt) 
   auto strain = [x0, y0, river](const ShearSim<D>& s) {
     return river ? s.mean_displacement() : plate_strain(s, x0, y0);
   };
+  // Snapshot frames and thermo rows share the stage's callback: it is called every gcd of the two
+  // intervals and each does its own.
+  const long snap_every = !stem.empty() && opt.snapshot_every > 0 ? opt.snapshot_every : 0;
+  const long thermo_every = opt.thermo_path.empty() ? 0 : std::max(1L, opt.thermo_every);
+  std::FILE* thermo = nullptr;
+  if (thermo_every > 0) {
+    thermo = std::fopen(opt.thermo_path.c_str(), "wb");
+    if (!thermo) throw io::ConfigError(fmt::format("cannot open '{}' for writing", opt.thermo_path));
+    std::fprintf(thermo, "%s\n", thermo_columns());
+    std::fputs(thermo_row(sim, p, strain(sim)).c_str(), thermo);
+  }
+  const std::string traj = stem + "_trajectory.extxyz";
+  if (snap_every > 0) std::remove(traj.c_str());  // a rerun starts a new trajectory
   std::function<void(const ShearSim<D>&)> every;
-  if (!stem.empty() && opt.snapshot_every > 0)
+  if (snap_every > 0 || thermo_every > 0)
     every = [&](const ShearSim<D>& s) {
-      write_snapshot<D>(fmt::format("{}_step{:09d}", stem, s.steps()), s, p, "running");
+      if (snap_every > 0 && s.steps() % snap_every == 0)
+        io::write_extxyz<D>(traj, s.system(), s.plate(), p, "running", true);
+      if (thermo_every > 0 && s.steps() % thermo_every == 0)
+        std::fputs(thermo_row(s, p, strain(s)).c_str(), thermo);
     };
+  const long every_steps = snap_every > 0 && thermo_every > 0 ? std::gcd(snap_every, thermo_every)
+                                                              : std::max(snap_every, thermo_every);
   const StageLimits lim{p.f_tol, p.t_max, p.gamma_max};
   r.shear = run_to_ms<D>(sim, lim, strain, stage_progress<D>(opt.progress, "shear"), every,
-                         opt.snapshot_every);
+                         every_steps);
+  if (thermo) {
+    if (thermo_every > 0 && sim.steps() % thermo_every != 0)
+      std::fputs(thermo_row(sim, p, strain(sim)).c_str(), thermo);  // the last step
+    if (std::fclose(thermo) != 0)
+      throw io::ConfigError(fmt::format("error writing '{}'", opt.thermo_path));
+  }
   r.outcome = r.shear.outcome;
   r.reason = r.shear.reason;
   r.y_final = packing_height(sim, p);
@@ -173,6 +213,10 @@ ShearSim<D> make_sim(const Params& p, const Packing& k, double sigma) {
 }
 template ShearSim<2> make_sim<2>(const Params&, const Packing&, double);
 template ShearSim<3> make_sim<3>(const Params&, const Packing&, double);
+
+const char* thermo_columns() {
+  return "step,time,strain,plate_x,plate_y,plate_vx,plate_vy,grain_fmax,kinetic_energy,contacts";
+}
 
 Packing prepare(const Params& p, const Progress& progress) {
   require_riverbed_2d(p);

@@ -1,9 +1,9 @@
-// One trial of the simple-shear protocol (PROTOCOL.md "Protocol (one trial)"):
+// One trial of the simple-shear protocol (docs/protocol.md "Protocol (one trial)"):
 //   1. prepare(): sparse random grains, plate load p only, integrate to MS -> Packing;
 //      depends only on (seed, dim, L, trial) and the physics keys, so it serves every Sigma.
 //   2. shear(): from a Packing (velocities zeroed), apply tau = Sigma p, integrate to MS again.
 //   3. gamma_ms = plate x displacement / ((y_initial + y_final)/2).
-// Riverbed (p.geometry == "riverbed", 2D; PROTOCOL.md "Riverbed geometry (2D)"): prepare()
+// Riverbed (p.geometry == "riverbed", 2D; docs/protocol.md "Riverbed geometry (2D)"): prepare()
 // sediments the grains under gravity g' = 1 at Sigma' = 0 (no plate) until MS; shear() applies the
 // fluid force B_i v0 y_i/H, v0 = Sigma'/Gamma', until MS again, censored at t_max or when the
 // mean grain displacement reaches gamma_max. TrialResult.gamma_ms then holds delta_ms, the mean
@@ -55,13 +55,22 @@ using Progress = std::function<void(const std::string& stage, double time, doubl
 
 // What a trial does besides integrating: progress reports, microstructure of the initial and
 // final MS packings (on by default), snapshots (extended XYZ + LAMMPS data) of the initial and
-// final packings into snapshot_dir and, if snapshot_every > 0, every that many shear steps.
+// final packings into snapshot_dir and, if snapshot_every > 0, every that many shear steps one
+// frame of the multi-frame extended XYZ <stem>_trajectory.extxyz (frames in step order).
+// thermo_path: a CSV time series of the shear stage, one row every thermo_every steps and at its
+// start and end (columns: thermo_columns()).
 struct TrialOptions {
   Progress progress;
   bool measure = true;
   std::string snapshot_dir;
   long snapshot_every = 0;
+  std::string thermo_path;
+  long thermo_every = 100;
 };
+
+// Columns of the thermo CSV: step, time, strain, plate position and velocity (x, y), largest
+// grain net force, kinetic energy (grains and plate), contacts (grain-grain, -wall, -plate).
+const char* thermo_columns();
 
 Packing prepare(const Params& p, const Progress& progress = {});
 
@@ -72,7 +81,7 @@ ShearSim<D> make_sim(const Params& p, const Packing& packing, double sigma);
 extern template ShearSim<2> make_sim<2>(const Params&, const Packing&, double);
 extern template ShearSim<3> make_sim<3>(const Params&, const Packing&, double);
 
-// Shear strain of the plate relative to a start (x0, y0): dx / ((y0 + y)/2) (PROTOCOL.md step 3).
+// Shear strain of the plate relative to a start (x0, y0): dx / ((y0 + y)/2) (docs/protocol.md step 3).
 template <int D>
 double plate_strain(const ShearSim<D>& sim, double x0, double y0) {
   return (sim.plate().x[0] - x0) / (0.5 * (y0 + sim.plate().x[1]));

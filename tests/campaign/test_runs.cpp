@@ -4,6 +4,8 @@
 #include <thread>
 
 #include <gtest/gtest.h>
+
+#include <sstream>
 #include <nlohmann/json.hpp>
 #include <signal.h>
 #include <sys/wait.h>
@@ -146,6 +148,19 @@ TEST(CampaignRun, StatusAndExport) {
   EXPECT_EQ(csv.exit_code, 0) << csv.err;
   EXPECT_EQ(std::count(csv.out.begin(), csv.out.end(), '\n'), 5);
   EXPECT_EQ(csv.out.rfind("L,sigma,trial,dim,status", 0), 0u);
+  // Flat columns for pandas: geometry, seed, the physics keys, the microstructure of both MS
+  // packings; every row as many fields as the header.
+  std::istringstream lines(csv.out);
+  std::string header, line;
+  std::getline(lines, header);
+  for (const char* col : {",geometry,", ",seed,", ",kappa,", ",initial_phi_ms,", ",initial_Z,",
+                          ",initial_lambda_x,", ",initial_sigma_xy,", ",initial_R_xy,",
+                          ",final_phi_ms,", ",final_rho_x,"})
+    EXPECT_NE(header.find(col), std::string::npos) << col << " in " << header;
+  EXPECT_EQ(header.find("result"), std::string::npos);
+  EXPECT_EQ(header.find("tensors"), std::string::npos);
+  const auto fields = std::count(header.begin(), header.end(), ',');
+  while (std::getline(lines, line)) EXPECT_EQ(std::count(line.begin(), line.end(), ','), fields) << line;
   const RunResult js = yieldscale({"campaign", "export", dir / "c.db", "--format", "json", "-o",
                                    dir / "out.json"});
   EXPECT_EQ(js.exit_code, 0) << js.err;

@@ -1,5 +1,6 @@
 #include "yieldscale/campaign/report.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -44,6 +45,44 @@ std::string csv_field(const Stmt& q, int c) {
       return quoted;
     }
   }
+}
+
+std::string csv_quote(const std::string& t) {
+  if (t.find_first_of(",\"\n") == std::string::npos) return t;
+  std::string quoted = "\"";
+  for (char ch : t) {
+    if (ch == '"') quoted.push_back('"');
+    quoted.push_back(ch);
+  }
+  return quoted + "\"";
+}
+
+std::string csv_json(const nlohmann::json& v) {
+  if (v.is_null()) return "";
+  if (v.is_number_integer()) return std::to_string(v.get<long long>());
+  if (v.is_number()) return fmt::format("{}", v.get<double>());  // shortest exact
+  if (v.is_boolean()) return v.get<bool>() ? "1" : "0";
+  if (v.is_string()) return csv_quote(v.get<std::string>());
+  return csv_quote(v.dump());
+}
+
+// The flat columns a trial's result adds to the CSV export: every parameter (geometry, seed, the
+// physics keys and derived values; not those that are table columns already) and every scalar of
+// the microstructure of the two MS packings, prefixed initial_ and final_.
+std::vector<std::pair<std::string, nlohmann::json>> flat_result(const nlohmann::json& r,
+                                                                const std::vector<std::string>& taken) {
+  std::vector<std::pair<std::string, nlohmann::json>> out;
+  if (const auto it = r.find("params"); it != r.end() && it->is_object())
+    for (const auto& [k, v] : it->items())
+      if (std::find(taken.begin(), taken.end(), k) == taken.end() && !v.is_structured())
+        out.emplace_back(k, v);
+  for (const char* which : {"initial", "final"}) {
+    const auto it = r.find(std::string("micro_") + which);
+    if (it == r.end() || !it->is_object()) continue;
+    for (const auto& [k, v] : it->items())
+      if (!v.is_structured()) out.emplace_back(fmt::format("{}_{}", which, k), v);
+  }
+  return out;
 }
 
 nlohmann::json json_field(const Stmt& q, int c) {
@@ -119,14 +158,45 @@ void export_trials(const std::string& db_path, const std::string& format, std::o
   Stmt q(store->db(), "SELECT * FROM trials ORDER BY L, sigma, trial");
   const int n = q.column_count();
   if (format == "csv") {
-    std::vector<int> cols;  // every column but the full result JSON
-    for (int c = 0; c < n; ++c)
-      if (q.column_name(c) != "result") cols.push_back(c);
-    for (std::size_t i = 0; i < cols.size(); ++i)
-      out << (i ? "," : "") << q.column_name(cols[i]);
-    out << "\n";
+    // Every column but the full result JSON, then the result's flat columns (flat_result): their
+    // union over the trials, in order of first appearance; a trial without one leaves it empty
+    // (e.g. final_* of a censored trial).
+    std::vector<int> cols;
+    std::vector<std::string> taken;
+    int result_col = -1;
+    for (int c = 0; c < n; ++c) {
+      if (q.column_name(c) == "result") {
+        result_col = c;
+        continue;
+      }
+      cols.push_back(c);
+      taken.push_back(q.column_name(c));
+    }
+    std::vector<std::vector<std::string>> rows;
+    std::vector<std::map<std::string, std::string>> extra;
+    std::vector<std::string> extra_names;
     while (q.step()) {
-      for (std::size_t i = 0; i < cols.size(); ++i) out << (i ? "," : "") << csv_field(q, cols[i]);
+      std::vector<std::string> row;
+      for (int c : cols) row.push_back(csv_field(q, c));
+      rows.push_back(std::move(row));
+      std::map<std::string, std::string> e;
+      if (result_col >= 0 && q.column_type(result_col) == Stmt::Type::text)
+        for (const auto& [k, v] : flat_result(nlohmann::json::parse(q.column_text(result_col)), taken)) {
+          if (std::find(extra_names.begin(), extra_names.end(), k) == extra_names.end())
+            extra_names.push_back(k);
+          e[k] = csv_json(v);
+        }
+      extra.push_back(std::move(e));
+    }
+    for (std::size_t i = 0; i < taken.size(); ++i) out << (i ? "," : "") << taken[i];
+    for (const auto& k : extra_names) out << "," << k;
+    out << "\n";
+    for (std::size_t r = 0; r < rows.size(); ++r) {
+      for (std::size_t i = 0; i < rows[r].size(); ++i) out << (i ? "," : "") << rows[r][i];
+      for (const auto& k : extra_names) {
+        const auto it = extra[r].find(k);
+        out << "," << (it == extra[r].end() ? "" : it->second);
+      }
       out << "\n";
     }
     return;

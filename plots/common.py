@@ -148,9 +148,11 @@ def size_colors(sizes):
 
 
 def sigma_colors(sigmas):
-    cmap = plt.get_cmap("coolwarm")
+    """One colour per Sigma, from low (dark blue) to high (orange): plasma without its pale yellow
+    end, so every colour stands out on white (coolwarm's grey middle did not)."""
+    cmap = plt.get_cmap("plasma")
     n = max(len(sigmas) - 1, 1)
-    return {s: cmap(i / n) for i, s in enumerate(sigmas)}
+    return {s: cmap(0.8 * i / n) for i, s in enumerate(sigmas)}
 
 
 def log_yerr(y, err):

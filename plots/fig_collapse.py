@@ -76,10 +76,13 @@ def draw_two_branch(group):
     ax.set_yscale("log")
     ax.set_xlabel(f"$L^{{-1}}/{dS(group, c)}^{{\\nu}}$")
     ax.set_ylabel(f"${group.mean_obs}^{{-1}}/{dS(group, c)}^{{{group.beta}}}$")
-    ax.set_title(f"{group.title}: " + fit_label(group, c), fontsize=8)
+    # The title over the whole figure, wrapped, so it fits however long the fit label is (inside
+    # the axes' width it was clipped at both ends).
+    fig.suptitle(f"{group.title}\n" + fit_label(group, c), fontsize=8, x=0.5, ha="center")
     ax.legend(fontsize=7, frameon=False, loc="upper left", bbox_to_anchor=(1.0, 1.0))
     draw_inset(ax.inset_axes([1.08, 0.04, 0.5, 0.42]), group, c)
-    fig.subplots_adjust(left=0.14, right=0.66, bottom=0.13, top=0.92)
+    n_lines = 2 + fit_label(group, c).count("\n")
+    fig.subplots_adjust(left=0.14, right=0.66, bottom=0.13, top=0.95 - 0.04 * n_lines)
     caption = (f"Two-branch collapse of <{group.obs_text}>^-1 with {which_fit(c)} (X_max = "
                f"{c.best['x_max']}, L_min = {c.best['L_min']}); filled: the {len(c.fitted_x)} points "
                f"in the fit window (the fit reports n_points = {c.best.get('n_points')}). "

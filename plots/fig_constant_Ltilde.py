@@ -69,10 +69,12 @@ def draw(group):
     ax.axvline(c.sigma_c, color="0.6", lw=0.8, ls=":")
     ax.set_xlabel(f"${group.S}$")
     ax.set_ylabel(f"${group.mean_obs}^{{-1}}$")
-    ax.set_title(f"{group.title}: constant $\\tilde L^{{-1}}=L^{{-1}}/|{group.S}-{group.Sc}|^{{\\nu}}$",
-                 fontsize=9)
+    ax.set_title(f"{group.title}: constant $\\tilde L^{{-1}}=L^{{-1}}/|{group.S}-{group.Sc}|^{{\\nu}}$"
+                 + ("\n(paper's critical values held fixed)" if c.fixed else ""), fontsize=9)
     ax.legend(fontsize=7, frameon=False, loc="upper left", bbox_to_anchor=(1.0, 1.0))
     fig.tight_layout()
+    source = ("the collapse with the paper's critical values held fixed (no accepted fit of our "
+              "own; only the cubic is fitted)") if c.fixed else "the best fit of the collapse"
     caption = (f"<{group.obs_text}>^-1 vs {group.S_text} for points within 10% of a common "
-               "L^-1/|Sigma-Sigma_c|^nu; solid: A|Sigma-Sigma_c|^beta with A from the fitted collapse.")
+               f"L^-1/|Sigma-Sigma_c|^nu; solid: A|Sigma-Sigma_c|^beta with A read off {source}.")
     return Drawn(fig, n_data, caption)

@@ -7,7 +7,7 @@ exponential uses the censoring-aware ML mean sum(gamma)/n_ms.
 """
 import numpy as np
 
-from common import Drawn, Skip, illustrative_sigmas, new_figure, size_colors, MARKERS
+from common import Drawn, Skip, illustrative_sigmas, log_yerr, new_figure, size_colors, MARKERS
 
 
 def figures(group):
@@ -34,8 +34,11 @@ def draw(group, side):
         centres = 0.5 * (edges[1:] + edges[:-1])
         keep = counts > 0
         label = f"$L={p['L']}$" + (f" ({p['n_censored']} cens.)" if p.get("n_censored") else "")
-        ax.plot(centres[keep], density[keep], MARKERS[i % len(MARKERS)], color=colors[p["L"]],
-                label=label, ms=5)
+        # Counting (Poisson) error of each bin: sqrt(count), on the same normalisation.
+        err = np.sqrt(counts) / (len(g) * np.diff(edges))
+        ax.errorbar(centres[keep], density[keep], yerr=log_yerr(density[keep], err[keep]),
+                    fmt=MARKERS[i % len(MARKERS)], color=colors[p["L"]], label=label, ms=5,
+                    lw=0.8, capsize=2)
         n_data += int(keep.sum())
         if p.get("mean_mle"):
             m = p["mean_mle"]
@@ -51,5 +54,6 @@ def draw(group, side):
     fig.tight_layout()
     caption = (f"P({group.obs_text}) at {group.S_text} = {sigma:g} ({side} the {source} "
                f"{group.S_text}_c = {sigma_c:g}); "
+               "error bars: counting errors sqrt(n) of each bin; "
                "dashed: exponential with the ML mean.")
     return Drawn(fig, n_data, caption)

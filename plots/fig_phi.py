@@ -10,6 +10,13 @@ from matplotlib.ticker import NullFormatter
 from common import Drawn, MARKERS, Skip, need_sizes, new_figure, sigma_colors, size_colors
 
 
+# Our phi_ms counts the whole height between wall and plate, boundary layers included (grains
+# pack less densely next to a flat boundary), so phi_ms and phi_J lie below the paper's bulk values.
+BOUNDARY_NOTE = ("phi_ms is the grain volume over the whole height from the wall to the plate, "
+                 "including the looser layers next to both boundaries, so phi_ms, phi_J and "
+                 "nu_J are not directly comparable with the paper's bulk 3D values "
+                 "(phi_J about 0.643, nu_J about 0.8).")
+
 def figures(group):
     return [(f"fig5a_{group.key}", lambda: draw_vs_sigma(group)),
             (f"fig5b_{group.key}", lambda: draw_vs_L(group))]
@@ -54,14 +61,16 @@ def draw_vs_sigma(group):
     ax.set_title(group.title, fontsize=10)
     ax.legend(fontsize=7, frameon=False, loc="upper left", bbox_to_anchor=(1.0, 1.0))
     fig.tight_layout()
-    return Drawn(fig, len(rows), f"phi_ms vs {group.S_text} per L; dashed: phi_J.")
+    return Drawn(fig, len(rows), f"(a) phi_ms vs {group.S_text} per L; dashed: phi_J. " + BOUNDARY_NOTE)
 
 
 def draw_vs_L(group):
+    """phi_ms vs L per Sigma, and beside it (its own panel, so it covers no data) phi_J - phi_ms
+    vs L on log-log axes."""
     need_sizes(group, 2)
     rows = phi_rows(group)
     colors = sigma_colors(group.sigmas)
-    fig, ax = new_figure(size=(5.8, 3.8))
+    fig, (ax, side) = new_figure(1, 2, size=(7.6, 3.6), gridspec_kw={"width_ratios": [1.6, 1]})
     for i, s in enumerate(group.sigmas):
         r = sorted((L, m, e) for L, si, m, e in rows if si == s)
         if r:
@@ -72,17 +81,18 @@ def draw_vs_L(group):
     set_size_ticks(ax, group.sizes)
     ax.set_xlabel("$L$")
     ax.set_ylabel(r"$\phi_{\rm ms}$")
-    ax.set_title(group.title, fontsize=10)
-    ax.legend(fontsize=7, frameon=False, loc="upper left", bbox_to_anchor=(1.0, 1.0))
-    n_inset = draw_inset(ax.inset_axes([0.55, 0.1, 0.4, 0.38]), group)
-    fig.tight_layout()
-    caption = f"phi_ms vs L per {group.S_text}; dashed: phi_J. "
+    ax.set_title(f"(b) {group.title}", fontsize=10)
+    ax.legend(fontsize=7, frameon=False, loc="lower right", ncol=2)
+    n_inset = draw_inset(side, group)
+    caption = f"(b) phi_ms vs L per {group.S_text}; dashed: phi_J. "
     if n_inset:
-        caption += (f"Inset: phi_J - phi_ms vs L, line ~ L^(-1/nu_J) with nu_J = "
-                    f"{group.nu_j['nu_J']:.3g} +- {group.nu_j.get('nu_J_err') or 0:.2g}.")
+        caption += (f"Right (the paper's inset): phi_J - phi_ms vs L, line ~ L^(-1/nu_J) with "
+                    f"nu_J = {group.nu_j['nu_J']:.3g} +- {group.nu_j.get('nu_J_err') or 0:.2g}. ")
     else:
-        ax.child_axes[0].remove()
-        caption += "No inset: analysis.json has no nu_J entry with phi_J, nu_J and phi_ms(L)."
+        side.remove()
+        caption += "No phi_J - phi_ms panel: analysis.json has no nu_J entry with phi_J, nu_J and phi_ms(L). "
+    caption += BOUNDARY_NOTE
+    fig.tight_layout()
     return Drawn(fig, len(rows) + n_inset, caption)
 
 
@@ -103,8 +113,8 @@ def draw_inset(ax, group):
     ax.plot(L[keep], amp * L[keep] ** slope, "k-", lw=1, label=f"slope ${slope:.2f}$")
     set_size_ticks(ax, [int(v) for v in L[keep]])
     ax.set_yscale("log")
-    ax.set_xlabel("$L$", fontsize=7, labelpad=1)
-    ax.set_ylabel(r"$\phi_J-\phi_{\rm ms}$", fontsize=7, labelpad=1)
-    ax.tick_params(labelsize=6, which="both")
-    ax.legend(fontsize=6, frameon=False)
+    ax.set_xlabel("$L$")
+    ax.set_ylabel(r"$\phi_J-\phi_{\rm ms}$")
+    ax.set_title(r"$\phi_J-\phi_{\rm ms}$ vs $L$", fontsize=10)
+    ax.legend(fontsize=8, frameon=False)
     return int(keep.sum())

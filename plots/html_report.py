@@ -86,7 +86,9 @@ def summary_section(group):
         nj = group.nu_j
         fitted = "fitted" if nj.get("phi_J_fitted") else "fixed"
         notes.append(f"phi_J = {num(nj.get('phi_J'), 4)} ({fitted}), nu_J = "
-                     f"{pm(nj.get('nu_J'), nj.get('nu_J_err'))} (paper, 3D: phi_J about 0.643, nu_J about 0.8)")
+                     f"{pm(nj.get('nu_J'), nj.get('nu_J_err'))} (paper, 3D: phi_J about 0.643, nu_J about 0.8; "
+                     "our phi_ms counts the whole height from wall to plate, the looser boundary "
+                     "layers included, so it lies below the paper's bulk values)")
     return "\n".join(out) + "<p>" + "<br>".join(notes) + "</p>"
 
 

@@ -76,9 +76,14 @@ def save(drawn, name, fig_dir):
         drawn.fig.savefig(path, dpi=DPI)
         files.append(os.path.join("figures", f"{name}.{ext}"))
     n_artists = sum(count_data_artists(ax) for ax in drawn.fig.axes)
+    # Per visible top-level panel (insets count with their parent): its data artists and its
+    # texts, so a test can tell an empty panel (no data and no words saying why) from a full one.
+    panels = [{"n_artists_with_data": count_data_artists(ax), "n_texts": len(ax.texts)}
+              for ax in drawn.fig.axes if ax.get_visible() and ax.get_axes_locator() is None
+              and not any(ax in other.child_axes for other in drawn.fig.axes)]
     plt.close(drawn.fig)
     return {"name": name, "files": files, "n_artists_with_data": n_artists,
-            "n_data_points": drawn.n_data_points, "caption": drawn.caption}
+            "n_data_points": drawn.n_data_points, "caption": drawn.caption, "panels": panels}
 
 
 def draw_all(groups, fig_dir):

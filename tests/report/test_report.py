@@ -65,6 +65,30 @@ class ReportTest(unittest.TestCase):
                     self.assertIn(f"figures/{fig}_{KEY}.{ext}", entry["files"])
                     self.assertTrue(path.read_bytes().startswith(magic), path)
 
+    def assert_no_empty_panel(self, manifest):
+        """Every drawn figure has a caption and every panel shows data or says why it has none."""
+        for f in manifest["figures"]:
+            with self.subTest(figure=f["name"]):
+                self.assertTrue(f.get("caption", "").strip(), f"{f['name']}: no caption")
+                self.assertTrue(f.get("panels"), f"{f['name']}: no panels recorded")
+                for i, panel in enumerate(f["panels"]):
+                    self.assertTrue(panel["n_artists_with_data"] > 0 or panel["n_texts"] > 0,
+                                    f"{f['name']}: panel {i} is empty (no data, no text)")
+
+    def test_no_empty_panel_or_missing_caption(self):
+        self.assert_no_empty_panel(self.manifest("full"))
+        analysis = copy.deepcopy(self.analysis)
+        analysis["fss"][0]["summary"] = None
+        write_analysis(self.root / "nullfss_panels", analysis)
+        result = run("make_report.py", self.root / "nullfss_panels", "-o", self.root / "np_out")
+        self.assertEqual(result.returncode, 0, result.stderr)
+        self.assert_no_empty_panel(self.manifest("np_out"))
+        # The check itself fails on an empty panel and on a missing caption.
+        for bad in ({"name": "x", "caption": "c", "panels": [{"n_artists_with_data": 0, "n_texts": 0}]},
+                    {"name": "y", "caption": " ", "panels": [{"n_artists_with_data": 3, "n_texts": 0}]}):
+            with self.assertRaises(AssertionError):
+                ReportTest.assert_no_empty_panel(unittest.TestCase(), {"figures": [bad]})
+
     def test_html_is_self_contained_with_references(self):
         html = (self.root / "full" / "index.html").read_text()
         for fig in EXPECTED:

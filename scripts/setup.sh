@@ -5,7 +5,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 PKGS=(cmake ninja-build g++ git libgtest-dev libbenchmark-dev libfmt-dev nlohmann-json3-dev libtomlplusplus-dev
       libgsl-dev libsqlite3-dev sqlite3 libopenmpi-dev openmpi-bin python3-matplotlib
-      python3-numpy python3-ase lammps)
+      python3-numpy python3-ase python3-pandas python3-dev pybind11-dev lammps)
 missing=()
 for p in "${PKGS[@]}"; do dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p"); done
 if [ ${#missing[@]} -gt 0 ]; then

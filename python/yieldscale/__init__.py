@@ -1,0 +1,68 @@
+"""yieldscale from Python: run trials and campaigns, load stores and analyses as pandas DataFrames.
+
+    import yieldscale as ys
+    r = ys.run_trial(dim=2, L=6, sigma=0.2)      # keyword arguments = the configuration keys
+    r["gamma_ms"], r["status"]
+    ys.run_campaign("campaign.toml", jobs=2)
+    t = ys.load_store("campaign.db")             # one row per trial, flat columns
+    a = ys.analyze("campaign.db", "out")         # {"json": ..., "points": DataFrame, ...}
+
+Keyword arguments are checked by the same key table as the command line and campaign files
+(`ys.keys()`; `yieldscale keys`): an unknown key, a value of the wrong type or out of range
+raises ValueError with the same message. The compiled part is `yieldscale._yieldscale`.
+"""
+import io
+import json
+import os
+
+from . import _yieldscale as _core
+
+__all__ = ["version", "keys", "run_trial", "run_campaign", "load_store", "load_analysis",
+           "analyze"]
+
+
+def version():
+    return _core.version()
+
+
+def keys():
+    """The configuration keys: a list of dicts (name, type, default, allowed, doc, physics)."""
+    return _core.keys()
+
+
+def run_trial(*, snapshot_dir="", snapshot_every=0, thermo="", thermo_every=100, **params):
+    """Runs one trial with the configuration keys as keyword arguments; returns its result (the
+    JSON `yieldscale trial` prints) as a dict. snapshot_dir, snapshot_every, thermo and
+    thermo_every are the CLI's --snapshot-dir, --snapshot-every, --thermo, --thermo-every."""
+    return json.loads(_core.run_trial(params, snapshot_dir, snapshot_every, thermo, thermo_every))
+
+
+def run_campaign(path, jobs=0):
+    """Runs (or resumes) the campaign file path; returns the number of trials run now."""
+    return _core.run_campaign(os.fspath(path), jobs)
+
+
+def load_store(db):
+    """A campaign database as a pandas DataFrame: one row per trial, the flat columns of
+    `yieldscale campaign export --format csv` (docs/campaigns.md)."""
+    import pandas as pd
+    return pd.read_csv(io.StringIO(_core.export_csv(os.fspath(db))))
+
+
+def load_analysis(folder):
+    """An analysis folder (`yieldscale analyze -o DIR`) as a dict: "json" (analysis.json), and
+    "points", "fss_scan" as pandas DataFrames (None where the file is absent)."""
+    import pandas as pd
+    folder = os.fspath(folder)
+    with open(os.path.join(folder, "analysis.json"), encoding="utf-8") as f:
+        out = {"json": json.load(f)}
+    for name in ("points", "fss_scan"):
+        path = os.path.join(folder, f"{name}.csv")
+        out[name] = pd.read_csv(path) if os.path.exists(path) else None
+    return out
+
+
+def analyze(db, out_dir, estimator="mean_mle", bootstrap=0):
+    """Analyses a campaign database into out_dir (as `yieldscale analyze`), then loads it."""
+    _core.analyze(os.fspath(db), os.fspath(out_dir), estimator, bootstrap)
+    return load_analysis(out_dir)

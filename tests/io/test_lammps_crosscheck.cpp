@@ -184,8 +184,12 @@ void compare(const Params& p, const System<D>& sys0, const dynamics::Plate<D>& p
   ASSERT_EQ(r.f.size(), sys.size());
   // Masses read from the data file (atom_style sphere: diameter and density).
   double dmass = 0.0;
-  for (std::size_t i = 0; i < sys.size(); ++i)
-    dmass = std::max(dmass, std::abs(r.mass.at(static_cast<long>(i) + 1) / sys.mass[i] - 1.0));
+  for (std::size_t i = 0; i < sys.size(); ++i) {
+    const double want = sys.kind[i] == Kind::plate
+                            ? plate.mass / static_cast<double>(sys.n_plate())  // the plate's share
+                            : sys.mass[i];
+    dmass = std::max(dmass, std::abs(r.mass.at(static_cast<long>(i) + 1) / want - 1.0));
+  }
   EXPECT_LT(dmass, 1e-14) << "LAMMPS masses differ from the engine's (relative " << dmass << ")";
   // Per contact (LAMMPS reports the force on patom1).
   double fscale = 0.0;
@@ -289,8 +293,7 @@ void trajectory(int L) {
   }
   if (drag[2] == 0.0) drag[2] = drag[1];
   const double np = static_cast<double>(start.n_plate());
-  for (std::size_t k = start.plate_begin; k < start.size(); ++k)
-    ASSERT_DOUBLE_EQ(start.mass[k] * np, sim.plate().mass) << "plate mass = sum of its particles'";
+  // The data file gives each plate atom plate.mass / np, so the rigid body has the plate's mass.
   const Vec<D> fext = sim.plate().f_ext;
   std::ofstream in(dir / "in.traj");
   in << "units lj\ndimension " << D << "\nboundary p f p\natom_style sphere\n"

@@ -41,7 +41,12 @@ void write_lammps_data(const std::string& path, const System<D>& sys,
                                                   : 1;
     // read_data sets m = density * (4/3) pi r^3 whatever the dimension (LAMMPS 29 Sep 2021, the
     // Debian 12 package 20220106): the density of a disk is per sphere volume as well.
-    const double density = sys.mass[i] / measure::sphere_volume(3, d);
+    // Plate particles carry the plate's mass shared among them (the engine integrates the plate
+    // as one body of mass plate.mass; in LAMMPS a fix rigid body sums its atoms' masses).
+    const double m = sys.kind[i] == Kind::plate && sys.n_plate() > 0
+                         ? plate.mass / static_cast<double>(sys.n_plate())
+                         : sys.mass[i];
+    const double density = m / measure::sphere_volume(3, d);
     out += fmt::format("{} {} {} {} {} {} {}\n", i + 1, type, real(d), real(density), real(x[0]),
                        real(x[1]), D == 3 ? real(x[D == 3 ? 2 : 0]) : std::string("0"));
   }

@@ -4,7 +4,8 @@
 //   density = m / (pi d^3 / 6) in 2D and 3D: LAMMPS read_data (atom_style sphere) sets the mass
 //   to density * (4/3) pi r^3 in either dimension (checked with LAMMPS 29 Sep 2021 update 2, the
 //   Debian 12 package 20220106, by tests/io/test_lammps_crosscheck.cpp), so the LAMMPS masses
-//   equal the engine's (m = d^d for grains). A LAMMPS that read 2D densities per area would need
+//   equal the engine's (m = d^d for grains; a plate particle has the plate's mass M = m L^(d-1)
+//   divided by the number of plate particles, so a rigid body of them has mass M). A LAMMPS that read 2D densities per area would need
 //   `set type N mass M` after read_data.
 //   box: x in [0, L], y from one largest diameter below the lowest particle to one above the
 //   highest (use boundary p f p), z in [0, L] (3D) or [-0.5, 0.5] (2D, every z = 0). A

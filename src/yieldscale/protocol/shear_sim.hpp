@@ -80,9 +80,9 @@ class ShearSim {
   }
   bool pass_a_batched() const { return kernel_.batched(); }
 
-  // MS residuals (PROTOCOL.md): largest grain net force; plate net force per D^(d-1) of plate
-  // area (= per plate particle of a touching lattice; docs/boundaries.md), so the criterion does
-  // not change with the plate's particle spacing.
+  // MS residuals (docs/protocol.md): largest grain net force; plate net force per D^(d-1) of
+  // plate area (= per plate particle of a touching lattice; docs/boundaries.md), so the
+  // criterion does not change with the plate's particle spacing.
   double grain_residual() const { return std::sqrt(grain_fmax2_); }
   double plate_residual() const {
     if (sys_.n_plate() == 0) return 0.0;  // riverbed: no plate

@@ -23,12 +23,13 @@ import fig_critical_values
 import fig_distributions
 import fig_mean_vs_N
 import fig_phi
+import fig_profile
 import fig_survival
 import html_report
 from common import DPI, Skip, group_analysis, plt
 
 FAMILIES = [fig_distributions, fig_survival, fig_mean_vs_N, fig_collapse, fig_critical_values,
-            fig_constant_Ltilde, fig_phi, fig_anisotropy]
+            fig_constant_Ltilde, fig_phi, fig_anisotropy, fig_profile]
 POINT_KEYS = {"geometry": str, "dim": int, "L": int, "sigma": (int, float)}
 
 

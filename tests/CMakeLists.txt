@@ -8,12 +8,16 @@ add_executable(test_engine
   dynamics/test_energy.cpp
   protocol/test_trial.cpp
   protocol/test_riverbed.cpp
+  protocol/test_checkpoint.cpp
+  geometry/test_place_sparse.cpp
 )
 target_link_libraries(test_engine PRIVATE ys_engine GTest::gtest_main)
 gtest_discover_tests(test_engine PROPERTIES LABELS engine DISCOVERY_TIMEOUT 60)
 
 add_test(NAME cli.bad_input COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input.sh $<TARGET_FILE:yieldscale>)
 set_tests_properties(cli.bad_input PROPERTIES LABELS cli)
+add_test(NAME cli.reliability COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/reliability.sh $<TARGET_FILE:yieldscale>)
+set_tests_properties(cli.reliability PROPERTIES LABELS cli)
 
 foreach(room measure campaign analysis report perf)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${room}/CMakeLists.txt AND NOT room IN_LIST YS_SKIP_ROOMS)

@@ -20,11 +20,14 @@ add_library(ys_engine STATIC
   geometry/simple_shear.cpp
   geometry/riverbed.cpp
   protocol/trial.cpp
+  protocol/checkpoint.cpp
   measure/contacts_rattlers.cpp
   measure/stress_fabric.cpp
   measure/packing_fraction.cpp
   measure/microstructure.cpp
   io/key_table.cpp
+  io/atomic_file.cpp
+  io/memory_estimate.cpp
   io/snapshot_extxyz.cpp
   io/snapshot_lammps.cpp
 )

@@ -18,7 +18,7 @@ check() {  # expected-substring, args...
 }
 check "key 'L' = 1 is not allowed (allowed: integer, 2 <= L <= 4096)" trial --L 1
 check "key 'sigma' = -0.1 is not allowed (allowed: real, 0 <= sigma <= 10)" trial --sigma -0.1
-check "key 'kappa' = 0 is not allowed (allowed: real, 0 < kappa" trial --kappa 0
+check "key 'kappa' = 0 is not allowed (allowed: real, 1 <= kappa" trial --kappa 0
 check "key 'dim' = 4 is not allowed" trial --dim 4
 check "unknown option '--sigam' (did you mean '--sigma'?)" trial --sigam 0.1
 check "key 'L' = 'ten' is not an integer (allowed" trial --L ten

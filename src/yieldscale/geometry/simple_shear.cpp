@@ -1,10 +1,13 @@
 #include "yieldscale/geometry/simple_shear.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
 
 #include <fmt/format.h>
+
+#include "yieldscale/geometry/placement_grid.hpp"
 
 namespace ys::geometry {
 
@@ -32,6 +35,10 @@ double sparse_plate_height(const Params& p, const std::vector<double>& diameters
   return std::ceil(v / (area * p.prep_phi)) + 2.0;
 }
 
+// Random candidates, each accepted when it overlaps no grain placed so far under any of the
+// periodic images (x, and z in 3D); the candidates that could overlap are found with a cell grid
+// (placement_grid.hpp), the test itself is the one the O(N^2) search applied to every placed
+// grain, so the placements are bitwise those of that search (tests/geometry).
 template <int D>
 std::vector<Vec<D>> place_sparse(const Params& p, const std::vector<double>& diameters,
                                  double plate_y, Rng& rng) {
@@ -39,6 +46,9 @@ std::vector<Vec<D>> place_sparse(const Params& p, const std::vector<double>& dia
   std::vector<Vec<D>> placed;
   placed.reserve(diameters.size());
   const int n_img = D == 2 ? 3 : 9;
+  const double d_max =
+      diameters.empty() ? 1.0 : *std::max_element(diameters.begin(), diameters.end());
+  PlacementGrid<D> grid(L, 0.0, plate_y, d_max, diameters.size());
   for (std::size_t i = 0; i < diameters.size(); ++i) {
     const double r = 0.5 * diameters[i];
     bool ok = false;
@@ -47,20 +57,20 @@ std::vector<Vec<D>> place_sparse(const Params& p, const std::vector<double>& dia
       x[0] = rng.uniform(0.0, L);
       x[1] = rng.uniform(0.5 + r, plate_y - 0.5 - r);
       if constexpr (D == 3) x[2] = rng.uniform(0.0, L);
-      ok = true;
-      for (std::size_t k = 0; k < placed.size() && ok; ++k) {
+      ok = grid.for_near(x, [&](std::uint32_t k) {
         const double dij = r + 0.5 * diameters[k];
         for (int c = 0; c < n_img; ++c) {
           Vec<D> d = placed[k] - x;
           d[0] += L * (c % 3 - 1);
           if constexpr (D == 3) d[2] += L * (c / 3 - 1);
-          if (norm2(d) < dij * dij) {
-            ok = false;
-            break;
-          }
+          if (norm2(d) < dij * dij) return false;
         }
+        return true;
+      });
+      if (ok) {
+        grid.insert(x, static_cast<std::uint32_t>(placed.size()));
+        placed.push_back(x);
       }
-      if (ok) placed.push_back(x);
     }
     if (!ok)
       throw std::runtime_error(fmt::format(

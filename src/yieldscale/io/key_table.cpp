@@ -1,5 +1,6 @@
 #include "yieldscale/io/key_table.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <limits>
@@ -8,6 +9,7 @@
 #include <fmt/format.h>
 #include <toml++/toml.h>
 
+#include "yieldscale/io/memory_estimate.hpp"
 #include "yieldscale/io/suggest.hpp"
 
 namespace ys::io {
@@ -31,7 +33,8 @@ KeySpec real_key(std::string name, T Params::*m, double lo, double hi, bool lo_o
                    p.*m = x;
                    return true;
                  },
-                 [=](const Params& p) { return Value{static_cast<double>(p.*m)}; }};
+                 [=](const Params& p) { return Value{static_cast<double>(p.*m)}; },
+                 {}};
 }
 
 template <class T>
@@ -45,7 +48,13 @@ KeySpec int_key(std::string name, T Params::*m, long long lo, long long hi, std:
                    p.*m = static_cast<T>(*i);
                    return true;
                  },
-                 [=](const Params& p) { return Value{static_cast<long long>(p.*m)}; }};
+                 [=](const Params& p) { return Value{static_cast<long long>(p.*m)}; },
+                 {}};
+}
+
+KeySpec narrowed(KeySpec k, std::string why) {
+  k.why = std::move(why);
+  return k;
 }
 
 KeySpec choice_key(std::string name, std::string Params::*m, std::vector<std::string> choices,
@@ -63,7 +72,8 @@ KeySpec choice_key(std::string name, std::string Params::*m, std::vector<std::st
                      }
                    return false;
                  },
-                 [=](const Params& p) { return Value{p.*m}; }};
+                 [=](const Params& p) { return Value{p.*m}; },
+                 {}};
 }
 
 std::vector<KeySpec> make_keys() {
@@ -75,8 +85,15 @@ std::vector<KeySpec> make_keys() {
   k.push_back(int_key("dim", &Params::dim, 2, 3, "spatial dimension"));
   k.push_back(int_key("L", &Params::L, 2, 4096, "box edge in small diameters, N = L^dim grains"));
   k.push_back(real_key("sigma", &Params::sigma, 0.0, 10.0, false, false, "Sigma = tau/p"));
-  k.push_back(real_key("kappa", &Params::kappa, 0.0, inf, true, true, "K/(p D^(d-1)) [1000]"));
-  k.push_back(real_key("Gamma", &Params::Gamma, 0.0, inf, true, true, "B/sqrt(m p D^(d-2)) [5]"));
+  k.push_back(narrowed(
+      real_key("kappa", &Params::kappa, 1.0, 1e8, false, false, "K/(p D^(d-1)) [1000]"),
+      "below 1 the load p alone presses grains into each other by about a diameter (a trial "
+      "fails at half); above 1e8 dt ~ 1e-5 and a stage of t ~ 1e3 needs ~1e8 steps"));
+  k.push_back(narrowed(
+      real_key("Gamma", &Params::Gamma, 1e-3, 1e4, false, false, "B/sqrt(m p D^(d-2)) [5]"),
+      "below 1e-3 the grains ring for ~1e3 t_c per unit of damping time before MS; above 1e4 "
+      "dt B/2m exceeds 1 at any allowed dt (checked with dt_frac and kappa: the explicit half "
+      "kick would reverse velocities)"));
   k.push_back(real_key("size_ratio", &Params::size_ratio, 0.0, 10.0, false, false,
                        "D_large/D_small; 0 = paper's (1.4 in 2D, 1.2 in 3D)"));
   k.push_back(real_key("small_fraction", &Params::small_fraction, 0.0, 1.0, false, false,
@@ -94,22 +111,38 @@ std::vector<KeySpec> make_keys() {
   k.push_back(real_key("fluid_height", &Params::fluid_height, 0.0, inf, true, true,
                        "riverbed: height H above the wall centres where the fluid moves at v0 "
                        "(force B v0 y/H) [5]; sedimented beds' surface: about 7.45 (docs/validation.md)"));
-  k.push_back(real_key("f_tol", &Params::f_tol, 0.0, 1.0, true, true,
-                       "MS tolerance on every net force, units p D^(d-1)"));
-  k.push_back(real_key("dt_frac", &Params::dt_frac, 0.0, 0.2, true, false,
-                       "time step as a fraction of t_c = pi sqrt(m_eff/K)"));
-  k.push_back(real_key("gamma_max", &Params::gamma_max, 0.0, inf, true, true,
-                       "shear strain at which a trial is censored [10]"));
-  k.push_back(real_key("t_max", &Params::t_max, 0.0, inf, true, true,
-                       "simulated time per stage at which a trial is censored"));
+  k.push_back(narrowed(real_key("f_tol", &Params::f_tol, 1e-12, 1.0, false, true,
+                                "MS tolerance on every net force, units p D^(d-1)"),
+                       "below 1e-12 the tolerance is under the round-off of a sum of contact "
+                       "forces (also checked against kappa: f_tol >= 1e3 kappa eps)"));
+  k.push_back(narrowed(real_key("dt_frac", &Params::dt_frac, 1e-4, 0.2, false, false,
+                                "time step as a fraction of t_c = pi sqrt(m_eff/K)"),
+                       "below 1e-4 a stage needs > 500x the default's steps for the same "
+                       "simulated time (the time step converges at 0.025, docs/validation.md)"));
+  k.push_back(narrowed(real_key("gamma_max", &Params::gamma_max, 0.0, 1e4, true, false,
+                                "shear strain at which a trial is censored [10]"),
+                       "a packing still flowing after 1e4 strains has yielded; a larger cap "
+                       "only costs time"));
+  k.push_back(narrowed(real_key("t_max", &Params::t_max, 0.0, 1e9, true, false,
+                                "simulated time per stage at which a trial is censored"),
+                       "1e9 is ~3e11 steps at the default dt (weeks of one core); beyond it "
+                       "the stage clock t += dt also loses the last digits of dt"));
+  k.push_back(int_key("max_steps", &Params::max_steps, 0, 1000000000000000LL,
+                      "steps per stage at which a trial is censored; 0 = no limit [0]"));
+  k.push_back(real_key("max_wall_s", &Params::max_wall_s, 0.0, 1e9, false, false,
+                       "wall-clock seconds per stage at which a trial is censored; 0 = no limit "
+                       "[0]; such a stop depends on the machine, so it is not reproducible"));
   k.push_back(int_key("seed", &Params::seed, 0, std::numeric_limits<long long>::max(),
                       "random seed (with dim, L, trial it fixes the initial packing)", false));
   k.push_back(int_key("trial", &Params::trial, 0, std::numeric_limits<int>::max(),
                       "trial index within a (Sigma, L) point", false));
-  k.push_back(real_key("skin", &Params::skin, 0.0, 0.5, true, false,
-                       "Verlet-list skin, units D (numerics: changes summation order only)"));
-  k.push_back(real_key("prep_phi", &Params::prep_phi, 0.0, 0.5, true, false,
-                       "packing fraction of the sparse random start of the preparation"));
+  k.push_back(narrowed(real_key("skin", &Params::skin, 0.01, 0.5, false, false,
+                                "Verlet-list skin, units D (numerics: changes summation order only)"),
+                       "below 0.01 D the neighbour list is rebuilt nearly every step"));
+  k.push_back(narrowed(real_key("prep_phi", &Params::prep_phi, 0.01, 0.5, false, false,
+                                "packing fraction of the sparse random start of the preparation"),
+                       "below 0.01 the sparse start is > 25x taller than the default's and the "
+                       "preparation is mostly free fall"));
   return k;
 }
 
@@ -147,8 +180,9 @@ void set_param(Params& p, const std::string& key, const Value& v, const std::str
   const KeySpec* spec = find_param_key(key);
   if (!spec) unknown_key(key, where);
   if (!spec->set(p, v))
-    throw ConfigError(fmt::format("{}: key '{}' = {} is not allowed (allowed: {})", where, key,
-                                  show(v), spec->allowed));
+    throw ConfigError(fmt::format("{}: key '{}' = {} is not allowed (allowed: {}{})", where, key,
+                                  show(v), spec->allowed,
+                                  spec->why.empty() ? "" : "; " + spec->why));
 }
 
 void set_param_text(Params& p, const std::string& key, const std::string& text,
@@ -165,6 +199,13 @@ void set_param_text(Params& p, const std::string& key, const std::string& text,
       } else {
         v = std::stod(text, &used);
       }
+    } catch (const std::out_of_range&) {
+      // A number, but not representable: name that rather than "not a number".
+      throw ConfigError(fmt::format(
+          "{}: key '{}' = '{}' is {} (allowed: {}{})", where, key, text,
+          spec->type == "integer" ? "beyond the 64-bit integer range"
+                                  : "outside the range of a double (it over- or underflows)",
+          spec->allowed, spec->why.empty() ? "" : "; " + spec->why));
     } catch (const std::exception&) {
       ok = false;
     }
@@ -212,6 +253,7 @@ Params load_params_file(const std::string& path, Params base) {
 }
 
 void validate(const Params& p, const std::string& where) {
+  check_memory(p, where);  // io/memory_estimate.hpp: refuse what cannot fit, before allocating
   if (p.riverbed() && p.dim != 2)
     throw ConfigError(fmt::format(
         "{}: key 'geometry' = 'riverbed' needs dim = 2, not dim = {} (allowed: 'shear' in 2D or "
@@ -222,6 +264,30 @@ void validate(const Params& p, const std::string& where) {
         "{}: key 'fluid_height' = {} applies only to geometry = 'riverbed' (this is '{}'; the "
         "shear geometries have no fluid)",
         where, fmt_num(p.fluid_height), p.geometry));
+  // Drag half kicks (dynamics/damped_verlet.hpp): the explicit factor 1 - dt B_i/(2 m_i) must
+  // stay positive, or a free grain's velocity reverses sign every step.
+  {
+    const double d_min = std::min(1.0, p.ratio());
+    const double m_min = std::pow(d_min, p.dim);
+    const double b_over_m = p.drag_scaling == "mass"       ? p.B()
+                            : p.drag_scaling == "diameter" ? p.B() * d_min / m_min
+                                                           : p.B() / std::min(1.0, m_min);
+    const double h = 0.5 * p.dt() * std::max(b_over_m, p.B());
+    if (!(h < 1.0))
+      throw ConfigError(fmt::format(
+          "{}: keys 'Gamma' = {}, 'dt_frac' = {}, 'kappa' = {} give dt B/2m = {:.3g} for the "
+          "lightest grain (allowed: < 1, else the explicit drag half kick reverses velocities; "
+          "lower dt_frac or Gamma)",
+          where, fmt_num(p.Gamma), fmt_num(p.dt_frac), fmt_num(p.kappa), h));
+  }
+  {
+    const double f_min = 1e3 * p.K() * std::numeric_limits<double>::epsilon();
+    if (p.f_tol < f_min)
+      throw ConfigError(fmt::format(
+          "{}: key 'f_tol' = {} is below the round-off of the contact forces at kappa = {} "
+          "(allowed: f_tol >= 1e3 kappa eps = {:.3g}; the MS test could never pass)",
+          where, fmt_num(p.f_tol), fmt_num(p.kappa), f_min));
+  }
   const double contact_max = p.ratio() > 1.0 ? p.ratio() : 1.0;
   if (p.L <= contact_max + p.skin)
     throw ConfigError(fmt::format(
@@ -251,6 +317,7 @@ std::string describe_keys() {
     std::visit([&](const auto& x) { d = fmt::format("{}", x); }, k.get(def));
     os << fmt::format("  {:<15} {:<8} default {:<10} {}  ({})\n", k.name, k.type, d, k.doc,
                       k.allowed);
+    if (!k.why.empty()) os << fmt::format("  {:<15} range: {}\n", "", k.why);
   }
   return os.str();
 }

@@ -36,6 +36,9 @@ struct KeySpec {
   bool physics = true;  // changing it changes the physics (campaigns refuse to mix)
   std::function<bool(Params&, const Value&)> set;  // false: value not allowed
   std::function<Value(const Params&)> get;
+  // Why the range is narrower than the type allows (physical or numerical limit); shown by
+  // `yieldscale keys` and in the message refusing a value. Empty: the range says it all.
+  std::string why;
 };
 
 const std::vector<KeySpec>& param_keys();

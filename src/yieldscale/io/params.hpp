@@ -30,6 +30,9 @@ struct Params {
   double gamma_max = 10.0;              // censor the shear stage at this strain (riverbed: at
                                         // this mean grain displacement delta, units D)
   double t_max = 1e6;                   // censor any stage at this simulated time
+  long long max_steps = 0;              // censor any stage after this many steps (0: no limit)
+  double max_wall_s = 0.0;              // censor any stage after this wall time (0: no limit;
+                                        // machine-dependent, so not reproducible)
   std::uint64_t seed = 1;               // campaign seed
   int trial = 0;                        // trial index: with (seed, dim, L) fixes the packing
   double skin = 0.15;                   // Verlet skin, units D

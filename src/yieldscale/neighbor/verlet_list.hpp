@@ -54,6 +54,8 @@ class VerletList {
   const NeighborList<D>& list() const { return list_; }
   const Vec<D>* reference() const { return ref_.data(); }  // positions at the last build
   long n_builds() const { return n_builds_; }
+  // A resumed stage (protocol::ShearSim::restore) continues the count it had.
+  void set_n_builds(long n) { n_builds_ = n; }
   double skin() const { return skin_; }
   double cutoff() const { return cutoff_; }
 

@@ -20,6 +20,7 @@
 #pragma once
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "yieldscale/contact/linear_spring.hpp"
 #include "yieldscale/contact/pair_forces.hpp"  // compute_contact_forces (energies, tests)
@@ -28,6 +29,7 @@
 #include "yieldscale/dynamics/damped_verlet.hpp"
 #include "yieldscale/io/params.hpp"
 #include "yieldscale/neighbor/verlet_list.hpp"
+#include "yieldscale/protocol/checkpoint.hpp"
 
 namespace ys::protocol {
 
@@ -100,6 +102,64 @@ class ShearSim {
   double time() const { return time_; }
   long steps() const { return steps_; }
   double dt() const { return integrator_.dt(); }
+
+  // The integrator and neighbour state as a Checkpoint (protocol/checkpoint.hpp; stage and book
+  // are the caller's).
+  Checkpoint save() const {
+    Checkpoint c;
+    c.dim = D;
+    const std::size_t n = sys_.size();
+    const Vec<D>* ref = verlet_.reference();
+    c.pos.resize(n * D);
+    c.ref.resize(n * D);
+    c.vel.resize(n * D);
+    for (std::size_t i = 0; i < n; ++i)
+      for (int a = 0; a < D; ++a) {
+        c.pos[i * D + a] = sys_.pos[i][a];
+        c.ref[i * D + a] = ref[i][a];
+        c.vel[i * D + a] = sys_.vel[i][a];
+      }
+    for (int a = 0; a < D; ++a) {
+      c.plate_x[a] = plate_.x[a];
+      c.plate_v[a] = plate_.v[a];
+    }
+    c.time = time_;
+    c.mean_dx = mean_dx_;
+    c.steps = steps_;
+    c.n_builds = verlet_.n_builds();
+    return c;
+  }
+
+  // Continues from a Checkpoint of a sim built the same way (same parameters and particles):
+  // the list is rebuilt from the positions of the last build (the grain sort of sorted positions
+  // is the identity, so it is the very list in use then), then positions, velocities, plate and
+  // counters are set and the forces recomputed from them; the next step() is bitwise the step
+  // the checkpointed run took.
+  void restore(const Checkpoint& c) {
+    const std::size_t n = sys_.size();
+    if (c.dim != D || c.n_particles() != n)
+      throw std::runtime_error("checkpoint does not match this system (dimension or particles)");
+    for (std::size_t i = 0; i < n; ++i)
+      for (int a = 0; a < D; ++a) {
+        sys_.pos[i][a] = c.ref[i * D + a];
+        sys_.vel[i][a] = 0.0;
+      }
+    rebuild();
+    verlet_.set_n_builds(c.n_builds);
+    for (std::size_t i = 0; i < n; ++i)
+      for (int a = 0; a < D; ++a) {
+        sys_.pos[i][a] = c.pos[i * D + a];
+        sys_.vel[i][a] = c.vel[i * D + a];
+      }
+    for (int a = 0; a < D; ++a) {
+      plate_.x[a] = c.plate_x[a];
+      plate_.v[a] = c.plate_v[a];
+    }
+    time_ = c.time;
+    mean_dx_ = c.mean_dx;
+    steps_ = c.steps;
+    forces<false>();
+  }
 
  private:
   void rebuild() {

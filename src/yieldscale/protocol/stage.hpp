@@ -35,25 +35,50 @@ struct StageLimits {
   double f_tol = 1e-6;
   double t_max = std::numeric_limits<double>::infinity();
   double gamma_max = std::numeric_limits<double>::infinity();  // shear stage only
+  long long max_steps = 0;   // censor after this many steps of the stage's sim (0: no limit)
+  double max_wall_s = 0.0;   // censor after this much wall time in the stage (0: no limit)
+};
+
+// What a stage does besides integrating (all optional).
+template <int D>
+struct StageHooks {
+  // Called about every 2 s of wall time with the current strain.
+  std::function<void(const ShearSim<D>&, double)> progress;
+  // Called after every `every_steps` steps (snapshots).
+  std::function<void(const ShearSim<D>&)> every;
+  long every_steps = 0;
+  // Called about every checkpoint_every_s of wall time (checked every 1024 steps) with the
+  // state to continue from (ShearSim::save plus the stage's book); may throw to abandon the
+  // stage (tests use that as an in-process kill).
+  std::function<void(const Checkpoint&)> checkpoint;
+  double checkpoint_every_s = 0.0;
+  // The sim was restored from a checkpoint (ShearSim::restore): continue its book.
+  const StageBook* resume = nullptr;
 };
 
 // strain(sim) returns the current strain for censoring (0 in the preparation; riverbed: the mean
-// grain displacement delta, censored at lim.gamma_max);
-// progress(sim, strain) is called about every 2 s of wall time (may be empty);
-// every(sim) is called after every `every_steps` steps (snapshots; may be empty).
+// grain displacement delta, censored at lim.gamma_max). Stops, in this order of checks before
+// each step: failure (non-finite, overlap beyond D/2), MS, gamma_max, t_max, max_steps,
+// max_wall_s (the wall clock is read every 256 steps).
 template <int D>
 StageResult run_to_ms(ShearSim<D>& sim, const StageLimits& lim,
                       const std::function<double(const ShearSim<D>&)>& strain,
-                      const std::function<void(const ShearSim<D>&, double)>& progress = {},
-                      const std::function<void(const ShearSim<D>&)>& every = {},
-                      long every_steps = 0) {
+                      const StageHooks<D>& hooks) {
   using clock = std::chrono::steady_clock;
   const auto t0 = clock::now();
-  auto last_report = t0;
-  const long builds0 = sim.verlet().n_builds();
-  const double h0 = sim.plate().x[1];
-  double inertial_sum = 0.0;
+  auto last_report = t0, last_checkpoint = t0;
+  StageBook book;
+  if (hooks.resume) {
+    book = *hooks.resume;
+  } else {
+    book.builds0 = sim.verlet().n_builds();
+    book.h0 = sim.plate().x[1];
+  }
+  const double h0 = book.h0;
+  auto wall = [&] { return book.wall_before + std::chrono::duration<double>(clock::now() - t0).count(); };
+  bool wall_exceeded = false;
   StageResult r;
+  r.max_inertial = book.max_inertial;
   auto finish = [&](Outcome o, std::string reason) {
     r.outcome = o;
     r.reason = std::move(reason);
@@ -61,9 +86,9 @@ StageResult run_to_ms(ShearSim<D>& sim, const StageLimits& lim,
     r.time = sim.time();
     r.grain_residual = sim.grain_residual();
     r.plate_residual = sim.plate_residual();
-    r.neighbor_builds = sim.verlet().n_builds() - builds0;
-    r.wall_s = std::chrono::duration<double>(clock::now() - t0).count();
-    r.mean_inertial = r.steps > 0 ? inertial_sum / static_cast<double>(r.steps) : 0.0;
+    r.neighbor_builds = sim.verlet().n_builds() - book.builds0;
+    r.wall_s = wall();
+    r.mean_inertial = r.steps > 0 ? book.inertial_sum / static_cast<double>(r.steps) : 0.0;
     return r;
   };
   for (;;) {
@@ -80,23 +105,55 @@ StageResult run_to_ms(ShearSim<D>& sim, const StageLimits& lim,
       return finish(Outcome::censored, fmt::format("gamma_max = {:g} reached", lim.gamma_max));
     if (sim.time() >= lim.t_max)
       return finish(Outcome::censored, fmt::format("t_max = {:g} reached", lim.t_max));
+    if (lim.max_steps > 0 && sim.steps() >= lim.max_steps)
+      return finish(Outcome::censored, fmt::format("max_steps = {} reached", lim.max_steps));
+    if (wall_exceeded)
+      return finish(Outcome::censored,
+                    fmt::format("max_wall_s = {:g} reached (wall clock: not reproducible)",
+                                lim.max_wall_s));
     sim.step();
     // Inertial number from the plate: gamma_dot = v_x / h, I = gamma_dot sqrt(m/p), m = p = 1
     // (0 without a plate: riverbed).
     const double inertial = sim.system().n_plate() == 0
                                 ? 0.0
                                 : std::abs(sim.plate().v[0]) / (0.5 * (h0 + sim.plate().x[1]));
-    inertial_sum += inertial;
+    book.inertial_sum += inertial;
     if (inertial > r.max_inertial) r.max_inertial = inertial;
-    if (every && every_steps > 0 && sim.steps() % every_steps == 0) every(sim);
-    if (progress && (sim.steps() & 1023) == 0) {
+    if (hooks.every && hooks.every_steps > 0 && sim.steps() % hooks.every_steps == 0)
+      hooks.every(sim);
+    if (lim.max_wall_s > 0.0 && (sim.steps() & 255) == 0 && wall() >= lim.max_wall_s)
+      wall_exceeded = true;
+    if ((sim.steps() & 1023) == 0 && (hooks.progress || hooks.checkpoint)) {
       const auto now = clock::now();
-      if (now - last_report > std::chrono::seconds(2)) {
+      if (hooks.progress && now - last_report > std::chrono::seconds(2)) {
         last_report = now;
-        progress(sim, g);
+        hooks.progress(sim, g);
+      }
+      if (hooks.checkpoint &&
+          std::chrono::duration<double>(now - last_checkpoint).count() >= hooks.checkpoint_every_s) {
+        last_checkpoint = now;
+        Checkpoint c = sim.save();
+        c.book = book;
+        c.book.max_inertial = r.max_inertial;
+        c.book.wall_before = wall();
+        hooks.checkpoint(c);
       }
     }
   }
+}
+
+// The form without checkpoints (tests, validation tools).
+template <int D>
+StageResult run_to_ms(ShearSim<D>& sim, const StageLimits& lim,
+                      const std::function<double(const ShearSim<D>&)>& strain,
+                      const std::function<void(const ShearSim<D>&, double)>& progress = {},
+                      const std::function<void(const ShearSim<D>&)>& every = {},
+                      long every_steps = 0) {
+  StageHooks<D> hooks;
+  hooks.progress = progress;
+  hooks.every = every;
+  hooks.every_steps = every_steps;
+  return run_to_ms<D>(sim, lim, strain, hooks);
 }
 
 }  // namespace ys::protocol

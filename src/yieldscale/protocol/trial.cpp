@@ -65,8 +65,29 @@ nlohmann::json measure_state(const ShearSim<D>& sim, const Params& p) {
 
 // Preparation. Shear: plate load p only. Riverbed: sedimentation at Sigma' = 0 (gravity only)
 // from the same sparse start below a virtual lid at sparse_plate_height (no plate).
+// The stage hooks of a trial's options: progress, checkpoints (tagged with the stage and the
+// build) and, when opt.resume names this stage, the restored sim's book.
 template <int D>
-Packing prepare_d(const Params& p, const Progress& progress) {
+StageHooks<D> stage_hooks(const TrialOptions& opt, const std::string& stage, ShearSim<D>& sim) {
+  StageHooks<D> h;
+  h.progress = stage_progress<D>(opt.progress, stage);
+  if (opt.checkpoint && opt.checkpoint_every_s > 0.0) {
+    h.checkpoint_every_s = opt.checkpoint_every_s;
+    h.checkpoint = [sink = opt.checkpoint, stage](Checkpoint c) {
+      c.stage = stage;
+      c.code_version = version_string();
+      sink(c);
+    };
+  }
+  if (opt.resume && opt.resume->stage == stage) {
+    sim.restore(*opt.resume);
+    h.resume = &opt.resume->book;
+  }
+  return h;
+}
+
+template <int D>
+Packing prepare_d(const Params& p, const TrialOptions& opt) {
   Rng rng(mix_seed({p.seed, static_cast<std::uint64_t>(D), static_cast<std::uint64_t>(p.L),
                     static_cast<std::uint64_t>(p.trial)}));
   const auto diameters = geometry::grain_diameters(p, rng);
@@ -83,11 +104,11 @@ Packing prepare_d(const Params& p, const Progress& progress) {
     return ShearSim<D>(p, std::move(sys), plate);
   };
   ShearSim<D> sim = build();
-  const StageLimits lim{p.f_tol, p.t_max, std::numeric_limits<double>::infinity()};
+  const StageHooks<D> hooks = stage_hooks<D>(opt, "prepare", sim);
   Packing k;
   k.dim = D;
   k.L = p.L;
-  k.prep = run_to_ms<D>(sim, lim, {}, stage_progress<D>(progress, "prepare"));
+  k.prep = run_to_ms<D>(sim, stage_limits(p, false), {}, hooks);
   const auto& s = sim.system();
   k.diameter = diameters;
   k.pos.resize(s.n_grains * D);
@@ -138,14 +159,14 @@ TrialResult shear_d(const Params& p, const Packing& k, const TrialOptions& opt) 
   auto strain = [x0, y0, river](const ShearSim<D>& s) {
     return river ? s.mean_displacement() : plate_strain(s, x0, y0);
   };
-  std::function<void(const ShearSim<D>&)> every;
-  if (!stem.empty() && opt.snapshot_every > 0)
-    every = [&](const ShearSim<D>& s) {
+  StageHooks<D> hooks = stage_hooks<D>(opt, "shear", sim);
+  if (!stem.empty() && opt.snapshot_every > 0) {
+    hooks.every = [&](const ShearSim<D>& s) {
       write_snapshot<D>(fmt::format("{}_step{:09d}", stem, s.steps()), s, p, "running");
     };
-  const StageLimits lim{p.f_tol, p.t_max, p.gamma_max};
-  r.shear = run_to_ms<D>(sim, lim, strain, stage_progress<D>(opt.progress, "shear"), every,
-                         opt.snapshot_every);
+    hooks.every_steps = opt.snapshot_every;
+  }
+  r.shear = run_to_ms<D>(sim, stage_limits(p, true), strain, hooks);
   r.outcome = r.shear.outcome;
   r.reason = r.shear.reason;
   r.y_final = packing_height(sim, p);
@@ -175,8 +196,24 @@ template ShearSim<2> make_sim<2>(const Params&, const Packing&, double);
 template ShearSim<3> make_sim<3>(const Params&, const Packing&, double);
 
 Packing prepare(const Params& p, const Progress& progress) {
+  TrialOptions opt;
+  opt.progress = progress;
+  return prepare(p, opt);
+}
+
+Packing prepare(const Params& p, const TrialOptions& opt) {
   require_riverbed_2d(p);
-  return p.dim == 2 ? prepare_d<2>(p, progress) : prepare_d<3>(p, progress);
+  return p.dim == 2 ? prepare_d<2>(p, opt) : prepare_d<3>(p, opt);
+}
+
+StageLimits stage_limits(const Params& p, bool shear_stage) {
+  StageLimits lim;
+  lim.f_tol = p.f_tol;
+  lim.t_max = p.t_max;
+  lim.gamma_max = shear_stage ? p.gamma_max : std::numeric_limits<double>::infinity();
+  lim.max_steps = p.max_steps;
+  lim.max_wall_s = p.max_wall_s;
+  return lim;
 }
 
 TrialResult shear(const Params& p, const Packing& packing, const Progress& progress) {
@@ -201,7 +238,7 @@ TrialResult run_trial(const Params& p, const Progress& progress) {
 }
 
 TrialResult run_trial(const Params& p, const TrialOptions& opt) {
-  return shear(p, prepare(p, opt.progress), opt);
+  return shear(p, prepare(p, opt), opt);
 }
 
 std::string snapshot_stem(const Params& p, const std::string& dir) {

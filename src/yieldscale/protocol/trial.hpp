@@ -56,14 +56,25 @@ using Progress = std::function<void(const std::string& stage, double time, doubl
 // What a trial does besides integrating: progress reports, microstructure of the initial and
 // final MS packings (on by default), snapshots (extended XYZ + LAMMPS data) of the initial and
 // final packings into snapshot_dir and, if snapshot_every > 0, every that many shear steps.
+// Checkpoints (protocol/checkpoint.hpp): `checkpoint` receives the state of the running stage
+// about every checkpoint_every_s of wall time (stage "prepare" or "shear"); `resume`, if set,
+// continues the stage it names from that state instead of from the start (bitwise the same
+// result as an uninterrupted run; a checkpoint of the other stage is ignored).
 struct TrialOptions {
   Progress progress;
   bool measure = true;
   std::string snapshot_dir;
   long snapshot_every = 0;
+  std::function<void(const Checkpoint&)> checkpoint;
+  double checkpoint_every_s = 0.0;
+  const Checkpoint* resume = nullptr;
 };
 
 Packing prepare(const Params& p, const Progress& progress = {});
+Packing prepare(const Params& p, const TrialOptions& opt);
+// The stage limits of a parameter set (f_tol, t_max, max_steps, max_wall_s; gamma_max for the
+// shear stage only).
+StageLimits stage_limits(const Params& p, bool shear_stage);
 
 // The live simulation of a packing under Sigma = sigma (velocities zero, plate load
 // (sigma p, -p) per area): what shear() integrates; tests and measurements use it directly.

@@ -1,0 +1,76 @@
+#include "yieldscale/io/atomic_file.hpp"
+
+#include <cstdio>
+#include <filesystem>
+#include <system_error>
+
+#include <unistd.h>
+
+#include <fmt/format.h>
+
+#include "yieldscale/io/key_table.hpp"
+
+namespace ys::io {
+namespace fs = std::filesystem;
+
+void check_output_file(const std::string& path, const std::string& what) {
+  if (path.empty()) throw ConfigError(fmt::format("{}: empty file name", what));
+  if (fs::is_directory(path))
+    throw ConfigError(fmt::format("{}: '{}' is a directory, not a file", what, path));
+  const fs::path parent = fs::path(path).parent_path();
+  const std::string dir = parent.empty() ? "." : parent.string();
+  if (!fs::is_directory(dir))
+    throw ConfigError(fmt::format("{}: cannot write '{}': the directory '{}' does not exist", what,
+                                  path, dir));
+  if (::access(dir.c_str(), W_OK) != 0)
+    throw ConfigError(fmt::format("{}: cannot write '{}': the directory '{}' is not writable",
+                                  what, path, dir));
+}
+
+void refuse_output_onto_input(const std::string& output, const std::vector<std::string>& inputs,
+                              const std::string& what) {
+  std::error_code ec;
+  for (const auto& in : inputs) {
+    if (in.empty()) continue;
+    const bool same = fs::exists(output, ec) && fs::exists(in, ec)
+                          ? fs::equivalent(output, in, ec)
+                          : fs::weakly_canonical(output, ec) == fs::weakly_canonical(in, ec);
+    if (same)
+      throw ConfigError(fmt::format("{}: '{}' is the input '{}'; refusing to overwrite an input "
+                                    "with an output (choose another file)",
+                                    what, output, in));
+  }
+}
+
+AtomicFile::AtomicFile(std::string path) : path_(std::move(path)) {
+  check_output_file(path_, "output");
+  tmp_ = fmt::format("{}.tmp-{}", path_, getpid());
+  out_.open(tmp_, std::ios::binary | std::ios::trunc);
+  if (!out_) throw ConfigError(fmt::format("cannot write '{}' (temporary '{}')", path_, tmp_));
+}
+
+AtomicFile::~AtomicFile() {
+  if (!done_) {
+    out_.close();
+    std::remove(tmp_.c_str());
+  }
+}
+
+void AtomicFile::commit() {
+  out_.flush();
+  const bool ok = static_cast<bool>(out_);
+  out_.close();
+  if (!ok || !out_) {
+    std::remove(tmp_.c_str());
+    done_ = true;
+    throw std::runtime_error(fmt::format("writing '{}' failed (disk full?); it was not changed", path_));
+  }
+  if (std::rename(tmp_.c_str(), path_.c_str()) != 0) {
+    std::remove(tmp_.c_str());
+    done_ = true;
+    throw std::runtime_error(fmt::format("cannot rename the finished output onto '{}'", path_));
+  }
+  done_ = true;
+}
+
+}  // namespace ys::io

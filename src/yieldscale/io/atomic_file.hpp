@@ -1,0 +1,42 @@
+// Output files that appear whole or not at all: written to a temporary file beside the target
+// (same directory, so the rename cannot cross file systems) and renamed over it only by commit();
+// an error or an exception before that leaves the target as it was and removes the temporary.
+// Every output of the CLI goes through it (trial --output, campaign export -o, the analysis
+// files of analyze and report).
+#pragma once
+#include <fstream>
+#include <string>
+#include <vector>
+
+namespace ys::io {
+
+class AtomicFile {
+ public:
+  // Throws ConfigError when the directory of `path` does not exist or is not writable, or when
+  // `path` is a directory.
+  explicit AtomicFile(std::string path);
+  ~AtomicFile();  // without commit(): removes the temporary, the target is untouched
+  AtomicFile(const AtomicFile&) = delete;
+  AtomicFile& operator=(const AtomicFile&) = delete;
+
+  std::ostream& stream() { return out_; }
+  // Flushes, checks the stream, renames over the target (std::runtime_error on failure).
+  void commit();
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_, tmp_;
+  std::ofstream out_;
+  bool done_ = false;
+};
+
+// Checks, before any work, that `path` can become an output file: its directory exists and is
+// writable and it is not a directory (ConfigError naming `what`, e.g. "--output", otherwise).
+void check_output_file(const std::string& path, const std::string& what);
+
+// Refuses (ConfigError) an output path that is one of the inputs (the same file, whatever the
+// spelling), so an output never overwrites what it is made from.
+void refuse_output_onto_input(const std::string& output, const std::vector<std::string>& inputs,
+                              const std::string& what);
+
+}  // namespace ys::io

@@ -5,6 +5,7 @@ add_library(ys_campaign STATIC
   progress.cpp
   report.cpp
   run_campaign.cpp
+  runner_lease.cpp
   sqlite_db.cpp
   store.cpp
   thread_runner.cpp

@@ -16,7 +16,8 @@ namespace {
 using io::ConfigError;
 namespace fs = std::filesystem;
 
-const std::vector<std::string> kGridKeys{"L", "sigma", "trials", "name", "db"};
+const std::vector<std::string> kGridKeys{"L", "sigma", "trials", "name", "db",
+                                         "checkpoint_every_s"};
 const std::vector<std::string> kDerived{"L", "sigma", "trial", "N"};
 
 // Valid top-level keys: the key table minus what the grid sets, plus the grid keys.
@@ -68,6 +69,8 @@ nlohmann::json CampaignSpec::grid() const {
 }
 
 CampaignSpec load_campaign(const std::string& path) {
+  if (fs::is_directory(path))
+    throw ConfigError(fmt::format("{}: is a directory, not a campaign file (or database)", path));
   std::ifstream in(path);
   if (!in) throw ConfigError(fmt::format("{}: cannot read the campaign file", path));
   toml::table t;
@@ -114,6 +117,16 @@ CampaignSpec load_campaign(const std::string& path) {
                                   "1 <= trials <= 1000000000)",
                                   path, n ? std::to_string(*n) : "(not an integer)"));
   s.trials = static_cast<int>(*n);
+
+  if (const toml::node* c = t.get("checkpoint_every_s")) {
+    const auto v = c->value<double>();
+    if (!v || !(*v >= 0.0 && *v <= 1e6))
+      throw ConfigError(fmt::format("{}: key 'checkpoint_every_s' is not allowed (allowed: real, "
+                                    "0 <= checkpoint_every_s <= 1e6 wall seconds; 0 = no "
+                                    "checkpoints)",
+                                    path));
+    s.checkpoint_every_s = *v;
+  }
 
   const fs::path file(path);
   s.name = file.stem().string();

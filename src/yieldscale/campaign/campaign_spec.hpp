@@ -19,6 +19,9 @@ struct CampaignSpec {
   std::vector<int> sizes;
   std::vector<double> sigmas;
   int trials = 0;      // per (L, sigma) point
+  // Wall seconds between checkpoints of a running trial (0: none). Not physics: a checkpointed
+  // trial resumes bitwise, so it may change between runs.
+  double checkpoint_every_s = 300.0;
 
   Params trial_params(int L, double sigma, int trial) const;
   long total_trials() const {

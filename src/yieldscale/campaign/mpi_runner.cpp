@@ -1,6 +1,7 @@
 #include "yieldscale/campaign/mpi_runner.hpp"
 
 #include <chrono>
+#include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <iostream>
@@ -17,7 +18,7 @@
 namespace ys::campaign {
 namespace {
 
-enum Tag : int { kReady = 1, kTask, kStop, kPacking, kResult };
+enum Tag : int { kReady = 1, kTask, kStop, kPacking, kResult, kCheckpoint };
 using Bytes = std::vector<std::uint8_t>;
 
 // A message: u32 length of a JSON header, the header text, then an optional blob.
@@ -64,29 +65,64 @@ struct MpiSession {  // MPI_Finalize on every exit path, exceptions included
   ~MpiSession() { MPI_Finalize(); }
 };
 
+// Checkpoints travel as header {L, sigma (null: the preparation), trial} + the blob; a task
+// carries the stored ones of its stages after the packing blob ("packing_bytes", then
+// "checkpoints": [{sigma, bytes}]).
+nlohmann::json sigma_json(double sigma) { return std::isnan(sigma) ? nlohmann::json() : nlohmann::json(sigma); }
+double sigma_of(const nlohmann::json& j) { return j.is_null() ? std::nan("") : j.get<double>(); }
+
 void worker(const CampaignSpec& spec) {
+  std::vector<std::pair<double, protocol::Checkpoint>> resumable;  // of the current task
   const TaskSinks sinks{
       [](int L, int trial, const Bytes& blob, const nlohmann::json& prep) {
         send(pack({{"L", L}, {"trial", trial}, {"prep", prep}}, blob), 0, kPacking);
       },
-      [](const nlohmann::json& result) { send(pack(result), 0, kResult); }};
+      [](const nlohmann::json& result) { send(pack(result), 0, kResult); },
+      [](int L, double sigma, int trial, const protocol::Checkpoint& c) {
+        send(pack({{"L", L}, {"sigma", sigma_json(sigma)}, {"trial", trial}},
+                  protocol::encode_checkpoint(c)),
+             0, kCheckpoint);
+      },
+      [&resumable](int, double sigma, int) -> std::optional<protocol::Checkpoint> {
+        for (const auto& [s, c] : resumable)
+          if ((std::isnan(s) && std::isnan(sigma)) || s == sigma) return c;
+        return std::nullopt;
+      },
+      spec.checkpoint_every_s};
   for (;;) {
     send({}, 0, kReady);
     int source = 0, tag = MPI_ANY_TAG;
     const Bytes m = recv(source, tag);
     if (tag == kStop) return;
     const auto [h, blob] = unpack(m);
+    const std::size_t packing_bytes = h.value("packing_bytes", blob.size());
     const PackingTask task{h.at("L").get<int>(), h.at("trial").get<int>(),
-                           h.at("sigmas").get<std::vector<double>>(), !blob.empty()};
+                           h.at("sigmas").get<std::vector<double>>(), packing_bytes > 0};
+    resumable.clear();
+    std::size_t at = packing_bytes;
+    for (const auto& c : h.value("checkpoints", nlohmann::json::array())) {
+      const auto n = c.at("bytes").get<std::size_t>();
+      resumable.emplace_back(sigma_of(c.at("sigma")),
+                             protocol::decode_checkpoint(Bytes(blob.begin() + static_cast<std::ptrdiff_t>(at),
+                                                               blob.begin() + static_cast<std::ptrdiff_t>(at + n))));
+      at += n;
+    }
     std::optional<protocol::Packing> stored;
-    if (task.stored) stored = decode_packing(blob, h.at("prep"));
+    if (task.stored)
+      stored = decode_packing(Bytes(blob.begin(), blob.begin() + static_cast<std::ptrdiff_t>(packing_bytes)),
+                              h.at("prep"));
     execute_task(spec, task, stored ? &*stored : nullptr, sinks);
   }
 }
 
-RunSummary coordinator(Store& store, const std::vector<PackingTask>& tasks, int n_workers,
-                       RunSummary s, ProgressMeter& progress) {
+RunSummary coordinator(Store& store, const WorkPlan& plan, int n_workers, RunSummary s,
+                       ProgressMeter& progress) {
   std::size_t next = 0;
+  auto next_task = [&]() -> std::optional<PackingTask> {
+    while (next < plan.slots())
+      if (auto t = plan.task(next++)) return t;
+    return std::nullopt;
+  };
   for (int active = n_workers; active > 0;) {
     int source = MPI_ANY_SOURCE, tag = MPI_ANY_TAG;
     const Bytes m = recv(source, tag);
@@ -98,8 +134,13 @@ RunSummary coordinator(Store& store, const std::vector<PackingTask>& tasks, int 
       const auto [result, none] = unpack(m);
       store.put_result(result);
       progress.add(result.at("status").get<std::string>());
-    } else if (next < tasks.size()) {  // kReady
-      const PackingTask& t = tasks[next++];
+    } else if (tag == kCheckpoint) {
+      const auto [h, blob] = unpack(m);
+      store.put_checkpoint(h.at("L").get<int>(), sigma_of(h.at("sigma")), h.at("trial").get<int>(),
+                           protocol::decode_checkpoint(blob));
+      ++s.checkpoints;
+    } else if (const auto task = next_task()) {  // kReady
+      const PackingTask& t = *task;
       nlohmann::json h{{"L", t.L}, {"trial", t.trial}, {"sigmas", t.sigmas}};
       Bytes blob;
       if (t.stored) {
@@ -108,6 +149,19 @@ RunSummary coordinator(Store& store, const std::vector<PackingTask>& tasks, int 
         h["prep"] = protocol::to_json(k->prep);
         ++s.reused;
       }
+      h["packing_bytes"] = blob.size();
+      nlohmann::json cks = nlohmann::json::array();
+      std::vector<double> stages;
+      if (!t.stored) stages.push_back(std::nan(""));
+      stages.insert(stages.end(), t.sigmas.begin(), t.sigmas.end());
+      for (double sg : stages)
+        if (const auto c = store.load_checkpoint(t.L, sg, t.trial)) {
+          const Bytes b = protocol::encode_checkpoint(*c);
+          cks.push_back({{"sigma", sigma_json(sg)}, {"bytes", b.size()}});
+          blob.insert(blob.end(), b.begin(), b.end());
+          ++s.resumed;
+        }
+      h["checkpoints"] = cks;
       send(pack(h, blob), source, kTask);
     } else {
       send({}, source, kStop);
@@ -158,17 +212,19 @@ RunSummary run_mpi(const CampaignSpec& spec, const RunOptions& opts) {
     }
     return s;
   }
-  const auto tasks = plan_work(spec, store->done_trials(), store->stored_packings());
+  const WorkPlan plan(spec, store->done_trials(), store->stored_packings());
   s.total = spec.total_trials();
-  s.stored_before = s.total - pending_trials(tasks);
+  s.stored_before = s.total - plan.pending();
   ProgressMeter progress(s.stored_before, s.total, opts.progress);
   try {
     if (size == 1) {
-      const PoolCounts c = run_threads(spec, *store, tasks, opts.jobs, progress);
+      const PoolCounts c = run_threads(spec, *store, plan, opts.jobs, progress);
       s.prepared = c.prepared;
       s.reused = c.reused;
+      s.checkpoints = c.checkpoints;
+      s.resumed = c.resumed;
     } else {
-      s = coordinator(*store, tasks, size - 1, s, progress);
+      s = coordinator(*store, plan, size - 1, s, progress);
     }
   } catch (const std::exception& e) {  // the workers would wait for rank 0 forever
     std::cerr << "error: rank 0: " << e.what() << "\n";
@@ -176,6 +232,7 @@ RunSummary run_mpi(const CampaignSpec& spec, const RunOptions& opts) {
   }
   if (s.ran = progress.ran(); s.ran > 0) progress.finish();
   s.store_s = store->write_seconds();
+  s.checkpoint_s = store->checkpoint_seconds();
   s.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::cerr << summary_line(s) << "\n";
   return s;

@@ -1,6 +1,8 @@
 #include "yieldscale/campaign/run_campaign.hpp"
 
+#include <algorithm>
 #include <chrono>
+#include <thread>
 #include <filesystem>
 #include <iostream>
 
@@ -10,6 +12,7 @@
 #include "yieldscale/campaign/thread_runner.hpp"
 #include "yieldscale/campaign/work_plan.hpp"
 #include "yieldscale/io/key_table.hpp"
+#include "yieldscale/io/memory_estimate.hpp"
 #ifdef YS_HAVE_MPI
 #include "yieldscale/campaign/mpi_runner.hpp"
 #endif
@@ -19,9 +22,11 @@ namespace ys::campaign {
 std::unique_ptr<Store> open_for_run(const CampaignSpec& spec) {
   if (!std::filesystem::exists(spec.db_path)) {
     auto store = Store::create(spec.db_path, spec.config(), spec.name);
+    store->claim_runner_lease();
     store->set_meta("grid", spec.grid().dump());
     return store;
   }
+  Store::require_writable(spec.db_path);  // before reading: a read-only store is named as such
   {
     const auto ro = Store::open(spec.db_path, true);
     const std::string diff = config_difference(ro->config(), spec.config());
@@ -36,7 +41,8 @@ std::unique_ptr<Store> open_for_run(const CampaignSpec& spec) {
                                "reproducible only within one build\n",
                                spec.db_path, version, protocol::version_string());
   }
-  auto store = Store::open(spec.db_path, false);
+  auto store = Store::open(spec.db_path, false);  // quick_check, read-only refused
+  store->claim_runner_lease();
   store->set_meta("grid", spec.grid().dump());
   return store;
 }
@@ -44,10 +50,14 @@ std::unique_ptr<Store> open_for_run(const CampaignSpec& spec) {
 std::string summary_line(const RunSummary& s) {
   const double per_hour = s.wall_s > 0.0 ? 3600.0 * static_cast<double>(s.ran) / s.wall_s : 0.0;
   const double store_ms = s.ran > 0 ? 1e3 * s.store_s / static_cast<double>(s.ran) : 0.0;
-  return fmt::format("campaign: ran {} trials ({} packings prepared, {} reused) in {:.2f} s, "
+  std::string line = fmt::format("campaign: ran {} trials ({} packings prepared, {} reused) in {:.2f} s, "
                      "{:.0f} trials/hour, store {:.3f} ms/trial; {}/{} trials stored",
                      s.ran, s.prepared, s.reused, s.wall_s, per_hour, store_ms,
                      s.stored_before + s.ran, s.total);
+  if (s.checkpoints > 0 || s.resumed > 0)
+    line += fmt::format("; {} checkpoints written ({:.3f} s), {} stages resumed", s.checkpoints,
+                        s.checkpoint_s, s.resumed);
+  return line;
 }
 
 RunSummary run_campaign(const std::string& campaign_file, const RunOptions& opts) {
@@ -56,17 +66,27 @@ RunSummary run_campaign(const std::string& campaign_file, const RunOptions& opts
   if (mpi_launched()) return run_mpi(spec, opts);
 #endif
   const auto t0 = std::chrono::steady_clock::now();
+  {  // every thread holds one trial: the largest L times the threads must fit
+    const int jobs = opts.jobs > 0 ? opts.jobs
+                                   : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    const int L_max = *std::max_element(spec.sizes.begin(), spec.sizes.end());
+    const long slots = static_cast<long>(spec.sizes.size()) * spec.trials;
+    io::check_memory(spec.trial_params(L_max, spec.sigmas.front(), 0), spec.source,
+                     static_cast<int>(std::min<long>(jobs, slots)));
+  }
   const auto store = open_for_run(spec);
-  const auto done = store->done_trials();
-  const auto tasks = plan_work(spec, done, store->stored_packings());
+  const WorkPlan plan(spec, store->done_trials(), store->stored_packings());
   RunSummary s;
   s.total = spec.total_trials();
-  s.stored_before = s.total - pending_trials(tasks);
+  s.stored_before = s.total - plan.pending();
   ProgressMeter progress(s.stored_before, s.total, opts.progress);
-  const PoolCounts c = run_threads(spec, *store, tasks, opts.jobs, progress);
+  const PoolCounts c = run_threads(spec, *store, plan, opts.jobs, progress);
   if (s.ran = progress.ran(); s.ran > 0) progress.finish();
   s.prepared = c.prepared;
   s.reused = c.reused;
+  s.resumed = c.resumed;
+  s.checkpoints = c.checkpoints;
+  s.checkpoint_s = store->checkpoint_seconds();
   s.store_s = store->write_seconds();
   s.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::cerr << summary_line(s) << "\n";

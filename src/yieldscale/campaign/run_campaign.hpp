@@ -22,6 +22,9 @@ struct RunSummary {
   long prepared = 0, reused = 0;  // packings prepared now / read back from the database
   double wall_s = 0.0;
   double store_s = 0.0;   // time spent in database writes
+  long checkpoints = 0;   // checkpoints written
+  long resumed = 0;       // stages continued from a stored checkpoint
+  double checkpoint_s = 0.0;  // time spent writing checkpoints
 };
 
 // Throws io::ConfigError (nothing written) for a bad campaign file, a database that is not a

@@ -4,11 +4,13 @@
 #include <cmath>
 #include <filesystem>
 
+#include <sqlite3.h>
 #include <unistd.h>
 
 #include <fmt/format.h>
 
 #include "yieldscale/campaign/packing_blob.hpp"
+#include "yieldscale/campaign/runner_lease.hpp"
 #include "yieldscale/io/key_table.hpp"
 
 namespace ys::campaign {
@@ -32,6 +34,43 @@ CREATE TABLE IF NOT EXISTS trials(
   PRIMARY KEY(L, sigma, trial));
 )sql";
 
+// Added after schema 1 was fixed; made on every open for writing.
+constexpr const char* kWriterTables = R"sql(
+CREATE TABLE IF NOT EXISTS checkpoints(
+  L INTEGER NOT NULL, trial INTEGER NOT NULL,
+  stage TEXT NOT NULL CHECK(stage IN ('prepare', 'shear')), sigma REAL NOT NULL,
+  steps INTEGER NOT NULL, data BLOB NOT NULL, saved_at REAL NOT NULL,
+  PRIMARY KEY(L, trial, stage, sigma));
+CREATE TABLE IF NOT EXISTS runners(
+  id INTEGER PRIMARY KEY CHECK(id = 1), host TEXT NOT NULL, pid INTEGER NOT NULL,
+  started_at REAL NOT NULL, renewed_at REAL NOT NULL);
+)sql";
+
+// A checkpoint's row key: the preparation is (stage 'prepare', sigma 0).
+std::pair<std::string, double> checkpoint_key(double sigma) {
+  return std::isnan(sigma) ? std::pair<std::string, double>{"prepare", 0.0}
+                           : std::pair<std::string, double>{"shear", sigma};
+}
+
+// PRAGMA quick_check: "ok", or up to `limit` lines naming the damage. O(N) in the file, no
+// index cross-checks (docs/campaigns.md has its cost).
+std::string quick_check(Db& db, const std::string& path) {
+  std::string report;
+  try {
+    Stmt q(db, "PRAGMA quick_check(5)");
+    while (q.step()) {
+      const std::string line = q.column_text(0);
+      if (line == "ok") continue;
+      report += (report.empty() ? "" : "; ") + line;
+    }
+  } catch (const std::runtime_error& e) {
+    report = e.what();
+  }
+  if (!report.empty() && report.size() > 300) report = report.substr(0, 300) + "...";
+  (void)path;
+  return report;
+}
+
 double unix_now() {
   return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
 }
@@ -48,26 +87,73 @@ struct WriteTimer {
 
 }  // namespace
 
+void Store::require_writable(const std::string& path, bool known_read_only) {
+  // Writing needs the file and its directory (SQLite puts -wal and -shm files beside it).
+  const std::string dir = std::filesystem::path(path).parent_path().string();
+  if (known_read_only || ::access(path.c_str(), W_OK) != 0 ||
+      ::access(dir.empty() ? "." : dir.c_str(), W_OK) != 0)
+    throw ConfigError(fmt::format(
+        "{}: the campaign database is read-only (no write permission on the file or its "
+        "directory, or a read-only file system); `campaign status`/`export`/`analyze` can read it",
+        path));
+}
+
+Store::Store(std::unique_ptr<Db> db) : db_(std::move(db)) {}
+Store::~Store() = default;
+
+void Store::claim_runner_lease() { lease_ = std::make_unique<RunnerLease>(db_->path()); }
+
 std::unique_ptr<Store> Store::open(const std::string& path, bool read_only) {
+  if (std::filesystem::is_directory(path))
+    throw ConfigError(fmt::format("{}: is a directory, not a campaign database file", path));
   if (!std::filesystem::is_regular_file(path))
     throw ConfigError(fmt::format("{}: no such campaign database", path));
-  auto db = std::make_unique<Db>(path, read_only ? Db::Mode::read_only : Db::Mode::read_write);
-  std::string format, schema;
+  std::unique_ptr<Db> db;
+  try {
+    db = std::make_unique<Db>(path, read_only ? Db::Mode::read_only : Db::Mode::read_write);
+  } catch (const std::runtime_error& e) {
+    throw ConfigError(e.what());
+  }
+  if (!read_only) {
+    require_writable(path, sqlite3_db_readonly(db->handle(), "main") == 1);
+  }
+  std::string format, schema, sqlite_error;
   try {
     Stmt q(*db, "SELECT key, value FROM meta WHERE key IN ('format', 'schema_version')");
     while (q.step()) (q.column_text(0) == "format" ? format : schema) = q.column_text(1);
-  } catch (const std::runtime_error&) {
+  } catch (const std::runtime_error& e) {
     format.clear();  // not a database, or no meta table
+    sqlite_error = e.what();
   }
-  if (format != kFormatName)
+  if (format != kFormatName) {
+    // A WAL database in a directory this user cannot write cannot be opened (no -shm file).
+    if (sqlite_error.find("unable to open") != std::string::npos)
+      throw ConfigError(fmt::format("{}: cannot open the campaign database ({}; a database in WAL "
+                                    "mode needs a writable directory for its -shm file)",
+                                    path, sqlite_error));
     throw ConfigError(fmt::format("{}: not a yieldscale campaign database", path));
+  }
   if (schema != std::to_string(kSchemaVersion))
     throw ConfigError(fmt::format("{}: campaign database schema version {}, this yieldscale "
                                   "reads version {} only",
                                   path, schema, kSchemaVersion));
-  // WAL: readers (status, analysis) never block the writer. synchronous = NORMAL: a commit
-  // survives kill -9 (the WAL is in the OS cache); only an OS crash may lose the last ones.
-  if (!read_only) db->exec("PRAGMA journal_mode = WAL; PRAGMA synchronous = NORMAL;");
+  if (!read_only) {
+    const std::string damage = quick_check(*db, path);
+    if (!damage.empty())
+      throw ConfigError(fmt::format(
+          "{}: the campaign database is damaged (SQLite quick_check: {}); nothing was written. "
+          "Restore it from a copy, or rescue the readable rows with `campaign export` and start "
+          "a new database",
+          path, damage));
+    // WAL: readers (status, analysis) never block the writer. synchronous = NORMAL: a commit
+    // survives kill -9 (the WAL is in the OS cache); only an OS crash may lose the last ones.
+    try {
+      db->exec("PRAGMA journal_mode = WAL; PRAGMA synchronous = NORMAL;");
+      db->exec(kWriterTables);
+    } catch (const std::runtime_error& e) {
+      throw ConfigError(fmt::format("{}: cannot write the campaign database: {}", path, e.what()));
+    }
+  }
   return std::unique_ptr<Store>(new Store(std::move(db)));
 }
 
@@ -154,6 +240,10 @@ void Store::put_packing(int L, int trial, const std::vector<std::uint8_t>& blob,
       .bind(6, prep.dump())
       .bind(7, unix_now())
       .run();
+  Stmt(*db_, "DELETE FROM checkpoints WHERE L = ? AND trial = ? AND stage = 'prepare'")
+      .bind(1, static_cast<long long>(L))
+      .bind(2, static_cast<long long>(trial))
+      .run();
   tx.commit();
 }
 
@@ -192,8 +282,54 @@ void Store::put_result(const nlohmann::json& r) {
       .bind(21, r.dump())
       .bind(22, unix_now())
       .run();
+  Stmt(*db_, "DELETE FROM checkpoints WHERE L = ? AND trial = ? AND stage = 'shear' AND sigma = ?")
+      .bind(1, par.at("L").get<long long>())
+      .bind(2, par.at("trial").get<long long>())
+      .bind(3, par.at("sigma").get<double>())
+      .run();
   tx.commit();
   ++n_results_;
+}
+
+void Store::put_checkpoint(int L, double sigma, int trial, const protocol::Checkpoint& c) {
+  WriteTimer timer{checkpoint_s_};
+  const auto [stage, s] = checkpoint_key(sigma);
+  const auto blob = protocol::encode_checkpoint(c);
+  Transaction tx(*db_);
+  Stmt(*db_, "INSERT OR REPLACE INTO checkpoints(L, trial, stage, sigma, steps, data, saved_at) "
+             "VALUES (?, ?, ?, ?, ?, ?, ?)")
+      .bind(1, static_cast<long long>(L))
+      .bind(2, static_cast<long long>(trial))
+      .bind(3, stage)
+      .bind(4, s)
+      .bind(5, static_cast<long long>(c.steps))
+      .bind_blob(6, blob)
+      .bind(7, unix_now())
+      .run();
+  tx.commit();
+}
+
+std::optional<protocol::Checkpoint> Store::load_checkpoint(int L, double sigma, int trial) const {
+  const auto [stage, s] = checkpoint_key(sigma);
+  std::optional<protocol::Checkpoint> c;
+  try {
+    Stmt q(*db_, "SELECT data FROM checkpoints WHERE L = ? AND trial = ? AND stage = ? AND sigma = ?");
+    q.bind(1, static_cast<long long>(L)).bind(2, static_cast<long long>(trial)).bind(3, stage).bind(4, s);
+    if (q.step()) c = protocol::decode_checkpoint(q.column_blob(0));
+  } catch (const std::runtime_error&) {
+    return std::nullopt;  // no table (read-only store of an earlier build) or a foreign blob
+  }
+  if (c && (c->stage != stage || c->code_version != protocol::version_string())) return std::nullopt;
+  return c;
+}
+
+long Store::checkpoint_count() const {
+  try {
+    Stmt q(*db_, "SELECT COUNT(*) FROM checkpoints");
+    return q.step() ? static_cast<long>(q.column_int(0)) : 0;
+  } catch (const std::runtime_error&) {
+    return 0;
+  }
 }
 
 }  // namespace ys::campaign

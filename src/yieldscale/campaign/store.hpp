@@ -3,7 +3,13 @@
 //   packings(L, trial, ...)   the isotropic packing of each (L, trial): exact BLOB + prep JSON
 //   trials(L, sigma, trial, ...) one row per trial, the columns below plus the whole
 //                             to_json(TrialResult) text in `result`
+//   checkpoints(L, trial, stage, sigma, ...) the state of running stages (protocol/checkpoint.hpp);
+//                             a row goes in the transaction that stores its packing or result
+//   runners(id = 1, ...)      the lease of the one `campaign run` writing (campaign/runner_lease.hpp)
+// checkpoints and runners are created when a store is opened for writing (CREATE IF NOT EXISTS:
+// databases of earlier builds gain them, builds without them ignore them; schema stays 1).
 // Every write is one transaction. The primary keys make reruns idempotent.
+// Opening for writing runs PRAGMA quick_check first: a damaged file is refused, never extended.
 #pragma once
 #include <compare>
 #include <cstdint>
@@ -18,9 +24,12 @@
 
 #include "yieldscale/analysis/trial_record.hpp"
 #include "yieldscale/campaign/sqlite_db.hpp"
+#include "yieldscale/protocol/checkpoint.hpp"
 #include "yieldscale/protocol/trial.hpp"
 
 namespace ys::campaign {
+
+class RunnerLease;
 
 inline constexpr int kSchemaVersion = 1;
 inline constexpr const char* kFormatName = "yieldscale-campaign";
@@ -41,6 +50,9 @@ class Store {
   static std::unique_ptr<Store> create(const std::string& path, const nlohmann::json& config,
                                        const std::string& name);
 
+  // io::ConfigError unless the file and its directory are writable (the read-only message).
+  static void require_writable(const std::string& path, bool known_read_only = false);
+
   std::string meta(const std::string& key) const;  // "" when absent
   void set_meta(const std::string& key, const std::string& value);
   nlohmann::json config() const { return nlohmann::json::parse(meta("config")); }
@@ -52,15 +64,30 @@ class Store {
                    const nlohmann::json& prep);
   void put_result(const nlohmann::json& result);  // a protocol::to_json(TrialResult)
 
+  // Checkpoints of running stages: sigma NaN = the preparation of the (L, trial) packing.
+  // load_checkpoint returns nothing for a checkpoint another build wrote (it would not resume
+  // bitwise) or one that does not decode.
+  void put_checkpoint(int L, double sigma, int trial, const protocol::Checkpoint& c);
+  std::optional<protocol::Checkpoint> load_checkpoint(int L, double sigma, int trial) const;
+  long checkpoint_count() const;
+  double checkpoint_seconds() const { return checkpoint_s_; }
+
   // Time spent in writes (put_packing, put_result) and their count, for the run summary.
   double write_seconds() const { return write_s_; }
   long result_writes() const { return n_results_; }
   Db& db() { return *db_; }
+  // Claims the runner lease (campaign/runner_lease.hpp) for the lifetime of this store, or
+  // throws io::ConfigError naming the runner holding it.
+  void claim_runner_lease();
+
+  ~Store();
 
  private:
-  explicit Store(std::unique_ptr<Db> db) : db_(std::move(db)) {}
+  explicit Store(std::unique_ptr<Db> db);
   std::unique_ptr<Db> db_;
+  std::unique_ptr<RunnerLease> lease_;  // destroyed before db_
   double write_s_ = 0.0;
+  double checkpoint_s_ = 0.0;
   long n_results_ = 0;
 };
 

@@ -8,17 +8,18 @@
 
 namespace ys::campaign {
 
-PoolCounts run_threads(const CampaignSpec& spec, Store& store,
-                       const std::vector<PackingTask>& tasks, int jobs, ProgressMeter& progress) {
+PoolCounts run_threads(const CampaignSpec& spec, Store& store, const WorkPlan& plan, int jobs,
+                       ProgressMeter& progress) {
   if (jobs <= 0) jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  const int n_threads = std::min<int>(jobs, static_cast<int>(tasks.size()));
+  const int n_threads = static_cast<int>(
+      std::min<std::size_t>(static_cast<std::size_t>(jobs), std::max<long>(plan.pending(), 0)));
   std::mutex mu;  // guards store, progress, counts, error
   std::atomic<std::size_t> next{0};
   std::atomic<bool> stop{false};
   std::exception_ptr error;
   PoolCounts counts;
 
-  const TaskSinks sinks{
+  TaskSinks sinks{
       [&](int L, int trial, const std::vector<std::uint8_t>& blob, const nlohmann::json& prep) {
         const std::lock_guard lock(mu);
         store.put_packing(L, trial, blob, prep);
@@ -28,12 +29,26 @@ PoolCounts run_threads(const CampaignSpec& spec, Store& store,
         const std::lock_guard lock(mu);
         store.put_result(result);
         progress.add(result.at("status").get<std::string>());
-      }};
+      },
+      [&](int L, double sigma, int trial, const protocol::Checkpoint& c) {
+        const std::lock_guard lock(mu);
+        store.put_checkpoint(L, sigma, trial, c);
+        ++counts.checkpoints;
+      },
+      [&](int L, double sigma, int trial) {
+        const std::lock_guard lock(mu);
+        auto c = store.load_checkpoint(L, sigma, trial);
+        if (c) ++counts.resumed;
+        return c;
+      },
+      spec.checkpoint_every_s};
 
   auto worker = [&] {
     try {
-      for (std::size_t i; !stop && (i = next++) < tasks.size();) {
-        const PackingTask& task = tasks[i];
+      for (std::size_t i; !stop && (i = next++) < plan.slots();) {
+        const std::optional<PackingTask> slot = plan.task(i);
+        if (!slot) continue;  // every trial of this (L, trial) is stored
+        const PackingTask& task = *slot;
         std::optional<protocol::Packing> stored;
         if (task.stored) {
           const std::lock_guard lock(mu);

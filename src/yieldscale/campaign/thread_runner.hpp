@@ -12,12 +12,15 @@
 namespace ys::campaign {
 
 struct PoolCounts {
-  long prepared = 0;  // packings prepared in this run
-  long reused = 0;    // packings read back from the database
+  long prepared = 0;     // packings prepared in this run
+  long reused = 0;       // packings read back from the database
+  long checkpoints = 0;  // checkpoints written
+  long resumed = 0;      // stages continued from a stored checkpoint
 };
 
 // jobs <= 0: all cores. The first exception of any worker stops the pool and is rethrown.
-PoolCounts run_threads(const CampaignSpec& spec, Store& store,
-                       const std::vector<PackingTask>& tasks, int jobs, ProgressMeter& progress);
+// Running stages are checkpointed to the store every spec.checkpoint_every_s.
+PoolCounts run_threads(const CampaignSpec& spec, Store& store, const WorkPlan& plan, int jobs,
+                       ProgressMeter& progress);
 
 }  // namespace ys::campaign

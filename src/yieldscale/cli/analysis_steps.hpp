@@ -11,6 +11,9 @@ namespace ys::cli {
 // Analyses the database into out_dir (ConfigError for a missing/empty database or a bad fit input).
 std::string run_analysis(const std::string& db, const std::string& out_dir,
                          const analysis::AnalysisOptions& opt);
+// Refuses (ConfigError) an output directory whose files would overwrite the database: the
+// directory itself, its analysis files, index.html, analysis/ and its files.
+void refuse_outputs_onto_db(const std::string& db, const std::string& out_dir);
 // Draws the figures and the HTML page of an analysis directory into report_dir (plots/make_report.py
 // with Debian's /usr/bin/python3). Returns the exit status of the report script.
 int run_report(const std::string& analysis_dir, const std::string& report_dir);

@@ -3,18 +3,63 @@
 #include <filesystem>
 #include <iostream>
 
+#include <unistd.h>
+
+#include <fmt/format.h>
+
 #include "yieldscale/analysis/analyze.hpp"
 #include "yieldscale/campaign/store.hpp"
 #include "yieldscale/cli/analysis_steps.hpp"
 #include "yieldscale/cli/command_registry.hpp"
+#include "yieldscale/io/atomic_file.hpp"
 #include "yieldscale/io/key_table.hpp"
 
 namespace ys::cli {
 
+namespace {
+
+// The analysis files of write_analysis, each replaced whole: written into a fresh directory
+// beside out_dir, then renamed into it one by one (an error before leaves out_dir as it was).
+void write_analysis_atomic(const nlohmann::json& result, const std::string& out_dir) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::create_directories(out_dir, ec);
+  if (ec || !fs::is_directory(out_dir))
+    throw io::ConfigError("-o: cannot create the output directory '" + out_dir + "'" +
+                          (ec ? ": " + ec.message() : std::string(" (a file is in the way)")));
+  const fs::path tmp = fs::path(out_dir) / fmt::format(".partial-{}", getpid());
+  fs::remove_all(tmp, ec);
+  try {
+    analysis::write_analysis(result, tmp.string());
+    for (const auto& f : fs::directory_iterator(tmp))
+      fs::rename(f.path(), fs::path(out_dir) / f.path().filename());
+  } catch (...) {
+    fs::remove_all(tmp, ec);
+    throw;
+  }
+  fs::remove_all(tmp, ec);
+}
+
+}  // namespace
+
+void refuse_outputs_onto_db(const std::string& db, const std::string& out_dir) {
+  namespace fs = std::filesystem;
+  const fs::path o(out_dir);
+  io::refuse_output_onto_input(out_dir, {db}, "-o");
+  for (const char* f : {"analysis.json", "points.csv", "fss_scan.csv", "index.html"})
+    io::refuse_output_onto_input((o / f).string(), {db}, "-o");
+  io::refuse_output_onto_input((o / "analysis").string(), {db}, "-o");
+  for (const char* f : {"analysis.json", "points.csv", "fss_scan.csv"})
+    io::refuse_output_onto_input((o / "analysis" / f).string(), {db}, "-o");
+}
+
 std::string run_analysis(const std::string& db, const std::string& out_dir,
                          const analysis::AnalysisOptions& base) {
+  if (std::filesystem::is_directory(db))
+    throw io::ConfigError(db + ": is a directory, not a campaign database file");
   if (!std::filesystem::exists(db))
     throw io::ConfigError(db + ": no such campaign database");
+  refuse_outputs_onto_db(db, out_dir);
   const auto records = campaign::load_trial_records(db);
   if (records.empty()) throw io::ConfigError(db + ": the campaign database holds no trials yet");
   analysis::AnalysisOptions opt = base;
@@ -25,7 +70,7 @@ std::string run_analysis(const std::string& db, const std::string& out_dir,
   } catch (const std::runtime_error& e) {
     throw io::ConfigError(std::string("analyze: ") + e.what());
   }
-  analysis::write_analysis(result, out_dir);
+  write_analysis_atomic(result, out_dir);
   return out_dir;
 }
 

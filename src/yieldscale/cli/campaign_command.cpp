@@ -1,7 +1,8 @@
 // yieldscale campaign run|status|export: grids of trials in one SQLite database
 // (campaign/run_campaign.hpp, docs/campaigns.md).
-#include <fstream>
+#include <algorithm>
 #include <iostream>
+#include <thread>
 
 #include <fmt/format.h>
 
@@ -9,6 +10,7 @@
 #include "yieldscale/campaign/run_campaign.hpp"
 #include "yieldscale/cli/command_registry.hpp"
 #include "yieldscale/cli/commands.hpp"
+#include "yieldscale/io/atomic_file.hpp"
 #include "yieldscale/io/key_table.hpp"
 #include "yieldscale/io/suggest.hpp"
 
@@ -41,15 +43,27 @@ int run(const std::vector<std::string>& args) {
   for (const auto& [k, v] : ka.options) {
     if (k == "quiet") opts.progress = v == "false";
     if (k == "jobs") {
+      constexpr long long kMaxJobs = 4096;
+      const std::string allowed =
+          fmt::format("allowed: integer, 1 <= jobs <= {}; this machine has {} cores", kMaxJobs,
+                      std::max(1u, std::thread::hardware_concurrency()));
       std::size_t used = 0;
+      long long jobs = 0;
       try {
-        opts.jobs = std::stoi(v, &used);
+        jobs = std::stoll(v, &used);
+      } catch (const std::out_of_range&) {
+        throw io::ConfigError(fmt::format("command line: --jobs '{}' is far too many threads "
+                                          "(beyond the 64-bit integer range; {})", v, allowed));
       } catch (const std::exception&) {
         used = 0;
       }
-      if (used == 0 || used != v.size() || opts.jobs < 1)
-        throw io::ConfigError(fmt::format("command line: --jobs '{}' is not allowed (allowed: "
-                                          "integer >= 1)", v));
+      if (used == 0 || used != v.size())
+        throw io::ConfigError(fmt::format("command line: --jobs '{}' is not an integer ({})", v, allowed));
+      if (jobs > kMaxJobs)
+        throw io::ConfigError(fmt::format("command line: --jobs {} is too many threads ({})", v, allowed));
+      if (jobs < 1)
+        throw io::ConfigError(fmt::format("command line: --jobs {} is not allowed ({})", v, allowed));
+      opts.jobs = static_cast<int>(jobs);
     }
   }
   campaign::run_campaign(ka.config_file, opts);
@@ -70,9 +84,12 @@ int export_(const std::vector<std::string>& args) {
     campaign::export_trials(ka.config_file, format, std::cout);
     return 0;
   }
-  std::ofstream out(output);
-  if (!out) throw io::ConfigError(fmt::format("-o: cannot write '{}'", output));
-  campaign::export_trials(ka.config_file, format, out);
+  // The database and any existing output stay as they are until the export is complete.
+  io::refuse_output_onto_input(output, {ka.config_file}, "-o");
+  io::check_output_file(output, "-o");
+  io::AtomicFile out(output);
+  campaign::export_trials(ka.config_file, format, out.stream());
+  out.commit();
   return 0;
 }
 

@@ -38,6 +38,7 @@ int report_command(const std::vector<std::string>& args) {
   const auto [db, opts] = parse_db_args(args, usage);
   const std::string out = option_or(opts, "output", std::filesystem::path(db).replace_extension("").string() + "_report");
   const std::string ana = out + "/analysis";
+  refuse_outputs_onto_db(db, out);
   run_analysis(db, ana, analysis_options(opts));
   std::cerr << "analysis written to " << ana << "/analysis.json\n";
   const int rc = run_report(ana, out);

@@ -10,6 +10,7 @@
 
 #include "yieldscale/cli/command_registry.hpp"
 #include "yieldscale/cli/commands.hpp"
+#include "yieldscale/io/atomic_file.hpp"
 #include "yieldscale/io/key_table.hpp"
 #include "yieldscale/io/snapshot_extxyz.hpp"
 #include "yieldscale/protocol/trial.hpp"
@@ -59,6 +60,11 @@ int trial_command(const std::vector<std::string>& args) {
   for (const auto& [k, v] : ka.keys) io::set_param_text(p, k, v, "command line");
   io::validate(p, ka.config_file.empty() ? "command line" : ka.config_file);
 
+  // Checked before the trial runs: a bad output path fails now, not after hours of work.
+  if (!output.empty()) {
+    io::refuse_output_onto_input(output, {ka.config_file, from_snapshot}, "--output");
+    io::check_output_file(output, "--output");
+  }
   if (!opt.snapshot_dir.empty()) {
     std::error_code ec;
     std::filesystem::create_directories(opt.snapshot_dir, ec);
@@ -84,9 +90,9 @@ int trial_command(const std::vector<std::string>& args) {
   if (!quiet) std::fprintf(stderr, "\r%-90s\r", "");
   const std::string text = protocol::to_json(r).dump(2);
   if (!output.empty()) {
-    std::ofstream out(output);
-    if (!out) throw io::ConfigError("--output: cannot write '" + output + "'");
-    out << text << "\n";
+    io::AtomicFile out(output);
+    out.stream() << text << "\n";
+    out.commit();
   } else {
     std::cout << text << std::endl;
   }

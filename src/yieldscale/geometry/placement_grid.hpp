@@ -4,8 +4,11 @@
 // O(1) instead of O(N) (O(N^2) for the whole start). Cells are at least the largest contact
 // distance wide (with a margin against rounding in the cell index), so every pair closer than
 // its contact distance under any periodic image is visited; place_sparse then applies the very
-// same overlap test as the brute-force search did, so the accept/reject decisions, and with them
-// the random draws and the placements, are unchanged bit for bit.
+// same overlap test as the brute-force search did (the same arithmetic per image), so the
+// accept/reject decisions, and with them the random draws and the placements, are unchanged bit
+// for bit. Along an axis of at least 3 cells only the image the cell offset names can overlap
+// (any other is at least two cell widths, i.e. more than a contact distance, away), so only that
+// image is tested; with fewer cells every image is, as before.
 #pragma once
 #include <algorithm>
 #include <array>
@@ -42,29 +45,41 @@ class PlacementGrid {
     head_[c] = id;
   }
 
-  // Calls visit(id) for every inserted grain in the cells around x until visit returns false;
-  // returns false when stopped.
+  // Calls visit(id, images) for every inserted grain in the cells around x until visit returns
+  // false; returns false when stopped. images[a] (a = x, z) is the periodic image shift that can
+  // bring that grain within one cell width of x along a (-1, 0, +1: the image (placed - x) + L
+  // images[a]), or 2 when the axis has fewer than 3 cells and every image must be tried.
   template <class Visit>
   bool for_near(const Vec<D>& x, Visit&& visit) const {
     const auto c = coords(x);
-    std::array<std::array<int, 3>, D> span{};
+    std::array<std::array<int, 3>, D> span{}, image{};
     std::array<int, D> count{};
     for (int a = 0; a < D; ++a) {
       if (a == 1) {  // open axis: clip
         for (int o = -1; o <= 1; ++o)
           if (c[a] + o >= 0 && c[a] + o < n_[a]) span[a][count[a]++] = c[a] + o;
-      } else if (n_[a] < 3) {  // every cell once
-        for (int k = 0; k < n_[a]; ++k) span[a][count[a]++] = k;
-      } else {
-        for (int o = -1; o <= 1; ++o) span[a][count[a]++] = (c[a] + o + n_[a]) % n_[a];
+      } else if (n_[a] < 3) {  // every cell once, every image
+        for (int k = 0; k < n_[a]; ++k) {
+          image[a][count[a]] = 2;
+          span[a][count[a]++] = k;
+        }
+      } else {  // a neighbour across the seam sits one box length away: its image shift
+        for (int o = -1; o <= 1; ++o) {
+          const int k = c[a] + o;
+          image[a][count[a]] = k < 0 ? -1 : k >= n_[a] ? 1 : 0;
+          span[a][count[a]++] = (k + n_[a]) % n_[a];
+        }
       }
     }
     std::array<int, D> at{};
     for (;;) {
       std::array<int, D> cc{};
+      std::array<int, 2> im{2, 2};  // x, z
       for (int a = 0; a < D; ++a) cc[a] = span[a][at[a]];
+      im[0] = image[0][at[0]];
+      if constexpr (D == 3) im[1] = image[2][at[2]];
       for (std::uint32_t id = head_[cell_index(cc)]; id != kNone; id = next_[id])
-        if (!visit(id)) return false;
+        if (!visit(id, im)) return false;
       int a = 0;
       for (; a < D; ++a) {
         if (++at[a] < count[a]) break;

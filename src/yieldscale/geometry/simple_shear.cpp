@@ -57,9 +57,11 @@ std::vector<Vec<D>> place_sparse(const Params& p, const std::vector<double>& dia
       x[0] = rng.uniform(0.0, L);
       x[1] = rng.uniform(0.5 + r, plate_y - 0.5 - r);
       if constexpr (D == 3) x[2] = rng.uniform(0.0, L);
-      ok = grid.for_near(x, [&](std::uint32_t k) {
+      ok = grid.for_near(x, [&](std::uint32_t k, const std::array<int, 2>& image) {
         const double dij = r + 0.5 * diameters[k];
         for (int c = 0; c < n_img; ++c) {
+          if (image[0] != 2 && c % 3 - 1 != image[0]) continue;  // cannot overlap (grid)
+          if (D == 3 && image[1] != 2 && c / 3 - 1 != image[1]) continue;
           Vec<D> d = placed[k] - x;
           d[0] += L * (c % 3 - 1);
           if constexpr (D == 3) d[2] += L * (c / 3 - 1);

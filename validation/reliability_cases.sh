@@ -99,21 +99,23 @@ row "campaign run --jobs 99999999999" "${R[c13_old]}" "${R[c13_new]}"
 row "trial --f_tol 1e-400" "${R[c14_old]}" "${R[c14_new]}"
 row "trial --L 12 --output nodir/r.json" "${R[c15_old]}" "${R[c15_new]}"
 row "analyze X.db -o X.db" "${R[c16_old]}" "${R[c16_new]}"
-# Kill -9 in the middle of a one-trial campaign (L 16, ~10 s), then rerun (old: no checkpoints;
+# Kill -9 in the middle of a one-trial campaign (L 24, ~15 s), then rerun (old: no checkpoints;
 # new: checkpoint_every_s = 1), and two runners on one database.
 kill_case() {  # binary, extra campaign key, dir
   local b=$1 extra=$2 d=$3 base s full pid rows rerun q eq
   mkdir -p "$d"; rm -f "$d"/*
-  base='dim = 2\nL = [16]\nsigma = [0.3]\ntrials = 1\nseed = 7\nf_tol = 1e-4\ngamma_max = 1.0\n'
+  base='dim = 2\nL = [24]\nsigma = [0.3]\ntrials = 1\nseed = 7\nf_tol = 1e-4\ngamma_max = 1.0\n'
   printf "$base$extra" > "$d/ref.toml"; printf "$base$extra" > "$d/k.toml"
   s=$(date +%s%N); "$b" campaign run "$d/ref.toml" --jobs 1 --quiet 2>/dev/null; full=$(( ($(date +%s%N) - s) / 1000000 ))
   "$b" campaign run "$d/k.toml" --jobs 1 --quiet 2>/dev/null & pid=$!
-  sleep 5; kill -9 $pid; wait $pid 2>/dev/null
+  sleep 6; kill -9 $pid; wait $pid 2>/dev/null
   rows=$(sqlite3 "$d/k.db" "select count(*) from trials")
+  ck="$(sqlite3 "$d/k.db" "select count(*) from packings") packing(s) stored, checkpoint $(sqlite3 "$d/k.db" "select stage || ' at step ' || steps from checkpoints" 2>/dev/null | tr '\n' ' ')"
   s=$(date +%s%N); "$b" campaign run "$d/k.toml" --jobs 1 --quiet 2>/dev/null; rerun=$(( ($(date +%s%N) - s) / 1000000 ))
+  ck="$ck; the trial: prep $(sqlite3 "$d/k.db" "select prep_steps || ' + shear ' || shear_steps || ' steps' from trials")"
   q="select L,sigma,trial,status,gamma_ms,y_final,prep_steps,shear_steps,grain_residual,plate_residual from trials"
   [ "$(sqlite3 "$d/k.db" "$q")" = "$(sqlite3 "$d/ref.db" "$q")" ] && eq="rows = unkilled run's" || eq="ROWS DIFFER"
-  echo "unkilled ${full} ms; killed at 5 s ($rows rows); rerun ${rerun} ms; $eq"
+  echo "unkilled ${full} ms; killed at 6 s ($rows rows; checkpoint: $ck); rerun ${rerun} ms; $eq"
 }
 two_case() {  # binary, dir
   local b=$1 d=$2 pa ra rb

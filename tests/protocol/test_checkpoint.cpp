@@ -153,5 +153,17 @@ TEST(StageLimits, WallClockLimitCensorsWithItsReason) {
   EXPECT_LT(r.prep.wall_s, 5.0);
 }
 
+TEST(StageLimits, WallClockLimitHoldsForLargeSystems) {
+  // 1.6e5 grains: a step takes milliseconds, so the clock is read every few steps (1024 steps
+  // here would overshoot the limit by seconds).
+  Params p;
+  p.L = 400;
+  p.max_wall_s = 0.3;
+  const auto k = protocol::prepare(p);
+  EXPECT_EQ(k.prep.outcome, protocol::Outcome::censored);
+  EXPECT_GE(k.prep.wall_s, 0.3);
+  EXPECT_LT(k.prep.wall_s, 1.0) << "after " << k.prep.steps << " steps";
+}
+
 }  // namespace
 }  // namespace ys

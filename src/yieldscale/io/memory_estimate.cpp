@@ -45,11 +45,8 @@ double cgroup_room() {
 double estimated_trial_bytes(const Params& p) {
   const double n = static_cast<double>(p.n_grains());
   const double boundary = 2.0 * std::pow(static_cast<double>(p.L), p.dim - 1);  // wall + plate
-  const bool d2 = p.dim == 2;
-  const double per_particle = d2 ? 240.0 : 300.0;
-  const double per_pair = 1.5 * (d2 ? 45.0 : 53.0);
-  const double pairs_per_grain = d2 ? 4.5 : 7.3;
-  return (n + boundary) * per_particle + n * pairs_per_grain * per_pair + 32e6;  // + code, heap
+  const double per_grain = p.dim == 2 ? 450.0 : 600.0;  // measured, +40 % (header)
+  return n * per_grain + boundary * 300.0 + 32e6;
 }
 
 double available_memory_bytes() {

@@ -1,11 +1,11 @@
 // Memory a trial needs, estimated before anything is allocated, and the memory this process may
 // use; a trial that cannot fit is refused with both figures (exit 2) instead of dying with
 // std::bad_alloc (or being killed by the OOM killer) part-way.
-// The estimate counts the engine's arrays per particle (System, integrator, Verlet reference,
-// cell list, grain sort, the packing and placement copies: about 240 B in 2D, 300 B in 3D) and
-// per neighbour pair (list, image code, the kernel's pair data: 45 B in 2D, 53 B in 3D, times 1.5
-// for vector growth) at the densest packing's pair count with the skin (4.5 pairs per grain in
-// 2D, 7.3 in 3D, half list); docs/performance.md has the measured resident sizes.
+// The estimate is per particle, from measured resident sizes with about 40 % to spare:
+// 600 B per grain in 3D (docs/performance.md: 419 B per grain for a dense 3D system of 1e6
+// grains, everything included) and 450 B in 2D (210 B per grain measured for the sparse start of
+// 1e6 2D grains; a dense 2D packing has about 3 half-list pairs per grain at 45 B each), plus
+// 300 B per wall and plate particle and 32 MB for the program.
 #pragma once
 #include <cstdint>
 #include <string>

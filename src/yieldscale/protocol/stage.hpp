@@ -2,6 +2,7 @@
 // (PROTOCOL.md "Mechanically stable (MS) criterion", "Integration"). A stopped stage is a result
 // with a reason, never an exception.
 #pragma once
+#include <algorithm>
 #include <chrono>
 #include <functional>
 #include <limits>
@@ -47,7 +48,7 @@ struct StageHooks {
   // Called after every `every_steps` steps (snapshots).
   std::function<void(const ShearSim<D>&)> every;
   long every_steps = 0;
-  // Called about every checkpoint_every_s of wall time (checked every 1024 steps) with the
+  // Called about every checkpoint_every_s of wall time (checked every 1024 steps or fewer) with the
   // state to continue from (ShearSim::save plus the stage's book); may throw to abandon the
   // stage (tests use that as an in-process kill).
   std::function<void(const Checkpoint&)> checkpoint;
@@ -59,7 +60,7 @@ struct StageHooks {
 // strain(sim) returns the current strain for censoring (0 in the preparation; riverbed: the mean
 // grain displacement delta, censored at lim.gamma_max). Stops, in this order of checks before
 // each step: failure (non-finite, overlap beyond D/2), MS, gamma_max, t_max, max_steps,
-// max_wall_s (the wall clock is read every 256 steps).
+// max_wall_s (the wall clock is read every 1024 steps, fewer for large systems: clock_every).
 template <int D>
 StageResult run_to_ms(ShearSim<D>& sim, const StageLimits& lim,
                       const std::function<double(const ShearSim<D>&)>& strain,
@@ -77,6 +78,10 @@ StageResult run_to_ms(ShearSim<D>& sim, const StageLimits& lim,
   const double h0 = book.h0;
   auto wall = [&] { return book.wall_before + std::chrono::duration<double>(clock::now() - t0).count(); };
   bool wall_exceeded = false;
+  // The wall clock is read every clock_every steps: 1024 for small systems (a few ms), down to
+  // every step from 1e6 particles on (a step of 1e6 grains takes ~0.05 s or more).
+  const long n_particles = static_cast<long>(std::max<std::size_t>(sim.system().size(), 1));
+  const long clock_every = std::clamp((1L << 20) / n_particles, 1L, 1024L);
   StageResult r;
   r.max_inertial = book.max_inertial;
   auto finish = [&](Outcome o, std::string reason) {
@@ -121,9 +126,10 @@ StageResult run_to_ms(ShearSim<D>& sim, const StageLimits& lim,
     if (inertial > r.max_inertial) r.max_inertial = inertial;
     if (hooks.every && hooks.every_steps > 0 && sim.steps() % hooks.every_steps == 0)
       hooks.every(sim);
-    if (lim.max_wall_s > 0.0 && (sim.steps() & 255) == 0 && wall() >= lim.max_wall_s)
-      wall_exceeded = true;
-    if ((sim.steps() & 1023) == 0 && (hooks.progress || hooks.checkpoint)) {
+    const bool timed = hooks.progress || hooks.checkpoint || lim.max_wall_s > 0.0;
+    if (!timed || sim.steps() % clock_every != 0) continue;
+    if (lim.max_wall_s > 0.0 && wall() >= lim.max_wall_s) wall_exceeded = true;
+    if (hooks.progress || hooks.checkpoint) {
       const auto now = clock::now();
       if (hooks.progress && now - last_report > std::chrono::seconds(2)) {
         last_report = now;

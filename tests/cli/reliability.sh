@@ -50,6 +50,16 @@ if [ $rc -ne 0 ] || ! grep -q '"reason": "preparation: max_steps = 500 reached"'
 else
   echo "ok: trial --max_steps 500 -> censored, reason recorded"
 fi
+# A pipe or device as output (a FIFO here, like /dev/stdout) is written in place, never replaced
+# by a renamed regular file.
+n=$((n+1))
+mkfifo "$tmp/fifo"
+timeout 20 cat "$tmp/fifo" > "$tmp/got" & reader=$!
+"$ys" trial --L 3 --max_steps 10 --quiet --output "$tmp/fifo" 2>/dev/null
+wait $reader
+if [ -p "$tmp/fifo" ] && grep -q '"status": "censored"' "$tmp/got"; then
+  echo "ok: --output FIFO written in place"
+else echo "FAIL: --output FIFO -> $(ls -la "$tmp/fifo") $(head -c 200 "$tmp/got")"; fails=$((fails+1)); fi
 # keys shows why a range is narrow.
 n=$((n+1))
 if "$ys" keys | grep -q "range: below 1 the load p alone"; then echo "ok: keys shows the range reasons"

@@ -15,6 +15,9 @@ namespace fs = std::filesystem;
 
 void check_output_file(const std::string& path, const std::string& what) {
   if (path.empty()) throw ConfigError(fmt::format("{}: empty file name", what));
+  std::error_code ec;
+  if (fs::exists(path, ec) && !fs::is_directory(path, ec) && !fs::is_regular_file(path, ec))
+    return;  // a device or pipe (/dev/stdout): written in place
   if (fs::is_directory(path))
     throw ConfigError(fmt::format("{}: '{}' is a directory, not a file", what, path));
   const fs::path parent = fs::path(path).parent_path();
@@ -43,6 +46,13 @@ void refuse_output_onto_input(const std::string& output, const std::vector<std::
 }
 
 AtomicFile::AtomicFile(std::string path) : path_(std::move(path)) {
+  std::error_code ec;
+  if (fs::exists(path_, ec) && !fs::is_regular_file(path_, ec)) {
+    // A device or pipe (/dev/stdout, a FIFO): written in place, there is nothing to replace.
+    out_.open(path_, std::ios::binary);
+    if (!out_) throw ConfigError(fmt::format("cannot write '{}'", path_));
+    return;
+  }
   check_output_file(path_, "output");
   tmp_ = fmt::format("{}.tmp-{}", path_, getpid());
   out_.open(tmp_, std::ios::binary | std::ios::trunc);
@@ -52,12 +62,17 @@ AtomicFile::AtomicFile(std::string path) : path_(std::move(path)) {
 AtomicFile::~AtomicFile() {
   if (!done_) {
     out_.close();
-    std::remove(tmp_.c_str());
+    if (!tmp_.empty()) std::remove(tmp_.c_str());
   }
 }
 
 void AtomicFile::commit() {
   out_.flush();
+  if (tmp_.empty()) {  // in place
+    done_ = true;
+    if (!out_) throw std::runtime_error(fmt::format("writing '{}' failed", path_));
+    return;
+  }
   const bool ok = static_cast<bool>(out_);
   out_.close();
   if (!ok || !out_) {

@@ -2,7 +2,8 @@
 // (same directory, so the rename cannot cross file systems) and renamed over it only by commit();
 // an error or an exception before that leaves the target as it was and removes the temporary.
 // Every output of the CLI goes through it (trial --output, campaign export -o, the analysis
-// files of analyze and report).
+// files of analyze and report). A target that exists and is not a regular file (/dev/stdout, a
+// FIFO) is written in place.
 #pragma once
 #include <fstream>
 #include <string>

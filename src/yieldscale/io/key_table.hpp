@@ -39,6 +39,9 @@ struct KeySpec {
   // The value a database made before this key existed ran with, when that is not today's
   // default (a key whose default changed the physics, e.g. the boundary spacings).
   std::optional<Value> legacy;
+  // Why the range is narrower than the type allows (physical or numerical limit); shown by
+  // `yieldscale keys` and in the message refusing a value. Empty: the range says it all.
+  std::string why;
 };
 
 const std::vector<KeySpec>& param_keys();

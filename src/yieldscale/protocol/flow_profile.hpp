@@ -32,6 +32,19 @@ class FlowProfile {
     }
   }
 
+  // The running sums (flux, then grain-time, per band), for a stage's checkpoint; restore() takes
+  // them back (an empty or foreign vector leaves the profile empty).
+  std::vector<double> state() const {
+    std::vector<double> v(flux_, flux_ + kBands);
+    v.insert(v.end(), count_, count_ + kBands);
+    return v;
+  }
+  void restore(const std::vector<double>& v) {
+    if (v.size() != 2 * kBands) return;
+    std::copy(v.begin(), v.begin() + kBands, flux_);
+    std::copy(v.begin() + kBands, v.end(), count_);
+  }
+
   // {"bands": 8, "disp": [...], "plate_dx": dx}; disp[b] null where no grain ever was.
   nlohmann::json to_json(double stage_time, double plate_dx) const {
     nlohmann::json d = nlohmann::json::array();

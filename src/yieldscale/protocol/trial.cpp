@@ -68,8 +68,29 @@ nlohmann::json measure_state(const ShearSim<D>& sim, const Params& p) {
 
 // Preparation. Shear: plate load p only. Riverbed: sedimentation at Sigma' = 0 (gravity only)
 // from the same sparse start below a virtual lid at sparse_plate_height (no plate).
+// The stage hooks of a trial's options: progress, checkpoints (tagged with the stage and the
+// build) and, when opt.resume names this stage, the restored sim's book.
 template <int D>
-Packing prepare_d(const Params& p, const Progress& progress) {
+StageHooks<D> stage_hooks(const TrialOptions& opt, const std::string& stage, ShearSim<D>& sim) {
+  StageHooks<D> h;
+  h.progress = stage_progress<D>(opt.progress, stage);
+  if (opt.checkpoint && opt.checkpoint_every_s > 0.0) {
+    h.checkpoint_every_s = opt.checkpoint_every_s;
+    h.checkpoint = [sink = opt.checkpoint, stage](Checkpoint c) {
+      c.stage = stage;
+      c.code_version = version_string();
+      sink(c);
+    };
+  }
+  if (opt.resume && opt.resume->stage == stage) {
+    sim.restore(*opt.resume);
+    h.resume = &opt.resume->book;
+  }
+  return h;
+}
+
+template <int D>
+Packing prepare_d(const Params& p, const TrialOptions& opt) {
   Rng rng(mix_seed({p.seed, static_cast<std::uint64_t>(D), static_cast<std::uint64_t>(p.L),
                     static_cast<std::uint64_t>(p.trial)}));
   const auto diameters = geometry::grain_diameters(p, rng);
@@ -86,11 +107,11 @@ Packing prepare_d(const Params& p, const Progress& progress) {
     return ShearSim<D>(p, std::move(sys), plate);
   };
   ShearSim<D> sim = build();
-  const StageLimits lim{p.f_tol, p.t_max, std::numeric_limits<double>::infinity()};
+  const StageHooks<D> hooks = stage_hooks<D>(opt, "prepare", sim);
   Packing k;
   k.dim = D;
   k.L = p.L;
-  k.prep = run_to_ms<D>(sim, lim, {}, stage_progress<D>(progress, "prepare"));
+  k.prep = run_to_ms<D>(sim, stage_limits(p, false), {}, hooks);
   const auto& s = sim.system();
   k.diameter = diameters;
   k.pos.resize(s.n_grains * D);
@@ -155,9 +176,18 @@ TrialResult shear_d(const Params& p, const Packing& k, const TrialOptions& opt) 
   auto strain = [x0, y0, river](const ShearSim<D>& s) {
     return river ? s.mean_displacement() : plate_strain(s, x0, y0);
   };
-  // The stage's callback runs every gcd of the intervals of the flow profile's sample (simple
-  // shear), the snapshot frames and the thermo rows; each does its own.
+  StageHooks<D> hooks = stage_hooks<D>(opt, "shear", sim);
+  // The stage's `every` runs every gcd of the intervals of the flow profile's sample (simple
+  // shear), the snapshot frames and the thermo rows; each does its own. The profile's sums go
+  // into the stage's checkpoints and come back on resume, so a resumed trial records the profile
+  // of the whole stage.
   FlowProfile profile;
+  if (opt.resume && opt.resume->stage == "shear") profile.restore(opt.resume->observers);
+  if (hooks.checkpoint)
+    hooks.checkpoint = [&profile, sink = hooks.checkpoint](Checkpoint c) {
+      c.observers = profile.state();
+      sink(c);
+    };
   const long profile_every = river ? 0 : FlowProfile::kSample;
   const long snap_every = !stem.empty() && opt.snapshot_every > 0 ? opt.snapshot_every : 0;
   const long thermo_every = opt.thermo_path.empty() ? 0 : std::max(1L, opt.thermo_every);
@@ -170,21 +200,17 @@ TrialResult shear_d(const Params& p, const Packing& k, const TrialOptions& opt) 
   }
   const std::string traj = stem + "_trajectory.extxyz";
   if (snap_every > 0) std::remove(traj.c_str());  // a rerun starts a new trajectory
-  std::function<void(const ShearSim<D>&)> every;
   if (profile_every > 0 || snap_every > 0 || thermo_every > 0)
-    every = [&](const ShearSim<D>& s) {
+    hooks.every = [&](const ShearSim<D>& s) {
       if (profile_every > 0 && s.steps() % profile_every == 0) profile.sample(s);
       if (snap_every > 0 && s.steps() % snap_every == 0)
         io::write_extxyz<D>(traj, s.system(), s.plate(), p, "running", true);
       if (thermo_every > 0 && s.steps() % thermo_every == 0)
         std::fputs(thermo_row(s, p, strain(s)).c_str(), thermo);
     };
-  long every_steps = 0;
   for (long e : {profile_every, snap_every, thermo_every})
-    if (e > 0) every_steps = every_steps > 0 ? std::gcd(every_steps, e) : e;
-  const StageLimits lim{p.f_tol, p.t_max, p.gamma_max};
-  r.shear = run_to_ms<D>(sim, lim, strain, stage_progress<D>(opt.progress, "shear"), every,
-                         every_steps);
+    if (e > 0) hooks.every_steps = hooks.every_steps > 0 ? std::gcd(hooks.every_steps, e) : e;
+  r.shear = run_to_ms<D>(sim, stage_limits(p, true), strain, hooks);
   if (thermo) {
     if (thermo_every > 0 && sim.steps() % thermo_every != 0)
       std::fputs(thermo_row(sim, p, strain(sim)).c_str(), thermo);  // the last step
@@ -225,8 +251,24 @@ const char* thermo_columns() {
 }
 
 Packing prepare(const Params& p, const Progress& progress) {
+  TrialOptions opt;
+  opt.progress = progress;
+  return prepare(p, opt);
+}
+
+Packing prepare(const Params& p, const TrialOptions& opt) {
   require_riverbed_2d(p);
-  return p.dim == 2 ? prepare_d<2>(p, progress) : prepare_d<3>(p, progress);
+  return p.dim == 2 ? prepare_d<2>(p, opt) : prepare_d<3>(p, opt);
+}
+
+StageLimits stage_limits(const Params& p, bool shear_stage) {
+  StageLimits lim;
+  lim.f_tol = p.f_tol;
+  lim.t_max = p.t_max;
+  lim.gamma_max = shear_stage ? p.gamma_max : std::numeric_limits<double>::infinity();
+  lim.max_steps = p.max_steps;
+  lim.max_wall_s = p.max_wall_s;
+  return lim;
 }
 
 TrialResult shear(const Params& p, const Packing& packing, const Progress& progress) {
@@ -251,7 +293,7 @@ TrialResult run_trial(const Params& p, const Progress& progress) {
 }
 
 TrialResult run_trial(const Params& p, const TrialOptions& opt) {
-  return shear(p, prepare(p, opt.progress), opt);
+  return shear(p, prepare(p, opt), opt);
 }
 
 std::string snapshot_stem(const Params& p, const std::string& dir) {

@@ -60,6 +60,10 @@ using Progress = std::function<void(const std::string& stage, double time, doubl
 // frame of the multi-frame extended XYZ <stem>_trajectory.extxyz (frames in step order).
 // thermo_path: a CSV time series of the shear stage, one row every thermo_every steps and at its
 // start and end (columns: thermo_columns()).
+// Checkpoints (protocol/checkpoint.hpp): `checkpoint` receives the state of the running stage
+// about every checkpoint_every_s of wall time (stage "prepare" or "shear"); `resume`, if set,
+// continues the stage it names from that state instead of from the start (bitwise the same
+// result as an uninterrupted run; a checkpoint of the other stage is ignored).
 struct TrialOptions {
   Progress progress;
   bool measure = true;
@@ -67,6 +71,9 @@ struct TrialOptions {
   long snapshot_every = 0;
   std::string thermo_path;
   long thermo_every = 100;
+  std::function<void(const Checkpoint&)> checkpoint;
+  double checkpoint_every_s = 0.0;
+  const Checkpoint* resume = nullptr;
 };
 
 // Columns of the thermo CSV: step, time, strain, plate position and velocity (x, y), largest
@@ -74,6 +81,10 @@ struct TrialOptions {
 const char* thermo_columns();
 
 Packing prepare(const Params& p, const Progress& progress = {});
+Packing prepare(const Params& p, const TrialOptions& opt);
+// The stage limits of a parameter set (f_tol, t_max, max_steps, max_wall_s; gamma_max for the
+// shear stage only).
+StageLimits stage_limits(const Params& p, bool shear_stage);
 
 // The live simulation of a packing under Sigma = sigma (velocities zero, plate load
 // (sigma p, -p) per area): what shear() integrates; tests and measurements use it directly.

@@ -84,6 +84,19 @@ def micro(rng, L, sigma, n):
             "Sigma_i": field(np.sqrt(4 * sigma ** 2 + lam ** 2) / (2 + lam), 0.002, n)}
 
 
+def flow_profile(rng, sigma):
+    """A no-slip profile, curved in flow above SIGMA_C (u = y^(1 + k)), as analysis/flow_profile
+    pools it: band centres y, u / U, local slips, the trials pooled."""
+    y = (np.arange(8) + 0.5) / 8
+    u = y ** (1.0 + 4.0 * max(sigma - SIGMA_C, 0.0)) + rng.normal(0, 0.005, 8)
+    line = np.polyval(np.polyfit(y, u, 1), y)
+    return {"y": [float(v) for v in y], "u": [float(v) for v in u],
+            "wall_slip": float(u[0] - 0.5 * (u[1] - u[0])),
+            "plate_slip": float(1 - (u[7] + 0.5 * (u[7] - u[6]))),
+            "nonlinearity": float(np.max(np.abs(u - line))),
+            "deviation": float(np.max(np.abs(u - y))), "plate_dx": 10.0, "n": N_TRIALS}
+
+
 def make_point(rng, L, sigma):
     g = rng.exponential(true_mean(L, sigma), N_TRIALS)
     censored = g >= GAMMA_MAX
@@ -98,7 +111,8 @@ def make_point(rng, L, sigma):
             "median_km": median, "rmean_km": rmean,
             "exp_gof": ks_exponential(g[~censored], rng),
             "gammas": [float(v) for v in g], "censored": [bool(c) for c in censored],
-            "km": {"t": t, "S": S}, "micro": micro(rng, L, sigma, n_ms)}
+            "km": {"t": t, "S": S}, "micro": micro(rng, L, sigma, n_ms),
+            "flow_profile": flow_profile(rng, sigma)}
 
 
 def scan_entry(rng, x_max, L_min):

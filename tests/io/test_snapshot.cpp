@@ -289,8 +289,9 @@ TEST(Snapshot, LammpsDataLayout) {
     ASSERT_TRUE(ls) << line;
     EXPECT_EQ(id, static_cast<long>(i) + 1);
     ++counts[type];
-    // LAMMPS (29 Sep 2021) read_data: mass = rho * pi d^3 / 6 in 2D too; ours m = d^2
-    EXPECT_NEAR(rho * std::numbers::pi / 6.0 * d * d * d, d * d, 1e-14);
+    // LAMMPS (29 Sep 2021) read_data: mass = rho * pi d^3 / 6 in 2D too; ours m = d^2, and
+    // each plate atom carries the plate's mass L over its 4 atoms (a rigid body of them has it).
+    EXPECT_NEAR(rho * std::numbers::pi / 6.0 * d * d * d, type == 4 ? 6.0 / 4.0 : d * d, 1e-14);
     EXPECT_LT(ylo, y - 0.5 * d);
     EXPECT_GT(yhi, y + 0.5 * d);
     EXPECT_EQ(z, 0.0);

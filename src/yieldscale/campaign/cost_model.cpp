@@ -46,15 +46,18 @@ double interpolate(const std::map<double, PowerLaw>& m, double sigma, double L) 
 double PowerLaw::at(double L) const { return std::exp(log_a + exponent * std::log(L)); }
 
 CostModel::CostModel() {
-  // Measured on this project's reference machine (docs/campaigns.md "Planning"): the engine's
-  // cost per particle-step and the step counts' growth with L.
+  // Measured on the project's 2-core development machine with the default boundaries
+  // (docs/campaigns.md "Planning"): seconds per particle-step of one thread (the machine
+  // loaded, as a campaign loads it), and the step counts' growth with L, e.g. 2D L = 10: 3.5e5
+  // preparation steps, 0.7-2.7e5 shear steps from Sigma = 0.05 to 0.2; 3D L = 6: 1.8e5 and
+  // 0.6-1.5e5. A store's own trials replace these as soon as it has some.
   PerDim d2, d3;
-  d2.sec_per_particle_step = 1.4e-8;
-  d2.prep = {std::log(400.0), 2.0};
-  d2.shear[0.0] = {std::log(300.0), 2.0};
-  d3.sec_per_particle_step = 2.6e-8;
-  d3.prep = {std::log(600.0), 2.0};
-  d3.shear[0.0] = {std::log(500.0), 2.0};
+  d2.sec_per_particle_step = 2.5e-8;
+  d2.prep = {std::log(3500.0), 2.0};
+  d2.shear[0.0] = {std::log(1500.0), 2.0};
+  d3.sec_per_particle_step = 4e-8;
+  d3.prep = {std::log(4500.0), 2.0};
+  d3.shear[0.0] = {std::log(2500.0), 2.0};
   dims_[2] = d2;
   dims_[3] = d3;
 }
@@ -141,6 +144,43 @@ std::string CostModel::describe(int dim) const {
   return s;
 }
 
+std::vector<CostSample> store_cost_samples(const Store& store) {
+  std::vector<CostSample> out;
+  const nlohmann::json config = store.config();
+  Params q;
+  for (const char* k : {"geometry", "dim"})
+    if (config.contains(k)) {
+      if (config[k].is_string()) io::set_param(q, k, config[k].get<std::string>(), "store");
+      else io::set_param(q, k, config[k].get<long long>(), "store");
+    }
+  // Stores made before the spacing keys ran with touching lattices (KeySpec::legacy).
+  q.plate_spacing = config.value("plate_spacing", 1.0);
+  q.wall_spacing = config.value("wall_spacing", 1.0);
+  const double gamma_max = config.value("gamma_max", 10.0);
+  Stmt st(const_cast<Store&>(store).db(),
+          "SELECT dim, L, sigma, censored, gamma_ms, prep_steps, shear_steps, wall_s FROM trials "
+          "WHERE status != 'failed'");
+  while (st.step()) {
+    CostSample s;
+    s.dim = static_cast<int>(st.column_int(0));
+    s.L = static_cast<int>(st.column_int(1));
+    s.sigma = st.column_double(2);
+    s.censored = st.column_int(3) != 0;
+    s.gamma = st.column_double(4);
+    s.prep_steps = st.column_int(5);
+    s.shear_steps = st.column_int(6);
+    s.cpu_s = st.column_double(7);
+    s.gamma_max = gamma_max;
+    q.L = s.L;
+    q.dim = s.dim;
+    const long nw = q.lattice_count(q.wall_spacing_effective()),
+               np = q.lattice_count(q.plate_spacing_effective());
+    s.particles = q.n_grains() + (q.riverbed() ? q.L : (q.dim == 2 ? nw + np : nw * nw + np * np));
+    out.push_back(s);
+  }
+  return out;
+}
+
 std::vector<CostSample> load_cost_samples(const std::string& path) {
   std::vector<CostSample> out;
   auto add = [&](const nlohmann::json& r) {
@@ -182,12 +222,7 @@ std::vector<CostSample> load_cost_samples(const std::string& path) {
     head = buf;
     gzclose(f);
   }
-  if (head.rfind("SQLite format", 0) == 0) {
-    const auto store = Store::open(path, true);
-    Stmt q(store->db(), "SELECT result FROM trials WHERE status != 'failed'");
-    while (q.step()) add(nlohmann::json::parse(q.column_text(0)));
-    return out;
-  }
+  if (head.rfind("SQLite format", 0) == 0) return store_cost_samples(*Store::open(path, true));
   gzFile f = gzopen(path.c_str(), "rb");
   std::string line;
   char buf[65536];
@@ -195,9 +230,15 @@ std::vector<CostSample> load_cost_samples(const std::string& path) {
   while (gzgets(f, buf, sizeof buf)) {
     line += buf;
     if (line.back() != '\n') continue;
-    if (++n > 1) {
+    try {
       const auto r = nlohmann::json::parse(line);
-      if (r.value("status", "") != "failed") add(r);
+      if (++n == 1 && r.value("format", "") != "yieldscale-dump")
+        throw io::ConfigError(fmt::format("{}: neither a campaign database nor a dump "
+                                          "(yieldscale campaign dump)", path));
+      if (n > 1 && r.value("status", "") != "failed") add(r);
+    } catch (const nlohmann::json::exception& e) {
+      gzclose(f);
+      throw io::ConfigError(fmt::format("{}:{}: not a dump line ({})", path, n, e.what()));
     }
     line.clear();
   }

@@ -63,5 +63,8 @@ class CostModel {
 
 // Trials of a campaign database or dump file as cost samples.
 std::vector<CostSample> load_cost_samples(const std::string& path);
+class Store;
+// The trials of an open store (its columns and configuration, no result JSON is parsed).
+std::vector<CostSample> store_cost_samples(const Store& store);
 
 }  // namespace ys::campaign

@@ -11,6 +11,7 @@
 
 #include "yieldscale/campaign/packing_blob.hpp"
 #include "yieldscale/campaign/progress.hpp"
+#include "yieldscale/campaign/run_campaign.hpp"
 #include "yieldscale/campaign/thread_runner.hpp"
 #include "yieldscale/campaign/work_plan.hpp"
 #include "yieldscale/io/key_table.hpp"
@@ -133,7 +134,7 @@ RunSummary coordinator(Store& store, const WorkPlan& plan, int n_workers, RunSum
     } else if (tag == kResult) {
       const auto [result, none] = unpack(m);
       store.put_result(result);
-      progress.add(result.at("status").get<std::string>());
+      progress.add(result);
     } else if (tag == kCheckpoint) {
       const auto [h, blob] = unpack(m);
       store.put_checkpoint(h.at("L").get<int>(), sigma_of(h.at("sigma")), h.at("trial").get<int>(),
@@ -216,6 +217,7 @@ RunSummary run_mpi(const CampaignSpec& spec, const RunOptions& opts) {
   s.total = spec.total_trials();
   s.stored_before = s.total - plan.pending();
   ProgressMeter progress(s.stored_before, s.total, opts.progress);
+  set_predicted_cost(progress, spec, *store);
   try {
     if (size == 1) {
       const PoolCounts c = run_threads(spec, *store, plan, opts.jobs, progress);

@@ -36,6 +36,19 @@ void ProgressMeter::add(const std::string& status) {
   }
 }
 
+void ProgressMeter::set_cost(std::function<double(int, double)> cost, double pending) {
+  cost_ = std::move(cost);
+  pending_cost_ = pending;
+}
+
+void ProgressMeter::add(const nlohmann::json& result) {
+  if (cost_) {
+    const auto& p = result.at("params");
+    done_cost_ += cost_(p.at("L").get<int>(), p.at("sigma").get<double>());
+  }
+  add(result.at("status").get<std::string>());
+}
+
 void ProgressMeter::finish() { print(true); }
 
 void ProgressMeter::print(bool final) {
@@ -43,7 +56,11 @@ void ProgressMeter::print(bool final) {
   const double t = elapsed_s();
   const double per_min = t > 0.0 ? 60.0 * static_cast<double>(ran_) / t : 0.0;
   const long left = total_ - done_before_ - ran_;
-  const double eta = per_min > 0.0 ? 60.0 * static_cast<double>(left) / per_min : 1e300;
+  // Cost-weighted when the run has a cost model; else every trial counts the same.
+  const double eta = cost_ && done_cost_ > 0.0 && pending_cost_ > done_cost_
+                         ? t * (pending_cost_ - done_cost_) / done_cost_
+                     : per_min > 0.0 ? 60.0 * static_cast<double>(left) / per_min
+                                     : 1e300;
   const std::string line =
       fmt::format("campaign: {}/{} trials, {} censored, {} failed, {:.1f} trials/min, {} left",
                   done_before_ + ran_, total_, censored_, failed_, per_min,

@@ -8,6 +8,7 @@
 
 #include <fmt/format.h>
 
+#include "yieldscale/campaign/cost_model.hpp"
 #include "yieldscale/campaign/progress.hpp"
 #include "yieldscale/campaign/thread_runner.hpp"
 #include "yieldscale/campaign/work_plan.hpp"
@@ -60,6 +61,24 @@ std::string summary_line(const RunSummary& s) {
   return line;
 }
 
+void set_predicted_cost(ProgressMeter& progress, const CampaignSpec& spec, const Store& store) {
+  // Calibrated on this store's own trials (the built-in model until there are some).
+  auto model = std::make_shared<const CostModel>(store_cost_samples(store), spec.base.gamma_max);
+  const auto done = store.done_trials();
+  double pending = 0.0;
+  for (int L : spec.sizes)
+    for (double sigma : spec.sigmas) {
+      long missing = spec.trials;
+      for (int t = 0; t < spec.trials; ++t) missing -= done.count({L, sigma, t}) ? 1 : 0;
+      pending += static_cast<double>(missing) * model->trial_seconds(spec.trial_params(L, sigma, 0));
+    }
+  progress.set_cost(
+      [model, spec](int L, double sigma) {
+        return model->trial_seconds(spec.trial_params(L, sigma, 0));
+      },
+      pending);
+}
+
 RunSummary run_campaign(const std::string& campaign_file, const RunOptions& opts) {
   const CampaignSpec spec = load_campaign(campaign_file);  // every input error before any DB
 #ifdef YS_HAVE_MPI
@@ -80,6 +99,7 @@ RunSummary run_campaign(const std::string& campaign_file, const RunOptions& opts
   s.total = spec.total_trials();
   s.stored_before = s.total - plan.pending();
   ProgressMeter progress(s.stored_before, s.total, opts.progress);
+  set_predicted_cost(progress, spec, *store);
   const PoolCounts c = run_threads(spec, *store, plan, opts.jobs, progress);
   if (s.ran = progress.ran(); s.ran > 0) progress.finish();
   s.prepared = c.prepared;

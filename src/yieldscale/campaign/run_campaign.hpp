@@ -34,6 +34,10 @@ RunSummary run_campaign(const std::string& campaign_file, const RunOptions& opts
 // The database of a run: created if absent; else checked read-only first, then opened for writing.
 std::unique_ptr<Store> open_for_run(const CampaignSpec& spec);
 
+// The progress line's time left weighted by the cost model fitted to the store's trials.
+class ProgressMeter;
+void set_predicted_cost(ProgressMeter& progress, const CampaignSpec& spec, const Store& store);
+
 // "campaign: ran 12 trials (3 packings prepared, 1 reused) in 4.2 s, ..." (stderr, then returned).
 std::string summary_line(const RunSummary& s);
 

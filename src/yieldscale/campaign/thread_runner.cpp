@@ -28,7 +28,7 @@ PoolCounts run_threads(const CampaignSpec& spec, Store& store, const WorkPlan& p
       [&](const nlohmann::json& result) {
         const std::lock_guard lock(mu);
         store.put_result(result);
-        progress.add(result.at("status").get<std::string>());
+        progress.add(result);
       },
       [&](int L, double sigma, int trial, const protocol::Checkpoint& c) {
         const std::lock_guard lock(mu);

@@ -3,6 +3,7 @@
 // on N workers (campaign/cost_model.hpp). Nothing is run or written.
 #include <filesystem>
 #include <iostream>
+#include <algorithm>
 #include <map>
 
 #include <fmt/format.h>
@@ -10,7 +11,6 @@
 #include "yieldscale/campaign/campaign_spec.hpp"
 #include "yieldscale/campaign/cost_model.hpp"
 #include "yieldscale/campaign/store.hpp"
-#include "yieldscale/campaign/work_plan.hpp"
 #include "yieldscale/cli/commands.hpp"
 #include "yieldscale/io/key_table.hpp"
 
@@ -65,33 +65,48 @@ int estimate_command(const std::vector<std::string>& args) {
     samples.insert(samples.end(), s.begin(), s.end());
   }
   const campaign::CostModel model(samples, spec.base.gamma_max);
-  const auto tasks = campaign::plan_work(spec, done, packings);
+  // Per size, from the grid and the stored rows (never trial by trial: a grid may hold 1e9).
   std::map<int, std::pair<long, double>> by_L;  // pending trials, CPU seconds
   double total = 0.0, longest = 0.0;
-  for (const auto& t : tasks) {
-    double task_s = 0.0;
-    for (double sigma : t.sigmas) {
-      const Params p = spec.trial_params(t.L, sigma, t.trial);
-      task_s += model.shear_seconds(p);
-      ++by_L[t.L].first;
+  long pending_all = 0;
+  for (int L : spec.sizes) {
+    std::map<int, long> done_of_trial;
+    std::map<double, long> done_at_sigma;
+    for (const auto& k : done)
+      if (k.L == L) ++done_of_trial[k.trial], ++done_at_sigma[k.sigma];
+    long complete = 0;
+    for (const auto& [t, n] : done_of_trial)
+      complete += n >= static_cast<long>(spec.sigmas.size()) ? 1 : 0;
+    long stored = 0;
+    for (const auto& [l, t] : packings) stored += l == L ? 1 : 0;
+    const Params p0 = spec.trial_params(L, spec.sigmas.front(), 0);
+    const long preps = std::max(0L, spec.trials - complete - stored);
+    double seconds = static_cast<double>(preps) * model.prep_seconds(p0), task = model.prep_seconds(p0);
+    long pending = 0;
+    for (double sigma : spec.sigmas) {
+      const long n = spec.trials - done_at_sigma[sigma];
+      const double sh = model.shear_seconds(spec.trial_params(L, sigma, 0));
+      seconds += static_cast<double>(n) * sh;
+      task += sh;
+      pending += n;
     }
-    if (!t.stored) task_s += model.prep_seconds(spec.trial_params(t.L, t.sigmas.front(), t.trial));
-    by_L[t.L].second += task_s;
-    total += task_s;
-    longest = std::max(longest, task_s);
+    by_L[L] = {pending, seconds};
+    total += seconds;
+    pending_all += pending;
+    if (pending > 0) longest = std::max(longest, task);
   }
   std::cout << fmt::format("campaign estimate: {} ({}D, {} of {} trials to run)\n", spec.name,
-                           spec.base.dim, campaign::pending_trials(tasks), spec.total_trials());
+                           spec.base.dim, pending_all, spec.total_trials());
   std::cout << "model: " << model.describe(spec.base.dim) << "\n";
   if (model.samples(spec.base.dim) == 0)
     std::cout << "  (no stored trials of this dimension to calibrate with: pass --from a "
                  "campaign database or dump of the same boundaries, or run a few trials first)\n";
   for (const auto& [L, v] : by_L)
-    std::cout << fmt::format("  L = {:>3}: {:>7} trials  {:>9.3f} CPU-hours\n", L, v.first,
+    std::cout << fmt::format("  L = {:>3}: {:>9} trials  {:>10.4g} CPU-hours\n", L, v.first,
                              v.second / 3600.0);
   const double wall = std::max(total / jobs, longest);
-  std::cout << fmt::format("total: {:.3f} CPU-hours; wall time on {} worker{}: {:.2f} hours "
-                           "(the longest single packing task: {:.2f} hours)\n",
+  std::cout << fmt::format("total: {:.4g} CPU-hours; wall time on {} worker{}: {:.3g} hours "
+                           "(the longest single packing task: {:.3g} hours)\n",
                            total / 3600.0, jobs, jobs == 1 ? "" : "s", wall / 3600.0,
                            longest / 3600.0);
   return 0;

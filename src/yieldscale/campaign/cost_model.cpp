@@ -67,13 +67,15 @@ CostModel::CostModel(const std::vector<CostSample>& samples, double gamma_max) :
   for (const auto& s : samples) by_dim[s.dim].push_back(&s);
   for (const auto& [dim, ss] : by_dim) {
     PerDim d = dims_.count(dim) ? dims_[dim] : PerDim{};
-    std::vector<double> rate;
+    double cpu = 0.0, work = 0.0;  // seconds and particle-steps of the samples
     std::map<int, std::pair<double, long>> prep;
     std::map<double, std::map<int, std::pair<double, long>>> shear;
     for (const CostSample* s : ss) {
       const double steps = static_cast<double>(s->prep_steps + s->shear_steps);
-      if (steps > 0 && s->particles > 0 && s->cpu_s > 0)
-        rate.push_back(s->cpu_s / (steps * static_cast<double>(s->particles)));
+      if (steps > 0 && s->particles > 0 && s->cpu_s > 0) {
+        cpu += s->cpu_s;
+        work += steps * static_cast<double>(s->particles);
+      }
       prep[s->L].first += static_cast<double>(s->prep_steps);
       ++prep[s->L].second;
       // Shear steps at the target cap: a censored trial keeps flowing (steps ~ strain); an MS
@@ -85,10 +87,9 @@ CostModel::CostModel(const std::vector<CostSample>& samples, double gamma_max) :
       cell.first += std::max(sh, 1.0);
       ++cell.second;
     }
-    if (!rate.empty()) {
-      std::nth_element(rate.begin(), rate.begin() + rate.size() / 2, rate.end());
-      d.sec_per_particle_step = rate[rate.size() / 2];
-    }
+    // The ratio of the sums, so the model reproduces the samples' total time (a median would
+    // miss the slow tail of a loaded machine).
+    if (work > 0.0) d.sec_per_particle_step = cpu / work;
     d.prep = fit(prep);
     d.shear.clear();
     for (const auto& [sigma, by_L] : shear) d.shear[sigma] = fit(by_L);

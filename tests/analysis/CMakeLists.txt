@@ -5,6 +5,9 @@ add_executable(test_analysis
   test_ensemble_stats.cpp
   test_fss_scan.cpp
   test_kaplan_meier.cpp
-  test_scaling_fit.cpp)
+  test_scaling_fit.cpp
+  test_window_rule.cpp
+  test_headline.cpp
+  test_csv_input.cpp)
 target_link_libraries(test_analysis PRIVATE ys_analysis GTest::gtest_main ys_warnings)
 gtest_discover_tests(test_analysis PROPERTIES LABELS analysis)

@@ -30,8 +30,6 @@ TEST(FssScan, SummaryFollowsTheRules) {
   EXPECT_EQ(sum.n_good, 3);
   EXPECT_TRUE(s[0].good && s[1].good && s[5].good);
   EXPECT_FALSE(s[2].good || s[3].good || s[4].good);
-  ASSERT_TRUE(sum.best.has_value());
-  EXPECT_EQ(*sum.best, 1u);
   // mean of good values; (max - min)/2 + mean one-sigma error.
   EXPECT_NEAR(sum.sigma_c.value, 0.11, 1e-12);
   EXPECT_NEAR(sum.sigma_c.err, 0.01 + 0.01, 1e-12);
@@ -43,12 +41,20 @@ TEST(FssScan, SummaryFollowsTheRules) {
   // The threshold is a parameter: at 3.5 the chi2/n = 3 fit joins.
   const ScanSummary loose = summarize_scan(s, 3.5);
   EXPECT_EQ(loose.n_good, 4);
-  EXPECT_EQ(*loose.best, 1u);
-  // No good fit: no best, null summary.
+  // A runaway good fit is left out of the summary (issue #13: nu = 2428 +- 1.45e6 had entered it).
+  std::vector<ScanEntry> with_runaway = s;
+  with_runaway.push_back(entry(true, 15, 15.0, 0.11, 0.01, 2428.0, 1.45e6, 0.55, 0.06));
+  std::vector<bool> runaway(with_runaway.size(), false);
+  runaway.back() = true;
+  const ScanSummary clean = summarize_scan(with_runaway, 2.5, runaway);
+  EXPECT_EQ(clean.n_good, 3);
+  EXPECT_EQ(clean.n_runaway, 1);
+  EXPECT_NEAR(clean.nu.value, 1.8, 1e-12);
+  EXPECT_NEAR(clean.nu.err, 0.2 + 0.3, 1e-12);
+  // No good fit: null summary.
   std::vector<ScanEntry> bad{s[2], s[3]};
   const ScanSummary none = summarize_scan(bad, 2.5);
   EXPECT_EQ(none.n_good, 0);
-  EXPECT_FALSE(none.best.has_value());
   EXPECT_TRUE(std::isnan(none.sigma_c.value));
 }
 

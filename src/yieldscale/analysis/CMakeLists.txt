@@ -1,5 +1,8 @@
 # Ensemble analysis and finite-size scaling (PROTOCOL.md "Ensemble analysis").
 add_library(ys_analysis STATIC
+  csv_input.cpp
+  headline.cpp
+  window_rule.cpp
   analyze.cpp
   bootstrap.cpp
   collapse_quality.cpp
@@ -19,8 +22,9 @@ add_library(ys_analysis STATIC
   write_analysis.cpp)
 target_compile_features(ys_analysis PUBLIC cxx_std_20)
 target_include_directories(ys_analysis PUBLIC ${PROJECT_SOURCE_DIR}/src)
+find_package(Threads REQUIRED)
 target_link_libraries(ys_analysis
-  PUBLIC nlohmann_json::nlohmann_json GSL::gsl
+  PUBLIC nlohmann_json::nlohmann_json GSL::gsl Threads::Threads
   PRIVATE fmt::fmt ys_warnings)
 # "version" in analysis.json: the build-time version.hpp of src/yieldscale/CMakeLists.txt.
 target_include_directories(ys_analysis PRIVATE ${YS_GENERATED_INCLUDE})

@@ -90,9 +90,12 @@ nlohmann::json analyze(const std::vector<TrialRecord>& records, const AnalysisOp
                         {"reference", reference_table()}};
   std::vector<std::string> warnings;
   std::map<std::pair<std::string, int>, std::vector<const PointGroup*>> usable, all;
+  std::map<const PointGroup*, double> gof_p;
   for (std::size_t i = 0; i < groups.size(); ++i) {
     const PointGroup& g = groups[i];
     out["points"].push_back(point_json(g, opt, derive_seed(opt.seed, i)));
+    const auto& p = out["points"].back()["exp_gof"]["p_value"];
+    if (p.is_number()) gof_p[&g] = p.get<double>();
     all[{g.geometry, g.dim}].push_back(&g);
     const int n = static_cast<int>(g.trials.gammas.size());
     if (n < opt.min_trials) {
@@ -114,8 +117,8 @@ nlohmann::json analyze(const std::vector<TrialRecord>& records, const AnalysisOp
   for (const auto& [key, pts] : all) {
     const auto u = usable.find(key);
     const std::vector<const PointGroup*> none;
-    out["fss"].push_back(fss_entry(key.first, key.second, u == usable.end() ? none : u->second, opt,
-                                   derive_seed(opt.seed, stream++), warnings));
+    out["fss"].push_back(fss_entry(key.first, key.second, u == usable.end() ? none : u->second,
+                                   gof_p, opt, derive_seed(opt.seed, stream++), warnings));
     if (auto nj = nu_j_entry(key.first, key.second, pts, opt, warnings)) {
       out["nu_J"].push_back(*nj);
     }

@@ -1,11 +1,69 @@
 #include "yieldscale/analysis/bootstrap.hpp"
 
+#include <gsl/gsl_errno.h>
+
 #include <algorithm>
 #include <cmath>
+#include <set>
+#include <thread>
 
 #include "yieldscale/analysis/rng.hpp"
 
 namespace ys::analysis {
+
+namespace {
+
+struct OneResample {
+  bool ok = false;
+  bool same_window = false;
+  std::array<double, 3> v{kNaN, kNaN, kNaN};
+  bool hh_ok = false;
+  std::array<double, 3> hh{kNaN, kNaN, kNaN};
+};
+
+OneResample resample_once(const ProcedureInputs& in, std::uint64_t seed) {
+  OneResample out;
+  Rng rng(seed);
+  std::vector<ScalingPoint> pts;
+  std::vector<double> g;
+  std::vector<bool> c;
+  for (const PointTrials& p : in.points) {
+    const std::size_t n = p.gammas.size();
+    g.resize(n);
+    c.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::size_t j = rng.index(n);
+      g[i] = p.gammas[j];
+      c[i] = p.censored[j];
+    }
+    ScalingPoint q;
+    // A resampled point without a usable mean is left out, as the data's would have been.
+    if (make_scaling_point(p.L, p.sigma, estimate(in.est, g, c), q)) pts.push_back(q);
+  }
+  if (pts.empty()) return out;
+  std::vector<ScanEntry> scan = rescan(pts, in.scan_options, in.candidates, in.centre);
+  const WindowChoice choice = choose_window(scan, pts, in.rule);
+  std::vector<ScalingPoint> hh_pts = pts;
+  ScalingParams hh_start = in.hh_start;
+  if (choice.headline) {
+    const ScanEntry& h = scan[*choice.headline];
+    out.ok = true;
+    out.same_window = in.headline && in.scan[*in.headline].x_max == h.x_max &&
+                      in.scan[*in.headline].L_min == h.L_min;
+    out.v = critical_values(h.fit.p);
+    hh_pts.clear();
+    for (std::size_t i : h.selected) hh_pts.push_back(pts[i]);
+    hh_start = h.fit.p;
+  }
+  const HHResult hh = minimise_hh(hh_pts, hh_start, in.hh_bounds, false);
+  if (hh.converged) {
+    out.hh_ok = true;
+    out.hh = {hh.sigma_c, hh.nu, hh.beta_over_nu};
+  }
+  return out;
+}
+
+}  // namespace
 
 double quantile(std::vector<double> v, double q) {
   if (v.empty()) return kNaN;
@@ -16,46 +74,53 @@ double quantile(std::vector<double> v, double q) {
   return v[i] + (pos - static_cast<double>(i)) * (v[i + 1] - v[i]);
 }
 
-BootstrapResult bootstrap_fit(const std::vector<PointTrials>& points, Estimator est,
-                              const ScanEntry& best, const ScanOptions& opt, int n_resamples,
-                              std::uint64_t seed, double level) {
-  BootstrapResult res;
+Spread central(const std::vector<double>& v, double level) {
+  Spread s;
+  if (v.size() < 2) return s;
+  s.lo = quantile(v, 0.5 * (1.0 - level));
+  s.hi = quantile(v, 0.5 * (1.0 + level));
+  s.half = 0.5 * (s.hi - s.lo);
+  return s;
+}
+
+ProcedureBootstrap bootstrap_procedure(const ProcedureInputs& in, int n_resamples,
+                                       std::uint64_t seed) {
+  ProcedureBootstrap res;
   res.n_resamples = n_resamples;
-  res.level = level;
-  if (!best.fit.converged) return res;
-  Rng rng(seed);
-  std::array<std::vector<double>, 3> values;
-  std::vector<double> g;
-  std::vector<bool> c;
-  for (int b = 0; b < n_resamples; ++b) {
-    std::vector<ScalingPoint> pts;
-    bool ok = true;
-    for (const PointTrials& p : points) {
-      const std::size_t n = p.gammas.size();
-      g.resize(n);
-      c.resize(n);
-      for (std::size_t i = 0; i < n; ++i) {
-        const std::size_t j = rng.index(n);
-        g[i] = p.gammas[j];
-        c[i] = p.censored[j];
-      }
-      ScalingPoint q;
-      ok = ok && make_scaling_point(p.L, p.sigma, estimate(est, g, c), q);
-      pts.push_back(q);
-    }
-    if (!ok) continue;  // a resampled point without a usable mean: the resample fails
-    const ScanEntry e =
-        fit_configuration(pts, best.x_max, best.L_min, best.fit.p.sigma_c, opt, best.fit.p);
-    if (!e.fit.converged) continue;
-    ++res.n_ok;
-    values[0].push_back(e.fit.p.sigma_c);
-    values[1].push_back(e.fit.p.nu);
-    values[2].push_back(e.fit.p.beta_over_nu);
+  if (n_resamples <= 0) return res;
+  gsl_set_error_handler_off();
+  // Windows with fewer than rule.min_sizes sizes at L >= L_min can be acceptable in no
+  // resample; they are not refitted (the rule would reject them).
+  ProcedureInputs work = in;
+  work.candidates.clear();
+  for (const ScanEntry& e : in.scan) {
+    std::set<int> sizes;
+    for (const PointTrials& p : in.points)
+      if (p.L >= e.L_min) sizes.insert(p.L);
+    if (static_cast<int>(sizes.size()) >= in.rule.min_sizes) work.candidates.push_back(e);
   }
-  if (2 * res.n_ok < n_resamples || res.n_ok == 0) return res;
-  const double lo = 0.5 * (1.0 - level), hi = 0.5 * (1.0 + level);
-  for (std::size_t k = 0; k < 3; ++k)
-    res.interval[k] = {quantile(values[k], lo), quantile(values[k], hi)};
+  std::vector<OneResample> all(static_cast<std::size_t>(n_resamples));
+  const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
+  const unsigned n_threads = std::min<unsigned>({hw, 8u, static_cast<unsigned>(n_resamples)});
+  std::vector<std::thread> pool;
+  for (unsigned t = 0; t < n_threads; ++t) {
+    pool.emplace_back([&, t] {
+      for (std::size_t b = t; b < all.size(); b += n_threads) {
+        all[b] = resample_once(work, derive_seed(seed, b));
+      }
+    });
+  }
+  for (auto& th : pool) th.join();
+  for (const OneResample& r : all) {
+    if (r.ok) {
+      ++res.n_ok;
+      res.n_same_window += r.same_window ? 1 : 0;
+      for (std::size_t k = 0; k < 3; ++k) res.values[k].push_back(r.v[k]);
+    }
+    if (r.hh_ok) {
+      for (std::size_t k = 0; k < 3; ++k) res.hh[k].push_back(r.hh[k]);
+    }
+  }
   return res;
 }
 

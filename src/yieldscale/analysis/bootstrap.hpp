@@ -1,14 +1,21 @@
-// Bootstrap of the finite-size-scaling fit: resample the trials within every point with
-// replacement, recompute each point's mean and error with the same estimator, and refit the
-// chosen (X_max, L_min) configuration (selection iterated as in the scan, LM started from the
-// best fit). Percentile interval; fixed seed, so the result is reproducible.
+// Bootstrap of the whole finite-size-scaling procedure (issue #13): resample the trials within
+// every point with replacement, recompute each point's mean and error with the same estimator,
+// rerun the X_max / L_min scan (every window refitted, its point selection iterated, each LM
+// fit started from the data's fit of that window) and the window rule (window_rule.hpp), and
+// record the headline (Sigma_c, nu, beta/nu) it picks, so the window choice is part of the
+// spread. The Houdayer-Hartmann minimum is rerun on each resample's headline window too.
+// Resample b draws from its own stream derive_seed(seed, b), so the result depends only on
+// the seed, not on the number of threads.
 #pragma once
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
+#include "yieldscale/analysis/collapse_quality.hpp"
 #include "yieldscale/analysis/estimator.hpp"
 #include "yieldscale/analysis/fss_scan.hpp"
+#include "yieldscale/analysis/window_rule.hpp"
 
 namespace ys::analysis {
 
@@ -19,19 +26,37 @@ struct PointTrials {
   std::vector<bool> censored;
 };
 
-struct BootstrapResult {
-  int n_resamples = 0;  // requested
-  int n_ok = 0;         // resamples whose refit converged
-  double level = 0.68;
-  // [lo, hi] percentile intervals for sigma_c, nu, beta/nu; NaN when fewer than half converged.
-  std::array<std::array<double, 2>, 3> interval{{{kNaN, kNaN}, {kNaN, kNaN}, {kNaN, kNaN}}};
+struct ProcedureInputs {
+  std::vector<PointTrials> points;  // the usable points of the data, as fitted
+  Estimator est = Estimator::mean_mle;
+  ScanOptions scan_options;
+  WindowRule rule;
+  std::vector<ScanEntry> scan;  // the data's scan (starting values of every window)
+  std::vector<ScanEntry> candidates;  // filled by bootstrap_procedure: the windows refitted
+  double centre = kNaN;         // the data's scan centre (scan_centre)
+  std::optional<std::size_t> headline;  // the data's headline window (index into scan)
+  ScalingParams hh_start;       // used when a resample has no headline
+  HHBounds hh_bounds;
 };
 
-BootstrapResult bootstrap_fit(const std::vector<PointTrials>& points, Estimator est,
-                              const ScanEntry& best, const ScanOptions& opt, int n_resamples,
-                              std::uint64_t seed, double level = 0.68);
+struct ProcedureBootstrap {
+  int n_resamples = 0;
+  int n_ok = 0;           // resamples in which the procedure gave a headline
+  int n_same_window = 0;  // ... in the data's headline window
+  std::array<std::vector<double>, 3> values;  // headline (Sigma_c, nu, beta/nu) per ok resample
+  std::array<std::vector<double>, 3> hh;      // HH minimum per resample where it converged
+};
+
+ProcedureBootstrap bootstrap_procedure(const ProcedureInputs& in, int n_resamples,
+                                       std::uint64_t seed);
 
 // Linear-interpolated quantile (q in [0, 1]) of the values; NaN when empty.
 double quantile(std::vector<double> v, double q);
+
+// Central interval at `level` of the values and its half-width.
+struct Spread {
+  double lo = kNaN, hi = kNaN, half = kNaN;
+};
+Spread central(const std::vector<double>& v, double level);
 
 }  // namespace ys::analysis

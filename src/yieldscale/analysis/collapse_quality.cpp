@@ -31,10 +31,19 @@ Curves scale(const std::vector<ScalingPoint>& pts, double sigma_c, double nu, do
   return c;
 }
 
+struct Problem {
+  const std::vector<ScalingPoint>* pts;
+  HHBounds bounds;
+};
+
 double objective(const gsl_vector* v, void* data) {
-  const auto* pts = static_cast<const std::vector<ScalingPoint>*>(data);
+  const auto* pr = static_cast<const Problem*>(data);
+  for (std::size_t k = 0; k < 3; ++k) {
+    const double x = gsl_vector_get(v, k);
+    if (!(x >= pr->bounds.lo[k] && x <= pr->bounds.hi[k])) return GSL_POSINF;
+  }
   const double s =
-      hh_quality(*pts, gsl_vector_get(v, 0), gsl_vector_get(v, 1), gsl_vector_get(v, 2));
+      hh_quality(*pr->pts, gsl_vector_get(v, 0), gsl_vector_get(v, 1), gsl_vector_get(v, 2));
   return std::isfinite(s) && gsl_vector_get(v, 1) > 0.0 ? s : GSL_POSINF;
 }
 
@@ -81,15 +90,21 @@ double hh_quality(const std::vector<ScalingPoint>& pts, double sigma_c, double n
   return n > 0 ? sum / n : INFINITY;
 }
 
-HHResult minimise_hh(const std::vector<ScalingPoint>& pts, const ScalingParams& start) {
+HHResult minimise_hh(const std::vector<ScalingPoint>& pts, const ScalingParams& start,
+                     const HHBounds& bounds, bool with_errors) {
   HHResult r;
   if (!std::isfinite(start.sigma_c) || !(start.nu > 0.0)) return r;
   gsl_set_error_handler_off();
-  gsl_multimin_function f{objective, 3, const_cast<std::vector<ScalingPoint>*>(&pts)};
+  Problem pr{&pts, bounds};
+  gsl_multimin_function f{objective, 3, &pr};
   gsl_vector* x = gsl_vector_alloc(3);
   gsl_vector* step = gsl_vector_alloc(3);
-  const std::array<double, 3> p0{start.sigma_c, start.nu, start.beta_over_nu};
+  std::array<double, 3> p0{start.sigma_c, start.nu, start.beta_over_nu};
   for (std::size_t k = 0; k < 3; ++k) {
+    // A start outside the box is moved just inside it.
+    const double w = bounds.hi[k] - bounds.lo[k];
+    const double margin = std::isfinite(w) ? 0.01 * w : 0.0;
+    p0[k] = std::clamp(p0[k], bounds.lo[k] + margin, bounds.hi[k] - margin);
     gsl_vector_set(x, k, p0[k]);
     gsl_vector_set(step, k, std::max(0.05 * std::abs(p0[k]), k == 2 ? 0.05 : 1e-3));
   }
@@ -107,10 +122,16 @@ HHResult minimise_hh(const std::vector<ScalingPoint>& pts, const ScalingParams& 
   r.beta_over_nu = p[2];
   r.S = s->fval;
   r.converged = status == GSL_SUCCESS && std::isfinite(r.S);
+  for (std::size_t k = 0; k < 3; ++k) {
+    const double w = bounds.hi[k] - bounds.lo[k];
+    if (std::isfinite(w) && (p[k] - bounds.lo[k] < 0.01 * w || bounds.hi[k] - p[k] < 0.01 * w)) {
+      r.at_bound = true;
+    }
+  }
   gsl_multimin_fminimizer_free(s);
   gsl_vector_free(step);
   gsl_vector_free(x);
-  if (!r.converged) return r;
+  if (!r.converged || !with_errors) return r;
 
   // Hessian of S at the minimum by central differences.
   // Steps: grown from 0.1% of each value until S rises by >= 0.05 along the axis, so the

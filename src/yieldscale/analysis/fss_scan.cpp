@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <set>
 
 namespace ys::analysis {
@@ -16,12 +17,14 @@ std::vector<ScalingPoint> subset(const std::vector<ScalingPoint>& pts,
   return out;
 }
 
-ValueErr combine(const std::vector<ScanEntry>& entries, double ScalingParams::*value) {
+ValueErr combine(const std::vector<ScanEntry>& entries, const std::vector<bool>& use,
+                 double ScalingParams::*value) {
   ValueErr r;
   double sum = 0.0, err_sum = 0.0, lo = INFINITY, hi = -INFINITY;
   int n = 0;
-  for (const auto& e : entries) {
-    if (!e.good) continue;
+  for (std::size_t i = 0; i < entries.size(); ++i) {
+    const ScanEntry& e = entries[i];
+    if (!use[i]) continue;
     const double v = e.fit.p.*value;
     sum += v;
     err_sum += e.fit.err.*value;
@@ -60,14 +63,49 @@ ScanEntry fit_configuration(const std::vector<ScalingPoint>& pts, double x_max, 
   e.L_min = L_min;
   if (!std::isfinite(sigma_c0) || sigma_c0 == 0.0) return e;
   e.selected = select_points(pts, sigma_c0, x_max, L_min);
+  std::vector<std::vector<std::size_t>> seen;
+  auto fit = [&](const std::vector<std::size_t>& idx) {
+    const std::vector<ScalingPoint> sel = subset(pts, idx);
+    if (sel.size() <= static_cast<std::size_t>(kScalingParams)) {  // dof < 1: nothing to fit
+      ScalingFit f;
+      f.n_points = static_cast<int>(sel.size());
+      f.dof = f.n_points - kScalingParams;
+      return f;
+    }
+    return fit_scaling(sel, start ? *start : grid_start(sel, opt.grid));
+  };
   for (int it = 0; it < opt.max_iterations; ++it) {
-    const std::vector<ScalingPoint> sel = subset(pts, e.selected);
-    const ScalingParams p0 = start ? *start : grid_start(sel, opt.grid);
-    e.fit = fit_scaling(sel, p0);
+    e.fit = fit(e.selected);
     if (!e.fit.converged || e.fit.p.sigma_c == 0.0) return e;
     const std::vector<std::size_t> next = select_points(pts, e.fit.p.sigma_c, x_max, L_min);
     if (next == e.selected) {
       e.stable = true;
+      return e;
+    }
+    seen.push_back(e.selected);
+    const auto cycle = std::find(seen.begin(), seen.end(), next);
+    if (cycle != seen.end()) {
+      // The selection oscillates (a point on the window's edge moves Sigma_c across it). The
+      // points common to every set of the cycle settle when their own fit keeps them all
+      // inside its window; the marginal points are left out.
+      std::vector<std::size_t> common = *cycle;
+      for (auto c = cycle + 1; c != seen.end(); ++c) {
+        std::vector<std::size_t> both;
+        std::set_intersection(common.begin(), common.end(), c->begin(), c->end(),
+                              std::back_inserter(both));
+        common = both;
+      }
+      const ScalingFit f = fit(common);
+      if (f.converged && f.p.sigma_c != 0.0) {
+        const std::vector<std::size_t> own = select_points(pts, f.p.sigma_c, x_max, L_min);
+        if (std::includes(own.begin(), own.end(), common.begin(), common.end())) {
+          e.selected = common;
+          e.fit = f;
+          e.stable = true;
+          e.settled_by_intersection = true;
+          return e;
+        }
+      }
       return e;
     }
     if (it + 1 < opt.max_iterations) e.selected = next;  // keep `selected` = the fitted set
@@ -75,12 +113,7 @@ ScanEntry fit_configuration(const std::vector<ScalingPoint>& pts, double x_max, 
   return e;
 }
 
-std::vector<ScanEntry> fss_scan(const std::vector<ScalingPoint>& pts, const ScanOptions& opt) {
-  std::set<int> sizes;
-  for (const auto& q : pts) sizes.insert(q.L);
-  std::vector<ScanEntry> out;
-  if (sizes.size() < 2) return out;
-  sizes.erase(std::prev(sizes.end()));  // L_min must leave at least 2 sizes
+double scan_centre(const std::vector<ScalingPoint>& pts, const ScanOptions& opt) {
   const ScalingParams g = grid_start(pts, opt.grid);
   const ScalingFit global = fit_scaling(pts, g);
   // The windows are centred on the global fit's Sigma_c; one outside the sampled Sigma range
@@ -90,30 +123,54 @@ std::vector<ScanEntry> fss_scan(const std::vector<ScalingPoint>& pts, const Scan
     return a.sigma < b.sigma;
   });
   const bool inside = global.converged && global.p.sigma_c >= lo->sigma && global.p.sigma_c <= hi->sigma;
-  const double sc0 = inside ? global.p.sigma_c : g.sigma_c;
+  return inside ? global.p.sigma_c : g.sigma_c;
+}
+
+std::vector<ScanEntry> fss_scan(const std::vector<ScalingPoint>& pts, const ScanOptions& opt) {
+  std::set<int> sizes;
+  for (const auto& q : pts) sizes.insert(q.L);
+  std::vector<ScanEntry> out;
+  if (sizes.size() < 2) return out;
+  sizes.erase(std::prev(sizes.end()));  // L_min must leave at least 2 sizes
+  const double sc0 = scan_centre(pts, opt);
   for (int L_min : sizes) {
     for (double x_max : opt.x_max) out.push_back(fit_configuration(pts, x_max, L_min, sc0, opt));
   }
   return out;
 }
 
-ScanSummary summarize_scan(std::vector<ScanEntry>& entries, double good_chi2_max) {
+std::vector<ScanEntry> rescan(const std::vector<ScalingPoint>& pts, const ScanOptions& opt,
+                              const std::vector<ScanEntry>& like, double centre) {
+  std::vector<ScanEntry> out;
+  out.reserve(like.size());
+  for (const ScanEntry& e : like) {
+    if (e.fit.converged) {
+      out.push_back(fit_configuration(pts, e.x_max, e.L_min, e.fit.p.sigma_c, opt, e.fit.p));
+    } else {
+      out.push_back(fit_configuration(pts, e.x_max, e.L_min, centre, opt));
+    }
+  }
+  return out;
+}
+
+ScanSummary summarize_scan(std::vector<ScanEntry>& entries, double good_chi2_max,
+                           const std::vector<bool>& runaway) {
   ScanSummary s;
-  double best_dist = INFINITY;
+  std::vector<bool> use(entries.size(), false);
   for (std::size_t i = 0; i < entries.size(); ++i) {
     ScanEntry& e = entries[i];
     e.good = is_good(e.fit, good_chi2_max);
     if (!e.good) continue;
-    ++s.n_good;
-    const double dist = std::abs(reduced_chi2(e.fit.chi2, e.fit.n_points, kScalingParams) - 1.0);
-    if (dist < best_dist) {
-      best_dist = dist;
-      s.best = i;
+    if (i < runaway.size() && runaway[i]) {
+      ++s.n_runaway;
+      continue;
     }
+    use[i] = true;
+    ++s.n_good;
   }
-  s.sigma_c = combine(entries, &ScalingParams::sigma_c);
-  s.nu = combine(entries, &ScalingParams::nu);
-  s.beta_over_nu = combine(entries, &ScalingParams::beta_over_nu);
+  s.sigma_c = combine(entries, use, &ScalingParams::sigma_c);
+  s.nu = combine(entries, use, &ScalingParams::nu);
+  s.beta_over_nu = combine(entries, use, &ScalingParams::beta_over_nu);
   return s;
 }
 

@@ -22,6 +22,7 @@ struct ScanEntry {
   ScalingFit fit;
   bool good = false;
   bool stable = false;                // the selected set stopped changing within max_iterations
+  bool settled_by_intersection = false;  // it oscillated; the common points settled (below)
   std::vector<std::size_t> selected;  // indices into the points given to the scan
 };
 
@@ -32,7 +33,10 @@ std::vector<std::size_t> select_points(const std::vector<ScalingPoint>& pts, dou
 bool is_good(const ScalingFit& f, double good_chi2_max);
 
 // One (X_max, L_min) configuration: select at the current Sigma_c estimate, fit, reselect at
-// the new Sigma_c, until the selection is stable or max_iterations fits were made. Each fit
+// the new Sigma_c, until the selection is stable or max_iterations fits were made. A selection
+// that returns to an earlier set (a point on the window's edge moving Sigma_c back and forth)
+// is settled on the points common to the sets of the cycle when their own fit keeps every one
+// of them inside its window; otherwise it did not settle. Each fit
 // starts from `start` when given (bootstrap refits), otherwise from grid_start.
 ScanEntry fit_configuration(const std::vector<ScalingPoint>& pts, double x_max, int L_min,
                             double sigma_c0, const ScanOptions& opt,
@@ -42,6 +46,15 @@ ScanEntry fit_configuration(const std::vector<ScalingPoint>& pts, double x_max, 
 // of every configuration comes from one fit to all the points (the best-determined estimate).
 std::vector<ScanEntry> fss_scan(const std::vector<ScalingPoint>& pts, const ScanOptions& opt);
 
+// The initial Sigma_c of fss_scan: the fit to all points, or the grid start's when that fit
+// failed or left the sampled Sigma range.
+double scan_centre(const std::vector<ScalingPoint>& pts, const ScanOptions& opt);
+
+// The same windows as `like` on new data (a bootstrap resample): each configuration starts from
+// `like`'s converged fit of it (its Sigma_c and parameters), else from `centre` and grid_start.
+std::vector<ScanEntry> rescan(const std::vector<ScalingPoint>& pts, const ScanOptions& opt,
+                              const std::vector<ScanEntry>& like, double centre);
+
 struct ValueErr {
   double value = kNaN;
   double err = kNaN;
@@ -50,12 +63,15 @@ struct ValueErr {
 struct ScanSummary {
   ValueErr sigma_c, nu, beta_over_nu;
   int n_good = 0;
-  std::optional<std::size_t> best;  // index of the good fit with the smallest |chi2/n - 1|
+  int n_runaway = 0;  // good by chi2/n but run away: left out of the summary
 };
 
-// Marks entries good (is_good), then: value = mean over good fits; uncertainty = half the
-// range (max - min)/2 over good fits plus the mean one-sigma fit error, as the paper quotes
-// "the scatter in results plus the typical width of the error bars".
-ScanSummary summarize_scan(std::vector<ScanEntry>& entries, double good_chi2_max);
+// The paper's rule (App. B). Marks entries good (is_good), then, over the good fits that did not
+// run away (`runaway`, when given, says which; see window_rule.hpp): value = their mean;
+// uncertainty = half the range (max - min)/2 plus the mean one-sigma fit error, as the paper
+// quotes "the scatter in results plus the typical width of the error bars". The headline
+// estimate (window_rule.hpp, headline.hpp) is not this summary.
+ScanSummary summarize_scan(std::vector<ScanEntry>& entries, double good_chi2_max,
+                           const std::vector<bool>& runaway = {});
 
 }  // namespace ys::analysis

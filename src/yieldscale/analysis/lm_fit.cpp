@@ -16,7 +16,24 @@ struct Problem {
   const ResidualFn* fn;
   std::vector<double> p;
   std::vector<double> r;
+  const JacobianFn* jac = nullptr;
+  std::vector<double> J;
 };
+
+int gsl_jacobian(const gsl_vector* x, void* data, gsl_matrix* J) {
+  auto* pr = static_cast<Problem*>(data);
+  const std::size_t np = pr->p.size();
+  for (std::size_t k = 0; k < np; ++k) pr->p[k] = gsl_vector_get(x, k);
+  (*pr->jac)(pr->p, pr->J);
+  for (std::size_t i = 0; i < pr->r.size(); ++i) {
+    for (std::size_t k = 0; k < np; ++k) {
+      const double v = pr->J[i * np + k];
+      if (!std::isfinite(v)) return GSL_EDOM;
+      gsl_matrix_set(J, i, k, v);
+    }
+  }
+  return GSL_SUCCESS;
+}
 
 int gsl_residuals(const gsl_vector* x, void* data, gsl_vector* f) {
   auto* pr = static_cast<Problem*>(data);
@@ -32,16 +49,20 @@ int gsl_residuals(const gsl_vector* x, void* data, gsl_vector* f) {
 }  // namespace
 
 LmResult lm_fit(std::size_t n, const std::vector<double>& p0, const ResidualFn& residuals,
-                int max_iterations) {
+                int max_iterations, const JacobianFn& jacobian) {
   const std::size_t np = p0.size();
   if (n <= np) throw std::invalid_argument("lm_fit: need more residuals than parameters");
   // The analysis reports failures through LmResult; GSL must not abort the process.
   gsl_set_error_handler_off();
 
-  Problem pr{&residuals, p0, std::vector<double>(n)};
+  Problem pr{&residuals, p0, std::vector<double>(n), nullptr, {}};
+  if (jacobian) {
+    pr.jac = &jacobian;
+    pr.J.resize(n * np);
+  }
   gsl_multifit_nlinear_fdf fdf;
   fdf.f = gsl_residuals;
-  fdf.df = nullptr;
+  fdf.df = jacobian ? gsl_jacobian : nullptr;
   fdf.fvv = nullptr;
   fdf.n = n;
   fdf.p = np;

@@ -9,6 +9,8 @@
 namespace ys::analysis {
 
 using ResidualFn = std::function<void(const std::vector<double>& p, std::vector<double>& r)>;
+// dr_i/dp_k into J[i * p.size() + k] (row-major n x p).
+using JacobianFn = std::function<void(const std::vector<double>& p, std::vector<double>& J)>;
 
 struct LmResult {
   std::vector<double> p;    // best-fit parameters
@@ -22,7 +24,8 @@ struct LmResult {
 // errors, so C alone is the one-standard-deviation covariance when the model fits (chi2/n ~ 1);
 // when chi2/n > 1 the errors are inflated by sqrt(chi2/n) (the PDG scale factor) so that a
 // poor fit never claims more precision than its scatter supports; they are never shrunk.
+// Without `jacobian` the Jacobian is taken by central differences.
 LmResult lm_fit(std::size_t n, const std::vector<double>& p0, const ResidualFn& residuals,
-                int max_iterations = 500);
+                int max_iterations = 500, const JacobianFn& jacobian = nullptr);
 
 }  // namespace ys::analysis

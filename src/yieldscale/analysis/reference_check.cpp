@@ -24,12 +24,12 @@ std::optional<std::array<double, 3>> reference_critical_values(const std::string
                                r["beta_over_nu"][0].get<double>()};
 }
 
-std::optional<ReferenceCheck> reference_check(const std::vector<ScalingPoint>& pts,
-                                              const std::array<double, 3>& ref, double x_max) {
+namespace {
+
+// The cubic alone fitted with (Sigma_c, nu, beta/nu) = ref on the given points.
+std::optional<ReferenceCheck> fixed_fit(const std::vector<const ScalingPoint*>& sel,
+                                        const std::array<double, 3>& ref) {
   const auto [sc, nu, b] = ref;
-  std::vector<const ScalingPoint*> sel;
-  for (const auto& q : pts)
-    if (std::abs(q.sigma - sc) / sc <= x_max * (1.0 + 1e-12)) sel.push_back(&q);
   const std::size_t n = sel.size();
   if (n < 5) return std::nullopt;
   std::vector<double> X(n * 4), y(n), w(n), c;
@@ -49,9 +49,28 @@ std::optional<ReferenceCheck> reference_check(const std::vector<ScalingPoint>& p
   for (std::size_t k = 0; k < 4; ++k) r.p.poly[k] = c[k];
   r.n_points = static_cast<int>(n);
   r.dof = static_cast<int>(n) - 4;
-  r.x_max = x_max;
   if (!ok) return std::nullopt;
   return r;
+}
+
+}  // namespace
+
+std::optional<ReferenceCheck> reference_check(const std::vector<ScalingPoint>& pts,
+                                              const std::array<double, 3>& ref, double x_max) {
+  const double sc = ref[0];
+  std::vector<const ScalingPoint*> sel;
+  for (const auto& q : pts)
+    if (std::abs(q.sigma - sc) / sc <= x_max * (1.0 + 1e-12)) sel.push_back(&q);
+  auto r = fixed_fit(sel, ref);
+  if (r) r->x_max = x_max;
+  return r;
+}
+
+std::optional<ReferenceCheck> fixed_values_fit(const std::vector<ScalingPoint>& pts,
+                                               const std::array<double, 3>& ref) {
+  std::vector<const ScalingPoint*> sel;
+  for (const auto& q : pts) sel.push_back(&q);
+  return fixed_fit(sel, ref);
 }
 
 nlohmann::json to_json(const std::optional<ReferenceCheck>& c) {

@@ -32,6 +32,11 @@ std::optional<std::array<double, 3>> reference_critical_values(const std::string
 std::optional<ReferenceCheck> reference_check(const std::vector<ScalingPoint>& pts,
                                               const std::array<double, 3>& ref, double x_max);
 
+// The same fit on exactly the given points (the headline window's), for the delta-chi2
+// comparison of the headline with the paper's values; empty when fewer than 5 points.
+std::optional<ReferenceCheck> fixed_values_fit(const std::vector<ScalingPoint>& pts,
+                                               const std::array<double, 3>& ref);
+
 nlohmann::json to_json(const std::optional<ReferenceCheck>& c);
 
 }  // namespace ys::analysis

@@ -120,7 +120,26 @@ ScalingFit fit_scaling(const std::vector<ScalingPoint>& pts, const ScalingParams
       r[i] = (pts[i].y - scaling_model(p, pts[i].L, pts[i].sigma)) / pts[i].e;
     }
   };
-  const LmResult lm = lm_fit(pts.size(), p0, residuals);
+  // Analytic Jacobian of r_i = (y_i - m_i)/e_i, m = -b log L + P(x), x = (Sigma - Sigma_c) L^(1/nu).
+  const JacobianFn jacobian = [&](const std::vector<double>& v, std::vector<double>& J) {
+    const ScalingParams p = unpack(v);
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+      const double lnL = std::log(static_cast<double>(pts[i].L));
+      const double Lp = std::exp(lnL / p.nu);
+      const double x = (pts[i].sigma - p.sigma_c) * Lp;
+      const double dP = p.poly[1] + x * (2.0 * p.poly[2] + x * 3.0 * p.poly[3]);
+      const double s = -1.0 / pts[i].e;  // dr/dm
+      double* row = &J[i * kScalingParams];
+      row[0] = s * dP * (-Lp);
+      row[1] = s * dP * x * lnL * (-1.0 / (p.nu * p.nu));
+      row[2] = s * (-lnL);
+      row[3] = s;
+      row[4] = s * x;
+      row[5] = s * x * x;
+      row[6] = s * x * x * x;
+    }
+  };
+  const LmResult lm = lm_fit(pts.size(), p0, residuals, 500, jacobian);
   fit.p = unpack(lm.p);
   fit.err = unpack(lm.err);
   fit.chi2 = lm.chi2;

@@ -1,9 +1,14 @@
-// yieldscale analyze campaign.db [-o DIR] [--estimator E] [--bootstrap N]: ensemble statistics
-// and scaling fits of a campaign database into DIR (analysis.json, points.csv, fss_scan.csv).
+// yieldscale analyze campaign.db|data.csv [-o DIR] [--estimator E] [--bootstrap N]: ensemble
+// statistics and scaling fits of a campaign database, or of trials in a CSV file
+// (analysis/csv_input.hpp), into DIR (analysis.json, points.csv, fss_scan.csv).
+#include <algorithm>
+#include <cctype>
+#include <cstdio>
 #include <filesystem>
 #include <iostream>
 
 #include "yieldscale/analysis/analyze.hpp"
+#include "yieldscale/analysis/csv_input.hpp"
 #include "yieldscale/campaign/store.hpp"
 #include "yieldscale/cli/analysis_steps.hpp"
 #include "yieldscale/cli/command_registry.hpp"
@@ -11,12 +16,59 @@
 
 namespace ys::cli {
 
+namespace {
+
+// One line per (geometry, dim) on stderr: the headline, or why there is none.
+void print_headline(const nlohmann::json& f) {
+  const std::string label =
+      "fss (" + f.at("geometry").get<std::string>() + ", " + std::to_string(f.at("dim").get<int>()) + ")";
+  const auto& h = f.at("headline");
+  if (h.is_null()) return;
+  if (!h.contains("sigma_c") || h.at("sigma_c").is_null()) {
+    std::cerr << label << ": " << h.value("reason", std::string("no headline estimate")) << '\n';
+    return;
+  }
+  std::cerr << label << " headline:";
+  const char* names[3] = {"Sigma_c", "nu", "beta/nu"};
+  const char* keys[3] = {"sigma_c", "nu", "beta_over_nu"};
+  for (int k = 0; k < 3; ++k) {
+    const auto& u = h.at(keys[k]);
+    char buf[160];
+    if (u.at("err").is_number()) {
+      std::snprintf(buf, sizeof buf, " %s = %.4g +- %.2g (stat %.2g, sys %.2g)", names[k],
+                    u.at("value").get<double>(), u.at("err").get<double>(),
+                    u.at("stat").get<double>(), u.at("sys").get<double>());
+    } else {
+      std::snprintf(buf, sizeof buf, " %s = %.4g (no interval)", names[k], u.at("value").get<double>());
+    }
+    std::cerr << buf << (k < 2 ? ";" : "\n");
+  }
+}
+
+}  // namespace
+
+bool is_csv(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  return ext == ".csv";
+}
+
 std::string run_analysis(const std::string& db, const std::string& out_dir,
                          const analysis::AnalysisOptions& base) {
-  if (!std::filesystem::exists(db))
-    throw io::ConfigError(db + ": no such campaign database");
-  const auto records = campaign::load_trial_records(db);
-  if (records.empty()) throw io::ConfigError(db + ": the campaign database holds no trials yet");
+  std::vector<analysis::TrialRecord> records;
+  if (is_csv(db)) {
+    if (!std::filesystem::exists(db)) throw io::ConfigError(db + ": no such CSV file");
+    try {
+      records = analysis::read_trials_csv(db);
+    } catch (const analysis::CsvError& e) {
+      throw io::ConfigError(e.what());
+    }
+  } else {
+    if (!std::filesystem::exists(db))
+      throw io::ConfigError(db + ": no such campaign database");
+    records = campaign::load_trial_records(db);
+    if (records.empty()) throw io::ConfigError(db + ": the campaign database holds no trials yet");
+  }
   analysis::AnalysisOptions opt = base;
   opt.source = db;
   nlohmann::json result;
@@ -26,6 +78,8 @@ std::string run_analysis(const std::string& db, const std::string& out_dir,
     throw io::ConfigError(std::string("analyze: ") + e.what());
   }
   analysis::write_analysis(result, out_dir);
+  for (const auto& w : result.at("warnings")) std::cerr << "warning: " << w.get<std::string>() << '\n';
+  for (const auto& f : result.at("fss")) print_headline(f);
   return out_dir;
 }
 
@@ -44,6 +98,14 @@ analysis::AnalysisOptions analysis_options(const std::vector<std::pair<std::stri
       }
       if (o.bootstrap_resamples < 0 || o.bootstrap_resamples > 100000)
         throw io::ConfigError("--bootstrap '" + v + "' is not allowed (allowed: integer 0..100000)");
+    } else if (k == "seed") {
+      try {
+        std::size_t used = 0;
+        o.seed = std::stoull(v, &used);
+        if (used != v.size() || v[0] == '-') throw std::invalid_argument(v);
+      } catch (const std::exception&) {
+        throw io::ConfigError("--seed '" + v + "' is not allowed (allowed: integer >= 0)");
+      }
     }
   }
   return o;
@@ -55,7 +117,7 @@ std::pair<std::string, std::vector<std::pair<std::string, std::string>>> parse_d
   std::vector<std::pair<std::string, std::string>> opts;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
-    if (a == "-o" || a == "--output" || a == "--estimator" || a == "--bootstrap") {
+    if (a == "-o" || a == "--output" || a == "--estimator" || a == "--bootstrap" || a == "--seed") {
       if (i + 1 >= args.size()) throw io::ConfigError("option '" + a + "' needs a value");
       opts.emplace_back(a == "-o" || a == "--output" ? "output" : a.substr(2), args[++i]);
     } else if (a.rfind("-", 0) == 0) {
@@ -63,10 +125,10 @@ std::pair<std::string, std::vector<std::pair<std::string, std::string>>> parse_d
     } else if (db.empty()) {
       db = a;
     } else {
-      throw io::ConfigError("more than one database given ('" + db + "', '" + a + "')");
+      throw io::ConfigError("more than one input given ('" + db + "', '" + a + "')");
     }
   }
-  if (db.empty()) throw io::ConfigError("no campaign database given (usage: " + usage + ")");
+  if (db.empty()) throw io::ConfigError("no campaign database given (nor a CSV file; usage: " + usage + ")");
   return {db, opts};
 }
 
@@ -80,7 +142,9 @@ std::string option_or(const std::vector<std::pair<std::string, std::string>>& op
 namespace {
 
 int analyze_command(const std::vector<std::string>& args) {
-  const std::string usage = "yieldscale analyze campaign.db [-o DIR] [--estimator mean_mle|mean|rmean_km] [--bootstrap N]";
+  const std::string usage =
+      "yieldscale analyze campaign.db|data.csv [-o DIR] [--estimator mean_mle|mean|rmean_km] "
+      "[--bootstrap N] [--seed N]";
   const auto [db, opts] = parse_db_args(args, usage);
   const std::string out = option_or(opts, "output", std::filesystem::path(db).replace_extension("").string() + "_analysis");
   run_analysis(db, out, analysis_options(opts));
@@ -88,7 +152,8 @@ int analyze_command(const std::vector<std::string>& args) {
   return 0;
 }
 
-const RegisterCommand reg("analyze", "campaign.db [-o DIR]  ensemble statistics and scaling fits",
+const RegisterCommand reg("analyze",
+                          "campaign.db|data.csv [-o DIR]  ensemble statistics and scaling fits",
                           analyze_command);
 
 }  // namespace

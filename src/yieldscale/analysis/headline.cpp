@@ -1,0 +1,278 @@
+#include "yieldscale/analysis/headline.hpp"
+
+#include <fmt/format.h>
+#include <gsl/gsl_cdf.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "yieldscale/analysis/fss_entry.hpp"
+#include "yieldscale/analysis/json_util.hpp"
+#include "yieldscale/analysis/reference_check.hpp"
+
+namespace ys::analysis {
+
+namespace {
+
+constexpr const char* kNames[3] = {"Sigma_c", "nu", "beta/nu"};
+constexpr const char* kKeys[3] = {"sigma_c", "nu", "beta_over_nu"};
+
+nlohmann::json pair_json(const std::array<double, 2>& v) {
+  if (!std::isfinite(v[0]) || !std::isfinite(v[1])) return nullptr;
+  return {v[0], v[1]};
+}
+
+nlohmann::json uncertainty_json(const Uncertainty& u) {
+  return {{"value", num(u.value)},         {"stat", num(u.stat)},
+          {"sys", num(u.sys)},             {"err", num(u.err)},
+          {"interval_68", pair_json(u.i68)}, {"interval_95", pair_json(u.i95)}};
+}
+
+// "3 did not converge, 2 ran away, ..." from the rejection reasons.
+std::string reason_counts(const std::vector<std::string>& reasons) {
+  std::map<std::string, int> n;
+  for (const auto& r : reasons) {
+    if (r.empty()) continue;
+    std::string kind = r;
+    if (r.rfind("runaway", 0) == 0) kind = "ran away";
+    else if (r.find("sizes <") != std::string::npos) kind = "span too few sizes";
+    else if (r.find("< 1: not fitted") != std::string::npos) kind = "have dof < 1 (not fitted)";
+    else if (r.rfind("dof", 0) == 0) kind = "have too few dof";
+    else if (r.rfind("chi2/n", 0) == 0) kind = "have chi2/n too large";
+    ++n[kind];
+  }
+  std::string out;
+  for (const auto& [k, c] : n) out += fmt::format("{}{} {}", out.empty() ? "" : ", ", c, k);
+  return out;
+}
+
+void warn(std::vector<Warning>& w, const std::string& code, bool model, std::string msg) {
+  w.push_back({code, std::move(msg), model});
+}
+
+}  // namespace
+
+Uncertainty combine_uncertainty(double value, const std::vector<double>& boot, double sys) {
+  Uncertainty u;
+  u.value = value;
+  u.sys = sys;
+  const Spread s68 = central(boot, 0.68), s95 = central(boot, 0.95);
+  u.stat = s68.half;
+  u.stat95 = s95.half;
+  if (!std::isfinite(u.stat) || !std::isfinite(sys)) return u;
+  u.err = std::hypot(u.stat, sys);
+  const double e95 = std::hypot(u.stat95, 1.96 * sys);
+  u.i68 = {value - u.err, value + u.err};
+  u.i95 = {value - e95, value + e95};
+  return u;
+}
+
+std::string headline_rule_text(const WindowRule& r) {
+  return fmt::format(
+      "acceptable windows: converged fit with finite errors, settled point selection, >= {} "
+      "sizes, dof >= {}, chi2/n < {}, Sigma_c inside the sampled Sigma range, {} <= nu <= {}, "
+      "{} <= beta/nu <= {}; headline: the acceptable window with the most dof (then larger "
+      "X_max, smaller L_min) among those agreeing with every acceptable neighbouring window "
+      "within {} standard errors; stat: bootstrap over trials of the whole procedure; sys: "
+      "spread over the acceptable windows beyond statistics",
+      r.min_sizes, r.min_dof, r.good_chi2_max, r.nu_min, r.nu_max, r.bn_min, r.bn_max,
+      r.agree_sigmas);
+}
+
+nlohmann::json headline_json(const HeadlineInputs& in, std::vector<Warning>& warnings) {
+  const auto& scan = *in.scan;
+  const auto& pts = *in.pts;
+  const WindowChoice& c = *in.choice;
+  const std::string& label = in.label;
+  nlohmann::json out = {{"sigma_c", nullptr},
+                        {"nu", nullptr},
+                        {"beta_over_nu", nullptr},
+                        {"window", nullptr},
+                        {"consistent", false},
+                        {"n_acceptable_windows", static_cast<int>(c.accepted.size())},
+                        {"n_windows", static_cast<int>(scan.size())},
+                        {"bootstrap", nullptr},
+                        {"reference_comparison", nullptr},
+                        {"rule", headline_rule_text(in.rule)},
+                        {"reason", nullptr}};
+  int n_runaway = 0;
+  for (const auto& r : c.reasons) n_runaway += r.rfind("runaway", 0) == 0 ? 1 : 0;
+  if (n_runaway > 0) {
+    warn(warnings, "runaway_fits", false,
+         fmt::format("{}: {} of {} scan windows ran away (Sigma_c outside the sampled range or nu, "
+                     "beta/nu outside the physical range); they enter no estimate",
+                     label, n_runaway, scan.size()));
+  }
+  if (!c.headline) {
+    const std::string why = fmt::format(
+        "no headline estimate: none of the {} scan windows is acceptable ({})", scan.size(),
+        scan.empty() ? "no window could be formed" : reason_counts(c.reasons));
+    out["reason"] = why;
+    warn(warnings, "no_acceptable_window", true, label + ": " + why);
+    return out;
+  }
+  const ScanEntry& h = scan[*c.headline];
+  out["window"] = scan_entry_json(h);
+  out["consistent"] = c.consistent;
+  if (!c.consistent) {
+    warn(warnings, "window_not_stable", true,
+         fmt::format("{}: no acceptable window agrees with its acceptable neighbours; the headline "
+                     "is the one with the most dof (X_max = {}, L_min = {}) and depends on the "
+                     "window",
+                     label, h.x_max, h.L_min));
+  }
+  const auto v = critical_values(h.fit.p);
+  const auto fit_err = critical_values(h.fit.err);
+  const auto sys = systematic_spread(scan, c);
+  std::array<Uncertainty, 3> u;
+  const bool have_boot = in.boot && in.boot->n_resamples > 0 && 2 * in.boot->n_ok >= in.boot->n_resamples;
+  for (std::size_t k = 0; k < 3; ++k) {
+    u[k] = combine_uncertainty(v[k], have_boot ? in.boot->values[k] : std::vector<double>{}, sys[k]);
+    out[kKeys[k]] = uncertainty_json(u[k]);
+    out[kKeys[k]]["fit_err"] = num(fit_err[k]);
+  }
+  if (in.boot) {
+    out["bootstrap"] = {{"n_resamples", in.boot->n_resamples},
+                        {"n_ok", in.boot->n_ok},
+                        {"same_window_fraction",
+                         in.boot->n_ok > 0 ? num(static_cast<double>(in.boot->n_same_window) /
+                                                 in.boot->n_ok)
+                                           : nlohmann::json(nullptr)}};
+  }
+  if (!have_boot) {
+    out["reason"] =
+        in.boot && in.boot->n_resamples > 0
+            ? fmt::format("the whole procedure gave a headline in only {} of {} bootstrap "
+                          "resamples: no statistical uncertainty, no interval",
+                          in.boot->n_ok, in.boot->n_resamples)
+            : std::string("bootstrap switched off (--bootstrap 0): no statistical uncertainty, no interval");
+    warn(warnings, "bootstrap_failed", true, label + ": " + out["reason"].get<std::string>());
+  }
+
+  // Fit quality of the headline window.
+  const double p_fit = gsl_cdf_chisq_Q(h.fit.chi2, h.fit.dof);
+  out["window"]["p_value"] = num(p_fit);
+  if (p_fit < 0.01) {
+    warn(warnings, "poor_fit", true,
+         fmt::format("{}: the scaling form does not describe the headline window within the errors "
+                     "(chi2 = {:.1f} for {} dof, p = {:.2g}); the errors are scaled by "
+                     "sqrt(chi2/n) but the cubic g may be the wrong shape",
+                     label, h.fit.chi2, h.fit.dof, p_fit));
+  }
+  // Sigma_c at the edge of the sampled range.
+  const SigmaRange range = sigma_range(pts);
+  const double e_sc = std::isfinite(u[0].err) ? u[0].err : fit_err[0];
+  if (v[0] - e_sc <= range.lo || v[0] + e_sc >= range.hi) {
+    warn(warnings, "sigma_c_at_edge", true,
+         fmt::format("{}: Sigma_c = {:.4g} +- {:.2g} reaches the edge of the sampled Sigma range "
+                     "[{:.4g}, {:.4g}]: sample beyond it before trusting Sigma_c",
+                     label, v[0], e_sc, range.lo, range.hi));
+  }
+  // Exponents not determined.
+  const double e_nu = std::isfinite(u[1].err) ? u[1].err : fit_err[1];
+  const double e_b = std::isfinite(u[2].err) ? u[2].err : fit_err[2];
+  if (!(e_nu <= 0.5 * v[1])) {
+    warn(warnings, "nu_undetermined", false,
+         fmt::format("{}: nu = {:.3g} +- {:.2g}: the data do not determine nu (error above half "
+                     "its value)",
+                     label, v[1], e_nu));
+  }
+  if (!(e_b <= 0.5 * std::max(std::abs(v[2]), 0.5))) {
+    warn(warnings, "beta_over_nu_undetermined", false,
+         fmt::format("{}: beta/nu = {:.3g} +- {:.2g}: the data do not determine beta/nu", label,
+                     v[2], e_b));
+  }
+  // Window dependence beyond statistics.
+  if (have_boot) {
+    std::string which;
+    for (std::size_t k = 0; k < 3; ++k) {
+      if (u[k].sys > 2.0 * u[k].stat) {
+        which += fmt::format("{}{} (sys {:.2g} > stat {:.2g})", which.empty() ? "" : ", ", kNames[k],
+                             u[k].sys, u[k].stat);
+      }
+    }
+    if (!which.empty()) {
+      warn(warnings, "systematic_dominates", true,
+           fmt::format("{}: the acceptable windows disagree by more than twice what statistics "
+                       "allows for {}: the scaling form may not hold over the sampled range",
+                       label, which));
+    }
+  }
+  // Houdayer-Hartmann, which does not assume a polynomial g.
+  if (in.hh && in.hh->converged) {
+    const std::array<double, 3> hv{in.hh->sigma_c, in.hh->nu, in.hh->beta_over_nu};
+    std::string which;
+    for (std::size_t k = 0; k < 2; ++k) {
+      const double e = std::hypot(std::isfinite(u[k].err) ? u[k].err : fit_err[k], in.hh_err[k]);
+      if (std::isfinite(e) && std::abs(hv[k] - v[k]) > 2.0 * e) {
+        which += fmt::format("{}{} {:.4g} vs {:.4g}", which.empty() ? "" : ", ", kNames[k], hv[k], v[k]);
+      }
+    }
+    if (!which.empty()) {
+      warn(warnings, "hh_disagrees", true,
+           fmt::format("{}: the Houdayer-Hartmann collapse (no polynomial assumed) disagrees with the "
+                       "headline by more than 2 combined errors ({}): the cubic g may be the wrong "
+                       "shape",
+                       label, which));
+    }
+  }
+  // The paper's values on the same points.
+  if (in.reference) {
+    std::vector<ScalingPoint> sel;
+    for (std::size_t i : h.selected) sel.push_back(pts[i]);
+    if (const auto ref = fixed_values_fit(sel, *in.reference)) {
+      const double scale = std::max(1.0, h.fit.chi2 / h.fit.dof);
+      const double d = (ref->chi2 - h.fit.chi2) / scale;
+      const double p = gsl_cdf_chisq_Q(std::max(d, 0.0), 3.0);
+      out["reference_comparison"] = {{"chi2_fixed", num(ref->chi2)}, {"chi2_fit", num(h.fit.chi2)},
+                                     {"scale", scale},  {"delta_chi2", num(d)},
+                                     {"dof", 3},        {"p_value", num(p)},
+                                     {"sigma_c", (*in.reference)[0]}, {"nu", (*in.reference)[1]},
+                                     {"beta_over_nu", (*in.reference)[2]}};
+      if (p > 0.05) {
+        warn(warnings, "paper_values_indistinguishable", false,
+             fmt::format("{}: the data do not distinguish the paper's values (Sigma_c = {}, nu = {}, "
+                         "beta/nu = {}) from the headline fit: on the same {} points delta chi2 = "
+                         "{:.2f} for 3 parameters (p = {:.2g})",
+                         label, (*in.reference)[0], (*in.reference)[1], (*in.reference)[2],
+                         sel.size(), d, p));
+      }
+    }
+  }
+  // The points of the headline window.
+  if (in.flags) {
+    std::vector<std::string> censored;
+    int n_gof = 0, n_tested = 0;
+    for (std::size_t i : h.selected) {
+      const PointFlags& f = (*in.flags)[i];
+      if (f.censored_fraction > 0.5) {
+        censored.push_back(fmt::format("L={} Sigma={:.4g} ({:.0f} %)", pts[i].L, pts[i].sigma,
+                                       100.0 * f.censored_fraction));
+      }
+      if (std::isfinite(f.gof_p)) {
+        ++n_tested;
+        n_gof += f.gof_p < 0.01 ? 1 : 0;
+      }
+    }
+    if (!censored.empty()) {
+      std::string list;
+      for (const auto& s : censored) list += (list.empty() ? "" : ", ") + s;
+      warn(warnings, "censoring_dominated", false,
+           fmt::format("{}: {} of the {} points of the headline window are mostly censored "
+                       "(more than half the trials hit gamma_max): {}; their means rest on few "
+                       "events and on the exponential form",
+                       label, censored.size(), h.selected.size(), list));
+    }
+    if (n_gof >= 2 && n_gof > 0.05 * n_tested) {
+      warn(warnings, "exponential_test_failed", false,
+           fmt::format("{}: {} of the {} tested points of the headline window fail the exponential "
+                       "test at p < 0.01 (about {:.1f} expected by chance): the mean_mle estimator "
+                       "assumes exponential strains",
+                       label, n_gof, n_tested, 0.01 * n_tested));
+    }
+  }
+  return out;
+}
+
+}  // namespace ys::analysis

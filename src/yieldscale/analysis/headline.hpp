@@ -1,0 +1,60 @@
+// The headline estimate of one (geometry, dim): the critical values of the window the rule
+// picks (window_rule.hpp), with a statistical uncertainty (bootstrap of the whole procedure,
+// bootstrap.hpp), a systematic one (the spread over acceptable windows) and both combined, and
+// the warnings a reader must see (docs/analysis-json.md "headline", "warnings").
+#pragma once
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "yieldscale/analysis/bootstrap.hpp"
+#include "yieldscale/analysis/collapse_quality.hpp"
+#include "yieldscale/analysis/fss_scan.hpp"
+#include "yieldscale/analysis/window_rule.hpp"
+
+namespace ys::analysis {
+
+struct Warning {
+  std::string code;     // stable identifier, docs/analysis-json.md lists them
+  std::string message;  // one sentence for a reader
+  bool model = false;   // true: the estimate may not describe the data (see the docs)
+};
+
+// value +- stat (half the bootstrap's central 68 % interval), sys, err = sqrt(stat^2 + sys^2);
+// interval_68 = value +- err, interval_95 = value +- sqrt(stat95^2 + (1.96 sys)^2) with stat95
+// half the bootstrap's central 95 % interval. Intervals are NaN without a bootstrap.
+struct Uncertainty {
+  double value = kNaN, stat = kNaN, stat95 = kNaN, sys = kNaN, err = kNaN;
+  std::array<double, 2> i68{kNaN, kNaN}, i95{kNaN, kNaN};
+};
+Uncertainty combine_uncertainty(double value, const std::vector<double>& boot, double sys);
+
+// Per usable point, parallel to the scan's points: what the warnings check.
+struct PointFlags {
+  double censored_fraction = 0.0;
+  double gof_p = kNaN;  // exponential test p-value (points[].exp_gof.p_value)
+};
+
+struct HeadlineInputs {
+  std::string label;  // "fss (shear, 2)"
+  const std::vector<ScalingPoint>* pts = nullptr;
+  const std::vector<PointFlags>* flags = nullptr;
+  const std::vector<ScanEntry>* scan = nullptr;
+  const WindowChoice* choice = nullptr;
+  const ProcedureBootstrap* boot = nullptr;  // null: bootstrap not run
+  WindowRule rule;
+  std::optional<std::array<double, 3>> reference;  // the paper's values, when there are any
+  const HHResult* hh = nullptr;
+  std::array<double, 3> hh_err{kNaN, kNaN, kNaN};  // bootstrap errors of the HH minimum
+};
+
+// The "headline" block; appends its warnings to `warnings`.
+nlohmann::json headline_json(const HeadlineInputs& in, std::vector<Warning>& warnings);
+
+// The rule in words (analysis.json "headline.rule").
+std::string headline_rule_text(const WindowRule& rule);
+
+}  // namespace ys::analysis

@@ -1,0 +1,126 @@
+#include <gtest/gtest.h>
+
+#include "synthetic.hpp"
+#include "yieldscale/analysis/analyze.hpp"
+#include "yieldscale/analysis/headline.hpp"
+
+namespace ys::analysis {
+namespace {
+
+bool has_code(const nlohmann::json& fss, const std::string& code) {
+  for (const auto& w : fss.at("warnings"))
+    if (w.at("code") == code) return true;
+  return false;
+}
+
+AnalysisOptions fast() {
+  AnalysisOptions opt;
+  opt.bootstrap_resamples = 60;
+  opt.gof_resamples = 20;
+  return opt;
+}
+
+TEST(Headline, CombineUncertainty) {
+  std::vector<double> boot;
+  for (int i = 0; i <= 100; ++i) boot.push_back(1.0 + 0.01 * (i - 50));  // uniform 0.5 .. 1.5
+  const Uncertainty u = combine_uncertainty(1.0, boot, 0.3);
+  EXPECT_NEAR(u.stat, 0.34, 1e-12);   // half of the central 68 %
+  EXPECT_NEAR(u.stat95, 0.475, 1e-12);
+  EXPECT_NEAR(u.err, std::hypot(0.34, 0.3), 1e-12);
+  EXPECT_NEAR(u.i68[1] - u.i68[0], 2 * u.err, 1e-12);
+  EXPECT_NEAR(u.i95[1], 1.0 + std::hypot(0.475, 1.96 * 0.3), 1e-12);
+  EXPECT_TRUE(std::isnan(combine_uncertainty(1.0, {}, 0.3).err));  // no bootstrap, no interval
+}
+
+// The exact cubic-log model, three seeds: a headline from a window of >= 3 sizes and dof >= 7
+// whose 95 % interval holds the truth, nothing in the summary ran away, HH inside the data.
+TEST(Headline, ExactModelCoveredOnThreeSeeds) {
+  const testing::Truth t{0.11, 1.8, 0.57};
+  for (std::uint64_t seed : {11u, 12u, 13u}) {
+    const nlohmann::json a = analyze(testing::synth_records(t, seed), fast());
+    const auto& f = a.at("fss")[0];
+    const auto& h = f.at("headline");
+    ASSERT_TRUE(h.at("sigma_c").is_object()) << "seed " << seed << ": " << h.dump();
+    EXPECT_GE(h.at("window").at("dof").get<int>(), kScalingParams);
+    EXPECT_LE(h.at("window").at("L_min").get<int>(), 16);  // >= 3 of the sizes 8 .. 32
+    const double truth[3] = {t.sigma_c, t.nu, t.b};
+    const char* keys[3] = {"sigma_c", "nu", "beta_over_nu"};
+    for (int k = 0; k < 3; ++k) {
+      const auto& u = h.at(keys[k]);
+      const auto iv = u.at("interval_95");
+      ASSERT_TRUE(iv.is_array()) << keys[k];
+      EXPECT_LE(iv[0].get<double>(), truth[k]) << "seed " << seed << " " << keys[k];
+      EXPECT_GE(iv[1].get<double>(), truth[k]) << "seed " << seed << " " << keys[k];
+      EXPECT_NEAR(u.at("err").get<double>(),
+                  std::hypot(u.at("stat").get<double>(), u.at("sys").get<double>()), 1e-12);
+    }
+    EXPECT_EQ(f.at("bootstrap").at("n_ok"), h.at("bootstrap").at("n_ok"));
+    const auto& hh = f.at("hh_quality");
+    ASSERT_TRUE(hh.at("sigma_c").is_number());
+    EXPECT_GE(hh.at("sigma_c").get<double>(), hh.at("bounds").at("sigma_c")[0].get<double>());
+    EXPECT_LE(hh.at("sigma_c").get<double>(), hh.at("bounds").at("sigma_c")[1].get<double>());
+    EXPECT_TRUE(hh.at("sigma_c_err").is_number());  // from the bootstrap
+    // "best" is the headline window, for the figures.
+    EXPECT_EQ(f.at("best").at("x_max"), h.at("window").at("x_max"));
+    EXPECT_EQ(f.at("best").at("L_min"), h.at("window").at("L_min"));
+    int n_headline = 0;
+    for (const auto& e : f.at("scan")) n_headline += e.at("headline").get<bool>() ? 1 : 0;
+    EXPECT_EQ(n_headline, 1);
+    EXPECT_FALSE(has_code(f, "sigma_c_at_edge"));
+  }
+}
+
+// Sampled only above Sigma_c: the fit cannot place Sigma_c inside the data; a warning or no
+// headline, never a silent number.
+TEST(Headline, SigmaCOutsideTheSampledRangeIsFlagged) {
+  testing::Truth t{0.11, 1.8, 0.57};
+  t.X = {0.06, 0.1, 0.14, 0.18, 0.22, 0.26, 0.3, 0.34};
+  const nlohmann::json a = analyze(testing::synth_records(t, 4), fast());
+  const auto& f = a.at("fss")[0];
+  const auto& h = f.at("headline");
+  const bool none = !h.at("sigma_c").is_object();
+  EXPECT_TRUE(none || has_code(f, "sigma_c_at_edge")) << f.at("warnings").dump();
+  if (none) {
+    EXPECT_TRUE(h.at("reason").is_string());
+  }
+  // The paper's rule counts no runaway either.
+  if (f.at("summary").at("sigma_c").is_number()) {
+    EXPECT_GE(f.at("summary").at("sigma_c").get<double>(), 0.11 * 1.06 - 1e-9);
+  }
+}
+
+TEST(Headline, TwoSizesGiveNoHeadlineAndSayWhy) {
+  testing::Truth t{0.11, 1.8, 0.57};
+  t.sizes = {16, 32};
+  const nlohmann::json a = analyze(testing::synth_records(t, 5), fast());
+  const auto& f = a.at("fss")[0];
+  EXPECT_TRUE(has_code(f, "too_few_sizes"));
+  EXPECT_TRUE(f.at("headline").at("sigma_c").is_null());
+  EXPECT_NE(f.at("headline").at("reason").get<std::string>().find("span too few sizes"), std::string::npos);
+  EXPECT_TRUE(f.at("best").is_null());
+  // Every fss warning is also a top-level warning.
+  for (const auto& w : f.at("warnings")) {
+    bool found = false;
+    for (const auto& s : a.at("warnings")) found = found || s == w.at("message");
+    EXPECT_TRUE(found) << w.dump();
+  }
+}
+
+TEST(Headline, PaperValuesComparedOnTheSameWindow) {
+  // Truth = the paper's 2D values: the data cannot tell them apart from the fit.
+  const testing::Truth t{0.11, 1.84, 0.57};
+  const nlohmann::json a = analyze(testing::synth_records(t, 6), fast());
+  const auto& f = a.at("fss")[0];
+  const auto& rc = f.at("headline").at("reference_comparison");
+  ASSERT_TRUE(rc.is_object());
+  EXPECT_EQ(rc.at("dof"), 3);
+  EXPECT_GT(rc.at("p_value").get<double>(), 0.05);
+  EXPECT_TRUE(has_code(f, "paper_values_indistinguishable"));
+  // Far from the paper's values (Sigma_c = 0.3): distinguished, no such warning.
+  const testing::Truth far{0.3, 1.2, 0.8};
+  const nlohmann::json b = analyze(testing::synth_records(far, 6), fast());
+  EXPECT_FALSE(has_code(b.at("fss")[0], "paper_values_indistinguishable"));
+}
+
+}  // namespace
+}  // namespace ys::analysis

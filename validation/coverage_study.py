@@ -1,0 +1,154 @@
+#!/usr/bin/python3
+"""Coverage of the headline estimate (issue #13): how often the reported 68 % and 95 % intervals
+of `yieldscale analyze` hold the truth, on synthetic ensembles drawn from known scaling laws.
+
+Generators (2D "shear", exponential arrest strains, censored at gamma_max):
+  exact       <g>^-1 = L^(-beta/nu) G(x), log G = the paper's cubic (Eq. B1): the fitted model
+  smooth      log G = a0 - c1 x/s - c2 tanh(2 x/s): smooth, not a polynomial
+  correction  the exact model times (1 + c L^-omega), a correction to scaling (c = 2, omega = 1)
+with x = (Sigma - Sigma_c) L^(1/nu), Sigma_c = 0.12, nu = 1.6, beta/nu = 0.5 (not the paper's
+values), L = 8, 12, 16, 24, 32, 48, ten Sigma values 0.09 .. 0.15, 150 trials per point,
+gamma_max = 50. Every seed draws a fresh ensemble, writes it as CSV and runs
+`yieldscale analyze data.csv` (default options: 200 bootstrap resamples of the whole procedure).
+
+Per shape and critical value: 68 % / 95 % coverage (truth inside headline.*.interval_68 / _95),
+median |error| / sigma (sigma = headline.*.err), how often any warning flagged that the model may
+not describe the data ("model": true), and how often there was no headline at all.
+
+usage: coverage_study.py [--seeds 20] [--shapes exact,smooth,correction] [--jobs 1]
+                         [--build build] [--out validation/results/coverage]
+Writes OUT/runs.json (every run) and OUT/table.md (the table of docs/validation.md).
+"""
+import argparse
+import concurrent.futures as cf
+import json
+import os
+import subprocess
+import sys
+import tempfile
+import time
+
+import numpy as np
+
+SIGMA_C, NU, BN = 0.12, 1.6, 0.5
+SIZES = [8, 12, 16, 24, 32, 48]
+SIGMAS = np.linspace(0.09, 0.15, 10)
+TRIALS = 150
+GAMMA_MAX = 50.0
+TRUTH = {"sigma_c": SIGMA_C, "nu": NU, "beta_over_nu": BN}
+SPAN = max(abs(SIGMAS - SIGMA_C)) * max(SIZES) ** (1 / NU)  # largest |x| of the grid
+
+
+def log_g(shape, x, L):
+    u = x / SPAN
+    if shape == "smooth":
+        return 0.3 - 1.2 * u - 1.2 * np.tanh(2 * u)
+    cubic = 0.3 - 3.0 * u + 0.5 * u ** 2 + 0.3 * u ** 3
+    if shape == "correction":
+        return cubic + np.log1p(2.0 / L)
+    return cubic
+
+
+def true_mean(shape, L, sigma):
+    x = (sigma - SIGMA_C) * L ** (1 / NU)
+    return np.exp(BN * np.log(L) - log_g(shape, x, L))
+
+
+def write_csv(path, shape, seed):
+    rng = np.random.default_rng(seed)
+    with open(path, "w") as f:
+        f.write(f"# coverage_study.py shape={shape} seed={seed}\n")
+        f.write("dim,L,sigma,gamma_ms,censored\n")
+        for L in SIZES:
+            for s in SIGMAS:
+                g = rng.exponential(true_mean(shape, L, s), TRIALS)
+                for v in g:
+                    cens = v > GAMMA_MAX
+                    f.write(f"2,{L},{s:.6f},{min(v, GAMMA_MAX):.6g},{int(cens)}\n")
+
+
+def run_one(args, shape, seed):
+    with tempfile.TemporaryDirectory(prefix="ys_cov_") as tmp:
+        csv = os.path.join(tmp, "data.csv")
+        write_csv(csv, shape, seed)
+        out = os.path.join(tmp, "out")
+        t0 = time.time()
+        p = subprocess.run([os.path.join(args.build, "yieldscale"), "analyze", csv, "-o", out],
+                           capture_output=True, text=True)
+        wall = time.time() - t0
+        if p.returncode != 0:
+            return {"shape": shape, "seed": seed, "error": p.stderr.strip(), "wall_s": wall}
+        with open(os.path.join(out, "analysis.json")) as f:
+            a = json.load(f)
+    fss = a["fss"][0]
+    h = fss.get("headline") or {}
+    rec = {"shape": shape, "seed": seed, "wall_s": wall,
+           "warnings": [w["code"] for w in fss.get("warnings", [])],
+           "model_warning": any(w.get("model") for w in fss.get("warnings", [])),
+           "reason": h.get("reason"), "window": None}
+    if h.get("window"):
+        rec["window"] = [h["window"]["x_max"], h["window"]["L_min"]]
+    for k in TRUTH:
+        u = h.get(k)
+        rec[k] = None if not u else {key: u.get(key) for key in
+                                     ("value", "stat", "sys", "err", "interval_68", "interval_95")}
+    return rec
+
+
+def inside(iv, t):
+    return iv is not None and iv[0] <= t <= iv[1]
+
+
+def table(runs, shapes):
+    lines = ["| shape | quantity | runs | headline | 68 % coverage | 95 % coverage | "
+             "median abs(error)/sigma | model warning | model warning when 95 % misses |",
+             "|---|---|---|---|---|---|---|---|---|"]
+    for shape in shapes:
+        rs = [r for r in runs if r["shape"] == shape and "error" not in r]
+        n = len(rs)
+        for k in TRUTH:
+            with_iv = [r for r in rs if r[k] and r[k]["interval_68"]]
+            c68 = sum(inside(r[k]["interval_68"], TRUTH[k]) for r in with_iv)
+            c95 = sum(inside(r[k]["interval_95"], TRUTH[k]) for r in with_iv)
+            z = [abs(r[k]["value"] - TRUTH[k]) / r[k]["err"] for r in with_iv if r[k]["err"]]
+            warn = sum(r["model_warning"] for r in rs)
+            miss = [r for r in with_iv if not inside(r[k]["interval_95"], TRUTH[k])]
+            miss_w = sum(r["model_warning"] for r in miss)
+            med = f"{np.median(z):.2f}" if z else "-"
+            lines.append(f"| {shape} | {k} | {n} | {len(with_iv)} | {c68}/{len(with_iv)} | "
+                         f"{c95}/{len(with_iv)} | {med} | {warn}/{n} | {miss_w}/{len(miss)} |")
+    return "\n".join(lines)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--seeds", type=int, default=20)
+    ap.add_argument("--first-seed", type=int, default=1)
+    ap.add_argument("--shapes", default="exact,smooth,correction")
+    ap.add_argument("--jobs", type=int, default=1)
+    ap.add_argument("--build", default="build")
+    ap.add_argument("--out", default="validation/results/coverage")
+    args = ap.parse_args()
+    shapes = args.shapes.split(",")
+    os.makedirs(args.out, exist_ok=True)
+    jobs = [(s, 1000 * (i + 1) + seed) for i, s in enumerate(["exact", "smooth", "correction"])
+            if s in shapes for seed in range(args.first_seed, args.first_seed + args.seeds)]
+    runs = []
+    t0 = time.time()
+    with cf.ThreadPoolExecutor(max_workers=args.jobs) as ex:
+        for r in ex.map(lambda j: run_one(args, *j), jobs):
+            runs.append(r)
+            print(f"{r['shape']} seed {r['seed']}: {r.get('sigma_c')} warnings {r.get('warnings')} "
+                  f"({r['wall_s']:.1f} s)", file=sys.stderr, flush=True)
+    with open(os.path.join(args.out, "runs.json"), "w") as f:
+        json.dump(runs, f, indent=1)
+    t = table(runs, shapes)
+    with open(os.path.join(args.out, "table.md"), "w") as f:
+        f.write(t + "\n")
+    print(t)
+    print(f"{len(runs)} runs in {time.time() - t0:.0f} s", file=sys.stderr)
+    return 1 if any("error" in r for r in runs) else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

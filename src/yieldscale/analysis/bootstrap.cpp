@@ -19,6 +19,7 @@ struct OneResample {
   std::array<double, 3> v{kNaN, kNaN, kNaN};
   bool hh_ok = false;
   std::array<double, 3> hh{kNaN, kNaN, kNaN};
+  std::vector<std::array<double, 3>> diffs;  // per candidate window; NaN where not available
 };
 
 OneResample resample_once(const ProcedureInputs& in, std::uint64_t seed) {
@@ -43,6 +44,21 @@ OneResample resample_once(const ProcedureInputs& in, std::uint64_t seed) {
   if (pts.empty()) return out;
   std::vector<ScanEntry> scan = rescan(pts, in.scan_options, in.candidates, in.centre);
   const WindowChoice choice = choose_window(scan, pts, in.rule);
+  out.diffs.assign(scan.size(), {kNaN, kNaN, kNaN});
+  if (in.headline) {
+    const auto h = std::find(in.candidate_index.begin(), in.candidate_index.end(), *in.headline);
+    if (h != in.candidate_index.end()) {
+      const ScanEntry& eh = scan[static_cast<std::size_t>(h - in.candidate_index.begin())];
+      if (eh.fit.converged && eh.stable) {
+        const auto vh = critical_values(eh.fit.p);
+        for (std::size_t w = 0; w < scan.size(); ++w) {
+          if (!scan[w].fit.converged || !scan[w].stable) continue;
+          const auto vw = critical_values(scan[w].fit.p);
+          for (std::size_t k = 0; k < 3; ++k) out.diffs[w][k] = vw[k] - vh[k];
+        }
+      }
+    }
+  }
   std::vector<ScalingPoint> hh_pts = pts;
   ScalingParams hh_start = in.hh_start;
   if (choice.headline) {
@@ -93,12 +109,18 @@ ProcedureBootstrap bootstrap_procedure(const ProcedureInputs& in, int n_resample
   // resample; they are not refitted (the rule would reject them).
   ProcedureInputs work = in;
   work.candidates.clear();
-  for (const ScanEntry& e : in.scan) {
+  work.candidate_index.clear();
+  for (std::size_t i = 0; i < in.scan.size(); ++i) {
+    const ScanEntry& e = in.scan[i];
     std::set<int> sizes;
     for (const PointTrials& p : in.points)
       if (p.L >= e.L_min) sizes.insert(p.L);
-    if (static_cast<int>(sizes.size()) >= in.rule.min_sizes) work.candidates.push_back(e);
+    if (static_cast<int>(sizes.size()) >= in.rule.min_sizes) {
+      work.candidates.push_back(e);
+      work.candidate_index.push_back(i);
+    }
   }
+  res.window_diffs.assign(in.scan.size(), {});
   std::vector<OneResample> all(static_cast<std::size_t>(n_resamples));
   const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
   const unsigned n_threads = std::min<unsigned>({hw, 8u, static_cast<unsigned>(n_resamples)});
@@ -119,6 +141,11 @@ ProcedureBootstrap bootstrap_procedure(const ProcedureInputs& in, int n_resample
     }
     if (r.hh_ok) {
       for (std::size_t k = 0; k < 3; ++k) res.hh[k].push_back(r.hh[k]);
+    }
+    for (std::size_t c = 0; c < r.diffs.size(); ++c) {
+      for (std::size_t k = 0; k < 3; ++k) {
+        if (std::isfinite(r.diffs[c][k])) res.window_diffs[work.candidate_index[c]][k].push_back(r.diffs[c][k]);
+      }
     }
   }
   return res;

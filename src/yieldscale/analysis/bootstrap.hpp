@@ -33,6 +33,7 @@ struct ProcedureInputs {
   WindowRule rule;
   std::vector<ScanEntry> scan;  // the data's scan (starting values of every window)
   std::vector<ScanEntry> candidates;  // filled by bootstrap_procedure: the windows refitted
+  std::vector<std::size_t> candidate_index;  // ... and their indices in `scan`
   double centre = kNaN;         // the data's scan centre (scan_centre)
   std::optional<std::size_t> headline;  // the data's headline window (index into scan)
   ScalingParams hh_start;       // used when a resample has no headline
@@ -45,6 +46,10 @@ struct ProcedureBootstrap {
   int n_same_window = 0;  // ... in the data's headline window
   std::array<std::vector<double>, 3> values;  // headline (Sigma_c, nu, beta/nu) per ok resample
   std::array<std::vector<double>, 3> hh;      // HH minimum per resample where it converged
+  // Per scan window w (index into the data's scan): v_w - v_h of each resample in which both w
+  // and the data's headline window h converged with a settled selection, per critical value.
+  // Its spread is the statistical spread of the difference between the two windows.
+  std::vector<std::array<std::vector<double>, 3>> window_diffs;
 };
 
 ProcedureBootstrap bootstrap_procedure(const ProcedureInputs& in, int n_resamples,

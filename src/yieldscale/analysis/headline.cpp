@@ -124,7 +124,18 @@ nlohmann::json headline_json(const HeadlineInputs& in, std::vector<Warning>& war
   }
   const auto v = critical_values(h.fit.p);
   const auto fit_err = critical_values(h.fit.err);
-  const auto sys = systematic_spread(scan, c);
+  // The statistical spread of each window's difference from the headline, from the bootstrap
+  // (at least 20 resamples with both windows fitted), else from the fit errors.
+  std::vector<std::array<double, 3>> diff_spread(scan.size(), {kNaN, kNaN, kNaN});
+  if (in.boot && in.boot->window_diffs.size() == scan.size()) {
+    for (std::size_t w = 0; w < scan.size(); ++w) {
+      for (std::size_t k = 0; k < 3; ++k) {
+        const auto& d = in.boot->window_diffs[w][k];
+        if (d.size() >= 20) diff_spread[w][k] = central(d, 0.68).half;
+      }
+    }
+  }
+  const auto sys = systematic_spread(scan, c, diff_spread);
   std::array<Uncertainty, 3> u;
   const bool have_boot = in.boot && in.boot->n_resamples > 0 && 2 * in.boot->n_ok >= in.boot->n_resamples;
   for (std::size_t k = 0; k < 3; ++k) {

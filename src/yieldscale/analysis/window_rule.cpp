@@ -125,7 +125,8 @@ WindowChoice choose_window(const std::vector<ScanEntry>& scan, const std::vector
   return c;
 }
 
-std::array<double, 3> systematic_spread(const std::vector<ScanEntry>& scan, const WindowChoice& c) {
+std::array<double, 3> systematic_spread(const std::vector<ScanEntry>& scan, const WindowChoice& c,
+                                        const std::vector<std::array<double, 3>>& diff_spread) {
   std::array<double, 3> sys{0.0, 0.0, 0.0};
   if (!c.headline) return {kNaN, kNaN, kNaN};
   const auto vh = critical_values(scan[*c.headline].fit.p);
@@ -136,7 +137,10 @@ std::array<double, 3> systematic_spread(const std::vector<ScanEntry>& scan, cons
     const auto v = critical_values(scan[w].fit.p), e = critical_values(scan[w].fit.err);
     for (std::size_t j = 0; j < 3; ++j) {
       const double d = v[j] - vh[j];
-      sys[j] += std::max(0.0, d * d - std::abs(e[j] * e[j] - eh[j] * eh[j]));
+      const double s = w < diff_spread.size() && std::isfinite(diff_spread[w][j])
+                           ? diff_spread[w][j] * diff_spread[w][j]
+                           : std::abs(e[j] * e[j] - eh[j] * eh[j]);
+      sys[j] += std::max(0.0, d * d - s);
     }
     ++n;
   }

@@ -56,11 +56,14 @@ WindowChoice choose_window(const std::vector<ScanEntry>& scan, const std::vector
 
 // Systematic part (the spread over the acceptable windows beyond what statistics explains), per
 // critical value (Sigma_c, nu, beta/nu): sys^2 = mean over the other acceptable windows w of
-// max(0, (v_w - v_h)^2 - |e_w^2 - e_h^2|), with v_h, e_h the headline's value and fit error.
-// For nested data sets the difference of two fits has variance |e_w^2 - e_h^2| (Barlow,
-// "Systematic errors: facts and fictions", 2002), so windows that differ only by noise add
-// nothing. Zero when the headline is the only acceptable window.
-std::array<double, 3> systematic_spread(const std::vector<ScanEntry>& scan, const WindowChoice& c);
+// max(0, (v_w - v_h)^2 - s_w^2), v_h the headline's value, s_w the statistical spread of the
+// difference v_w - v_h: `diff_spread[w][k]` when given (from the bootstrap, which refits both
+// windows on every resample), else sqrt(|e_w^2 - e_h^2|) from the fit errors (for nested data
+// sets the difference of two fits has that variance; Barlow, "Systematic errors: facts and
+// fictions", 2002). Windows that differ only by noise add nothing. Zero when the headline is
+// the only acceptable window.
+std::array<double, 3> systematic_spread(const std::vector<ScanEntry>& scan, const WindowChoice& c,
+                                        const std::vector<std::array<double, 3>>& diff_spread = {});
 
 // The three critical values of a fit, in the order (Sigma_c, nu, beta/nu).
 std::array<double, 3> critical_values(const ScalingParams& p);

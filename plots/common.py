@@ -114,9 +114,25 @@ class Group:
     def summary(self):
         return (self.fss or {}).get("summary")
 
+    @property
+    def headline(self):
+        """The headline block (docs/analysis-json.md), None in analyses made before it existed."""
+        return (self.fss or {}).get("headline")
+
+    def has_estimate(self):
+        """Whether the analysis has critical values of its own: the headline's (the summary's in
+        an analysis.json without a headline block)."""
+        h = self.headline
+        if h is not None:
+            return isinstance(h.get("sigma_c"), dict) and h["sigma_c"].get("value") is not None
+        return bool(self.summary and self.summary.get("sigma_c") is not None)
+
     def sigma_c(self):
-        """(Sigma_c, where it came from): the FSS summary, else the paper's reference value."""
-        if self.summary and self.summary.get("sigma_c") is not None:
+        """(Sigma_c, where it came from): the headline (or FSS summary), else the paper's value."""
+        h = self.headline
+        if h is not None and self.has_estimate():
+            return h["sigma_c"]["value"], "headline estimate"
+        if h is None and self.summary and self.summary.get("sigma_c") is not None:
             return self.summary["sigma_c"], "FSS summary"
         ref = (self.reference or {}).get("sigma_c")
         if ref:

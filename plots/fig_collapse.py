@@ -33,7 +33,13 @@ def which_fit(c):
     if c.fixed:
         return ("the paper's critical values held fixed (no accepted fit of our own; only the cubic "
                 f"is fitted, chi2/n = {c.best['chi2_per_n']:.2f})")
-    return "the best fit"
+    return "the headline window's fit"
+
+
+def window_text(c):
+    """X_max and L_min of the fit; the paper's-values check uses every size (L_min null)."""
+    L_min = c.best.get("L_min")
+    return f"X_max = {c.best['x_max']}, " + (f"L_min = {L_min}" if L_min is not None else "all sizes")
 
 
 def dS(group, c):
@@ -80,8 +86,8 @@ def draw_two_branch(group):
     ax.legend(fontsize=7, frameon=False, loc="upper left", bbox_to_anchor=(1.0, 1.0))
     draw_inset(ax.inset_axes([1.08, 0.04, 0.5, 0.42]), group, c)
     fig.subplots_adjust(left=0.14, right=0.66, bottom=0.13, top=0.92)
-    caption = (f"Two-branch collapse of <{group.obs_text}>^-1 with {which_fit(c)} (X_max = "
-               f"{c.best['x_max']}, L_min = {c.best['L_min']}); filled: the {len(c.fitted_x)} points "
+    caption = (f"Two-branch collapse of <{group.obs_text}>^-1 with {which_fit(c)} ({window_text(c)}); "
+               f"filled: the {len(c.fitted_x)} points "
                f"in the fit window (the fit reports n_points = {c.best.get('n_points')}). "
                f"Inset: <{group.obs_text}>^-1 vs {group.S_text} per L, dashed: large-L limit.")
     return Drawn(fig, n_data, caption)
@@ -123,5 +129,5 @@ def draw_one_branch(group):
     ax.legend(fontsize=7, frameon=False, loc="upper left", bbox_to_anchor=(1.0, 1.0))
     fig.tight_layout()
     caption = (f"One-branch collapse (Eq. B1) with {which_fit(c)}, cubic g over the fitted range "
-               f"(X_max = {c.best['x_max']}, L_min = {c.best['L_min']}); filled: points in the fit.")
+               f"({window_text(c)}); filled: points in the fit.")
     return Drawn(fig, n_data, caption)

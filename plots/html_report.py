@@ -1,7 +1,9 @@
 """The self-contained index.html of the report: warnings first, then per (geometry, dim) the
-summary next to the paper's reference values (App. B of Clark et al.), the bootstrap intervals,
-the Houdayer-Hartmann cross-check, the figures (embedded PNG), the FSS scan table and the
-per-point table. Inline CSS, no external files.
+headline estimate (value, statistical and systematic uncertainty, 68 % / 95 % intervals, the
+window and the rule that chose it, or the generated sentence why there is none) and its
+warnings, the paper's-rule summary next to the paper's reference values (App. B of Clark et
+al.), the bootstrap intervals, the Houdayer-Hartmann cross-check, the figures (embedded PNG),
+the FSS scan table and the per-point table. Inline CSS, no external files.
 """
 import base64
 import html
@@ -15,7 +17,9 @@ h1{margin-bottom:0}.meta{color:#555;font-size:90%}
 table{border-collapse:collapse;margin:.6em 0;font-size:85%}
 th,td{border:1px solid #ccc;padding:2px 6px;text-align:right}th{background:#eee}
 td.l,th.l{text-align:left}tr.best{font-weight:bold;background:#eef6ff}
-td.flag{background:#fff3cd}
+td.flag{background:#fff3cd}td.muted{color:#999}
+.headline{border:2px solid #2c6fbb;background:#eef6ff;padding:.4em 1em;margin:.6em 0}
+.headline.none{border-color:#c0392b;background:#fdecea}
 figure{display:inline-block;margin:.5em;vertical-align:top;max-width:700px}
 figure img{max-width:100%}figcaption{font-size:80%;color:#444}
 """
@@ -52,12 +56,63 @@ def warnings_box(analysis, skipped):
             + "".join(f"<li>{i}</li>" for i in items) + "</ul></div>")
 
 
+def interval(iv):
+    return f"[{num(iv[0], 4)}, {num(iv[1], 4)}]" if iv else "&mdash;"
+
+
+def headline_section(group):
+    """The headline block: what a reader should quote, or why there is nothing to quote."""
+    h = group.headline
+    if h is None:
+        return ""
+    ws = (group.fss or {}).get("warnings") or []
+    warn_html = ""
+    if ws:
+        warn_html = ("<p><b>Warnings on this estimate:</b></p><ul>"
+                     + "".join(f"<li>{'<b>model</b>: ' if w.get('model') else ''}{esc(w.get('message'))} "
+                               f"<code>{esc(w.get('code'))}</code></li>" for w in ws) + "</ul>")
+    if not group.has_estimate():
+        return (f'<div class="headline none"><p><b>No headline estimate.</b> {esc(h.get("reason"))}</p>'
+                f"{warn_html}</div>")
+    ref = group.reference or {}
+    head = ["quantity", "headline", "stat", "sys", "68 % interval", "95 % interval", "paper (reference)"]
+    rows = []
+    for key, name in PARAMS:
+        u = h.get(key) or {}
+        r = ref.get(key)
+        rows.append([f'<td class="l"><b>{name}</b></td>', f"<b>{pm(u.get('value'), u.get('err'), 4)}</b>",
+                     num(u.get("stat"), 2), num(u.get("sys"), 2), interval(u.get("interval_68")),
+                     interval(u.get("interval_95")), pm(*r) if r else "&mdash;"])
+    w = h.get("window") or {}
+    boot = h.get("bootstrap") or {}
+    notes = [f"window: X_max = {num(w.get('x_max'))}, L_min = {esc(w.get('L_min'))}, {esc(w.get('n_points'))} "
+             f"points, dof = {esc(w.get('dof'))}, chi2/n = {num(w.get('chi2_per_n'))} (p = {num(w.get('p_value'), 2)}); "
+             f"{esc(h.get('n_acceptable_windows'))} of {esc(h.get('n_windows'))} scan windows acceptable; "
+             + ("agrees with its acceptable neighbours" if h.get("consistent")
+                else "<b>does not agree with its neighbours</b>")]
+    if boot:
+        frac = boot.get("same_window_fraction")
+        notes.append(f"statistical part: bootstrap over trials of the whole procedure, {esc(boot.get('n_ok'))} of "
+                     f"{esc(boot.get('n_resamples'))} resamples gave a headline"
+                     + (f", {100 * frac:.0f} % of them in the same window" if frac is not None else ""))
+    notes.append("systematic part: spread of the other acceptable windows beyond statistics; "
+                 "err = sqrt(stat^2 + sys^2); 68 % interval = value &plusmn; err")
+    rc = h.get("reference_comparison")
+    if rc:
+        notes.append(f"the paper's values on the same points: delta chi2 = {num(rc.get('delta_chi2'))} for 3 "
+                     f"parameters (p = {num(rc.get('p_value'), 2)})")
+    if h.get("reason"):
+        notes.append(f"<b>{esc(h['reason'])}</b>")
+    notes.append(f"rule: {esc(h.get('rule'))}")
+    return (f'<div class="headline">{table(head, rows)}<p>' + "<br>".join(notes) + f"</p>{warn_html}</div>")
+
+
 def summary_section(group):
     fss = group.fss or {}
     summary, best = group.summary or {}, fss.get("best") or {}
     boot, hh, ref = fss.get("bootstrap") or {}, fss.get("hh_quality") or {}, group.reference or {}
     level = boot.get("level")
-    head = ["quantity", "this analysis (summary)", "best fit", "paper (reference)",
+    head = ["quantity", "paper's rule (summary)", "headline window's fit", "paper (reference)",
             f"bootstrap {num(level, 2) if level else ''} interval", "Houdayer-Hartmann"]
     rows = []
     for key, name in PARAMS:
@@ -70,16 +125,19 @@ def summary_section(group):
     out = [table(head, rows)]
     if not fss:
         out.insert(0, "<p><b>No FSS fit for this geometry.</b></p>")
-    elif not group.summary:
-        out.insert(0, "<p><b>fss summary is null: no accepted scaling fit.</b></p>")
+    elif not group.summary or group.summary.get("sigma_c") is None:
+        out.insert(0, "<p><b>fss summary is null: no good fit for the paper's rule.</b></p>")
     notes = [f"estimator: {esc(fss.get('estimator'))}"] if fss else []
     if summary:
         notes.append(f"{esc(summary.get('n_good_fits'))} good fits; rule: {esc(summary.get('rule'))}")
     if best:
-        notes.append(f"best fit: X_max = {num(best.get('x_max'))}, L_min = {esc(best.get('L_min'))}, "
+        notes.append(f"headline window's fit: X_max = {num(best.get('x_max'))}, L_min = {esc(best.get('L_min'))}, "
                      f"chi2/n = {num(best.get('chi2_per_n'))}")
     if hh:
-        notes.append(f"Houdayer-Hartmann collapse quality S = {num(hh.get('S'))}")
+        where = hh.get("window")
+        notes.append(f"Houdayer-Hartmann collapse quality S = {num(hh.get('S'))}"
+                     + (f" on the {esc(where)} points" if where else "")
+                     + (", <b>at the edge of its search box</b>" if hh.get("at_bound") else ""))
     if boot:
         notes.append(f"bootstrap: {esc(boot.get('n_resamples'))} resamples")
     if group.nu_j:
@@ -104,15 +162,31 @@ def scan_table(group):
     scan, best = fss.get("scan") or [], fss.get("best") or {}
     if not scan:
         return "<p>No FSS scan.</p>"
-    head = ["X_max", "L_min", "points", "dof", "Sigma_c", "nu", "beta/nu", "chi2/n", "converged", "good"]
+    has_flags = any("acceptable" in e for e in scan)
+    head = ["X_max", "L_min", "points", "dof", "Sigma_c", "nu", "beta/nu", "chi2/n"]
+    head += ["acceptable / why not"] if has_flags else ["converged", "good"]
     rows, classes = [], []
+    marked = False
     for e in scan:
-        rows.append([num(e.get("x_max")), esc(e.get("L_min")), esc(e.get("n_points")), esc(e.get("dof"))]
-                    + [pm(e.get(k), e.get(k + "_err")) for k, _ in PARAMS]
-                    + [num(e.get("chi2_per_n")), esc(e.get("converged")), esc(e.get("good"))])
-        classes.append("best" if (e.get("x_max"), e.get("L_min")) == (best.get("x_max"), best.get("L_min"))
-                       else "")
-    return table(head, rows, classes) + "<p>Bold: the best fit (the summary is centred on it).</p>"
+        fitted = e.get("converged") and (e.get("dof") or 0) >= 1
+        cells = [num(e.get("x_max")), esc(e.get("L_min")), esc(e.get("n_points")), esc(e.get("dof"))]
+        if fitted:
+            cells += [pm(e.get(k), e.get(k + "_err")) for k, _ in PARAMS] + [num(e.get("chi2_per_n"))]
+        else:
+            why = "not fitted (dof &lt; 1)" if (e.get("dof") or 0) < 1 else "fit did not converge"
+            cells += [f'<td class="muted" colspan="4">{why}</td>']
+        if has_flags:
+            cells.append("yes" if e.get("acceptable") else f'<td class="l muted">{esc(e.get("rejected"))}</td>')
+        else:
+            cells += [esc(e.get("converged")), esc(e.get("good"))]
+        rows.append(cells)
+        is_best = bool(best) and fitted and (e.get("x_max"), e.get("L_min")) == (best.get("x_max"),
+                                                                                best.get("L_min"))
+        marked = marked or is_best
+        classes.append("best" if is_best else "")
+    note = ("<p>Bold: the headline window (the figures' collapses use its fit).</p>" if marked
+            else "<p>No window is marked: there is no headline window.</p>")
+    return table(head, rows, classes) + note
 
 
 def points_table(group):
@@ -121,13 +195,22 @@ def points_table(group):
     rows = []
     for p in group.points:
         gof = (p.get("exp_gof") or {}).get("p_value")
+        floor = 1.0 / (1 + ((p.get("exp_gof") or {}).get("n_resamples") or 200))
         cens = p.get("n_censored") or 0
         rows.append([esc(p["L"]), num(p["sigma"], 4), esc(p.get("n")), esc(p.get("n_ms")),
                      f'<td class="flag">{cens}</td>' if cens else "0", esc(p.get("n_failed")),
                      pm(p.get("mean"), p.get("sem")), pm(p.get("mean_mle"), p.get("sem_mle")),
                      num(p.get("median_km")), num(p.get("rmean_km")),
-                     f'<td class="flag">{num(gof, 2)}</td>' if gof is not None and gof < 0.05 else num(gof, 2)])
-    return table(head, rows) + "<p>Highlighted: censored trials, and exponential GOF p &lt; 0.05.</p>"
+                     gof_cell(gof, floor)])
+    return table(head, rows) + ("<p>Highlighted: censored trials, and exponential GOF p &lt; 0.05 "
+                                "(&lt; x: below the bootstrap's resolution 1/(resamples + 1)).</p>")
+
+
+def gof_cell(p, floor):
+    if p is None:
+        return num(p)
+    text = f"&lt; {floor:.2g}" if p <= floor * (1 + 1e-9) else num(p, 2)
+    return f'<td class="flag">{text}</td>' if p < 0.05 else text
 
 
 def render(analysis, groups, drawn, skipped, out_dir):
@@ -140,7 +223,7 @@ def render(analysis, groups, drawn, skipped, out_dir):
     for group in groups:
         mine = [d for d in drawn if d["name"].endswith("_" + group.key)]
         parts += [f"<h2 id='{group.key}'>{esc(group.title)}</h2>", "<h3>Critical values</h3>",
-                  summary_section(group), "<h3>Figures</h3>",
+                  headline_section(group), summary_section(group), "<h3>Figures</h3>",
                   "".join(figure_html(d, out_dir) for d in mine) or "<p>No figure drawn.</p>",
                   "<h3>FSS scan</h3>", scan_table(group),
                   f"<h3>Points ({len(group.points)})</h3>", points_table(group)]

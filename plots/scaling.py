@@ -17,12 +17,13 @@ class Collapse:
     def __init__(self, group):
         if not group.fss:
             raise Skip(f"no fss entry for ({group.geometry}, {group.dim})")
-        best = group.fss.get("best")
+        best = group.fss.get("best")  # the headline window's fit
         self.fixed = False  # True: the paper's critical values held fixed (reference_fit)
-        if not group.summary or group.summary.get("sigma_c") is None:
+        if not group.has_estimate():
             best = group.fss.get("reference_fit")
             if not best:
-                raise Skip("fss summary is null (no accepted scaling fit) and no reference_fit")
+                raise Skip("no headline estimate and the fss summary is null (no accepted scaling "
+                           "fit), and no reference_fit")
             self.fixed = True
         if not best or any(best.get(k) is None for k in ("sigma_c", "nu", "beta_over_nu", "poly")):
             raise Skip("fss best fit is missing sigma_c, nu, beta_over_nu or poly")

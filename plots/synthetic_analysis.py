@@ -115,14 +115,17 @@ def scan_entry(rng, x_max, L_min):
         entry[k + "_err"] = e * (1 + 0.3 * L_min / SIZES[-1])
     chi2n = float((1.1 if x_max < 0.3 else 3.2) * rng.uniform(0.8, 1.2))
     entry.update(chi2=chi2n * dof, chi2_per_n=chi2n, poly=list(POLY), converged=True,
-                 good=chi2n < 2.5)
+                 good=chi2n < 2.5, settled=True, acceptable=chi2n < 2.5 and dof >= 7,
+                 rejected=None if chi2n < 2.5 and dof >= 7 else "chi2/n or dof", headline=False)
     return entry
 
 
 def make_fss(rng):
     scan = [e for x_max in (0.1, 0.15, 0.2, 0.3) for L_min in SIZES[:3]
             if (e := scan_entry(rng, x_max, L_min))]
-    best = dict(next(e for e in scan if e["x_max"] == 0.2 and e["L_min"] == SIZES[0]))
+    chosen = next(e for e in scan if e["x_max"] == 0.2 and e["L_min"] == SIZES[0])
+    chosen["headline"] = True
+    best = dict(chosen)
     best.update(sigma_c=SIGMA_C, nu=NU, beta_over_nu=BETA_OVER_NU)
     good = [e for e in scan if e["good"]]
     summary = {"n_good_fits": len(good),
@@ -131,8 +134,19 @@ def make_fss(rng):
         vals = [e[k] for e in good]
         summary[k] = best[k]
         summary[k + "_err"] = float((max(vals) - min(vals)) / 2 + np.mean([e[k + "_err"] for e in good]))
-    return {"geometry": "shear", "dim": 2, "estimator": "mean_mle", "scan": scan, "best": best,
-            "summary": summary,
+    headline = {"window": best, "consistent": True, "n_acceptable_windows": sum(e["acceptable"] for e in scan),
+                "n_windows": len(scan), "reason": None, "rule": "synthetic: the truth, not a fit",
+                "bootstrap": {"n_resamples": 200, "n_ok": 200, "same_window_fraction": 0.8},
+                "reference_comparison": None}
+    for k, stat, sys_ in (("sigma_c", 0.004, 0.002), ("nu", 0.25, 0.1), ("beta_over_nu", 0.05, 0.02)):
+        err = float(np.hypot(stat, sys_))
+        headline[k] = {"value": best[k], "stat": stat, "sys": sys_, "err": err,
+                       "interval_68": [best[k] - err, best[k] + err],
+                       "interval_95": [best[k] - 1.96 * err, best[k] + 1.96 * err], "fit_err": stat}
+    return {"geometry": "shear", "dim": 2, "estimator": "mean_mle", "headline": headline,
+            "scan": scan, "best": best, "summary": summary,
+            "warnings": [{"code": "paper_values_indistinguishable", "model": False,
+                          "message": "synthetic: the data do not distinguish the paper's values"}],
             "bootstrap": {"n_resamples": 200, "level": 0.68,
                           "sigma_c": [0.106, 0.114], "nu": [1.6, 2.1], "beta_over_nu": [0.53, 0.61]},
             "hh_quality": {"sigma_c": 0.112, "nu": 1.75, "beta_over_nu": 0.56, "S": 1.1,

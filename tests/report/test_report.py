@@ -7,6 +7,7 @@ collapses with a reason, and bad input or a failing figure exits non-zero withou
 Run: /usr/bin/python3 tests/report/test_report.py   (YS_PLOTS_DIR overrides the plots folder)
 """
 import copy
+from html import escape as html_escape
 import json
 import os
 import pathlib
@@ -79,9 +80,44 @@ class ReportTest(unittest.TestCase):
         self.assertNotIn('src="figures/', html)
         self.assertNotIn("<link", html)
 
+    def test_headline_block(self):
+        html = (self.root / "full" / "index.html").read_text()
+        self.assertIn('class="headline"', html)
+        h = self.analysis["fss"][0]["headline"]
+        self.assertIn(f"{h['sigma_c']['value']:.4g} &plusmn; {h['sigma_c']['err']:.2g}", html)
+        self.assertIn("68 % interval", html)
+        self.assertIn("Bold: the headline window", html)
+        self.assertIn(html_escape(self.analysis["fss"][0]["warnings"][0]["message"]), html)
+
+    def test_no_headline_says_why(self):
+        # Issue #15 items: no accepted fit gives a sentence, Fig. 8 (a)-(c) say so, no bold row is
+        # announced without one, unfitted rows are not shown as results, the p floor is "< x".
+        analysis = copy.deepcopy(self.analysis)
+        fss = analysis["fss"][0]
+        fss["headline"] = {"sigma_c": None, "nu": None, "beta_over_nu": None,
+                           "reason": "no headline estimate: none of the 12 scan windows is acceptable (12 span too few sizes)"}
+        fss["best"] = None
+        for e in fss["scan"]:
+            e.update(acceptable=False, rejected="2 sizes < 3", headline=False)
+        fss["scan"].append({"x_max": 0.1, "L_min": 32, "n_points": 2, "n_params": 7, "dof": -5,
+                            "converged": False, "acceptable": False, "rejected": "dof = -5 < 1: not fitted"})
+        analysis["points"][0]["exp_gof"]["p_value"] = 1 / 201
+        analysis["points"][0]["exp_gof"]["n_resamples"] = 200
+        write_analysis(self.root / "nohead", analysis)
+        result = run("make_report.py", self.root / "nohead", "-o", self.root / "nohead_out")
+        self.assertEqual(result.returncode, 0, result.stderr)
+        html = (self.root / "nohead_out" / "index.html").read_text()
+        self.assertIn("No headline estimate.</b> no headline estimate: none of the 12", html)
+        self.assertNotIn("Bold: the headline window", html)
+        self.assertIn("not fitted (dof &lt; 1)", html)
+        self.assertIn("&lt; 0.005", html)
+        fig8 = next(f for f in self.manifest("nohead_out")["figures"] if f["name"] == f"fig8_{KEY}")
+        self.assertIn("No window is acceptable", fig8["caption"])
+
     def test_null_summary_skips_collapses(self):
         analysis = copy.deepcopy(self.analysis)
         analysis["fss"][0]["summary"] = None
+        analysis["fss"][0]["headline"]["sigma_c"] = None  # the collapses follow the headline
         write_analysis(self.root / "nullfss", analysis)
         result = run("make_report.py", self.root / "nullfss", "-o", self.root / "nullfss_out")
         self.assertEqual(result.returncode, 0, result.stderr)

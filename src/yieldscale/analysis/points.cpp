@@ -73,6 +73,7 @@ nlohmann::json point_json(const PointGroup& p, const AnalysisOptions& opt, std::
           {"exp_gof",
            {{"statistic", num(gof.statistic)},
             {"p_value", num(gof.p_value)},
+            {"n_resamples", opt.gof_resamples},
             {"test", "KS (Lilliefors-corrected by parametric bootstrap)"}}},
           {"gammas", num_array(g)},
           {"censored", cens},

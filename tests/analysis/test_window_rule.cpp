@@ -70,8 +70,8 @@ TEST(WindowRule, HeadlineIsTheLargestConsistentWindow) {
   WindowRule rule;
   rule.min_dof = 1;
   // L_min = 8: X_max 0.2 (10 points), 0.3 (12 points); L_min = 16 has 2 sizes (rejected).
-  std::vector<ScanEntry> scan{window(0.2, 8, all_of(10), 0.110, 1.80, 0.57),
-                              window(0.3, 8, all_of(12), 0.112, 1.85, 0.58),
+  std::vector<ScanEntry> scan{window(0.2, 8, all_of(10), 0.130, 1.80, 0.57, 0.02),
+                              window(0.3, 8, all_of(12), 0.100, 1.85, 0.58, 0.01),
                               window(0.2, 16, {4, 5, 6, 7, 8, 9, 10, 11}, 0.1, 1.8, 0.5),
                               window(0.3, 16, {4, 5, 6, 7, 8, 9, 10, 11}, 0.1, 1.8, 0.5)};
   WindowChoice c = choose_window(scan, pts, rule);
@@ -79,12 +79,22 @@ TEST(WindowRule, HeadlineIsTheLargestConsistentWindow) {
   ASSERT_TRUE(c.headline.has_value());
   EXPECT_EQ(*c.headline, 1u);  // more dof, agrees with its neighbour
   EXPECT_TRUE(c.consistent);
-  // Systematic part: d = 0.002 against |e_w^2 - e_h^2| = 0: sys(Sigma_c) = 0.002.
-  const auto sys = systematic_spread(scan, c);
-  EXPECT_NEAR(sys[0], 0.002, 1e-12);
-  EXPECT_NEAR(sys[1], 0.05, 1e-12);
-  EXPECT_NEAR(sys[2], 0.01, 1e-12);
+  // Systematic part from the fit errors: Sigma_c differs by d = 0.03 where the nested windows'
+  // difference has variance s^2 = 0.02^2 - 0.01^2 = 3e-4: sys^2 = d^2 - s^2 = 6e-4. nu and
+  // beta/nu differ by less than their s (0.05 < sqrt(0.03)): nothing.
+  auto sys = systematic_spread(scan, c);
+  EXPECT_NEAR(sys[0], std::sqrt(6e-4), 1e-12);
+  EXPECT_DOUBLE_EQ(sys[1], 0.0);
+  EXPECT_DOUBLE_EQ(sys[2], 0.0);
+  // With the bootstrap's spread of the difference instead (s = 0.01): sys^2 = 9e-4 - 1e-4.
+  std::vector<std::array<double, 3>> spread(scan.size(), {kNaN, kNaN, kNaN});
+  spread[0] = {0.01, kNaN, kNaN};
+  sys = systematic_spread(scan, c, spread);
+  EXPECT_NEAR(sys[0], std::sqrt(8e-4), 1e-12);
 
+  scan[0].fit.p.sigma_c = 0.110;
+  scan[1].fit.p.sigma_c = 0.112;
+  scan[0].fit.err.sigma_c = scan[1].fit.err.sigma_c = 0.01;
   // The widest window runs away: the other has no acceptable neighbour, so it is the headline
   // but not consistent (a warning says so). Then the two disagree: the one with the most dof.
   scan[1].fit.p.sigma_c = 0.0601;  // outside the sampled range: runaway

@@ -47,6 +47,14 @@ std::string reason_counts(const std::vector<std::string>& reasons) {
   return out;
 }
 
+double std_dev(const std::vector<double>& v) {
+  double m = 0.0, s = 0.0;
+  for (double x : v) m += x;
+  m /= static_cast<double>(v.size());
+  for (double x : v) s += (x - m) * (x - m);
+  return std::sqrt(s / static_cast<double>(v.size() - 1));
+}
+
 void warn(std::vector<Warning>& w, const std::string& code, bool model, std::string msg) {
   w.push_back({code, std::move(msg), model});
 }
@@ -124,14 +132,15 @@ nlohmann::json headline_json(const HeadlineInputs& in, std::vector<Warning>& war
   }
   const auto v = critical_values(h.fit.p);
   const auto fit_err = critical_values(h.fit.err);
-  // The statistical spread of each window's difference from the headline, from the bootstrap
-  // (at least 20 resamples with both windows fitted), else from the fit errors.
+  // The statistical spread of each window's difference from the headline: its standard
+  // deviation over the bootstrap (at least 20 resamples with both windows fitted), else from the
+  // fit errors.
   std::vector<std::array<double, 3>> diff_spread(scan.size(), {kNaN, kNaN, kNaN});
   if (in.boot && in.boot->window_diffs.size() == scan.size()) {
     for (std::size_t w = 0; w < scan.size(); ++w) {
       for (std::size_t k = 0; k < 3; ++k) {
         const auto& d = in.boot->window_diffs[w][k];
-        if (d.size() >= 20) diff_spread[w][k] = central(d, 0.68).half;
+        if (d.size() >= 20) diff_spread[w][k] = std_dev(d);
       }
     }
   }

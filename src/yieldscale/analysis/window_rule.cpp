@@ -127,24 +127,27 @@ WindowChoice choose_window(const std::vector<ScanEntry>& scan, const std::vector
 
 std::array<double, 3> systematic_spread(const std::vector<ScanEntry>& scan, const WindowChoice& c,
                                         const std::vector<std::array<double, 3>>& diff_spread) {
-  std::array<double, 3> sys{0.0, 0.0, 0.0};
   if (!c.headline) return {kNaN, kNaN, kNaN};
   const auto vh = critical_values(scan[*c.headline].fit.p);
   const auto eh = critical_values(scan[*c.headline].fit.err);
-  int n = 0;
+  std::array<double, 3> excess{0.0, 0.0, 0.0}, weight{0.0, 0.0, 0.0};
   for (std::size_t w : c.accepted) {
     if (w == *c.headline) continue;
     const auto v = critical_values(scan[w].fit.p), e = critical_values(scan[w].fit.err);
     for (std::size_t j = 0; j < 3; ++j) {
       const double d = v[j] - vh[j];
-      const double s = w < diff_spread.size() && std::isfinite(diff_spread[w][j])
-                           ? diff_spread[w][j] * diff_spread[w][j]
-                           : std::abs(e[j] * e[j] - eh[j] * eh[j]);
-      sys[j] += std::max(0.0, d * d - s);
+      const double s2 = w < diff_spread.size() && std::isfinite(diff_spread[w][j])
+                            ? diff_spread[w][j] * diff_spread[w][j]
+                            : std::abs(e[j] * e[j] - eh[j] * eh[j]);
+      if (!(s2 > 0.0)) continue;  // identical windows: nothing to learn
+      excess[j] += (d * d - s2) / s2;
+      weight[j] += 1.0 / s2;
     }
-    ++n;
   }
-  for (double& s : sys) s = n > 0 ? std::sqrt(s / n) : 0.0;
+  std::array<double, 3> sys{0.0, 0.0, 0.0};
+  for (std::size_t j = 0; j < 3; ++j) {
+    if (weight[j] > 0.0) sys[j] = std::sqrt(std::max(0.0, excess[j] / weight[j]));
+  }
   return sys;
 }
 

@@ -55,13 +55,16 @@ WindowChoice choose_window(const std::vector<ScanEntry>& scan, const std::vector
                            const WindowRule& rule);
 
 // Systematic part (the spread over the acceptable windows beyond what statistics explains), per
-// critical value (Sigma_c, nu, beta/nu): sys^2 = mean over the other acceptable windows w of
-// max(0, (v_w - v_h)^2 - s_w^2), v_h the headline's value, s_w the statistical spread of the
-// difference v_w - v_h: `diff_spread[w][k]` when given (from the bootstrap, which refits both
-// windows on every resample), else sqrt(|e_w^2 - e_h^2|) from the fit errors (for nested data
-// sets the difference of two fits has that variance; Barlow, "Systematic errors: facts and
-// fictions", 2002). Windows that differ only by noise add nothing. Zero when the headline is
-// the only acceptable window.
+// critical value (Sigma_c, nu, beta/nu):
+//   sys^2 = max(0, sum_w (d_w^2 - s_w^2)/s_w^2 / sum_w 1/s_w^2)
+// over the other acceptable windows w, with d_w = v_w - v_h the difference from the headline's
+// value and s_w its statistical spread: `diff_spread[w][k]` when given (the bootstrap's standard
+// deviation of the difference, both windows refitted on every resample), else
+// sqrt(|e_w^2 - e_h^2|) from the fit errors (for nested data sets the difference of two fits has
+// that variance; Barlow, "Systematic errors: facts and fictions", 2002). Under the model the
+// expected excess d_w^2 - s_w^2 is zero, so windows that differ only by noise add nothing on
+// average (the excess is not clipped per window, which would bias sys upwards), and precise
+// windows weigh more than noisy ones. Zero when the headline is the only acceptable window.
 std::array<double, 3> systematic_spread(const std::vector<ScanEntry>& scan, const WindowChoice& c,
                                         const std::vector<std::array<double, 3>>& diff_spread = {});
 

@@ -42,5 +42,13 @@ check "bad.extxyz" trial --from-snapshot "$tmp/bad.extxyz"
 check "no campaign database given" analyze
 check "$tmp/none.db: no such campaign database" analyze "$tmp/none.db"
 check "unknown option '--jbos'" campaign run "$tmp/typo.toml" --jbos 2
-echo "$(( 19 - fails )) passed, $fails failed"
+# CSV input (analysis/csv_input.hpp): file:line, column and value; nothing written.
+printf 'dim,L,sigma,gamma_ms,censored\n2,10,0.1,0.5,0\n2,ten,0.1,0.5,0\n' > "$tmp/bad.csv"
+check "bad.csv:3: column 'L' = 'ten' is not allowed (allowed: integer" analyze "$tmp/bad.csv"
+if [ -e "$tmp/bad_analysis" ]; then echo "FAIL: analyze of a bad CSV wrote $tmp/bad_analysis"; fails=$((fails+1)); fi
+printf 'dim,L,sigma,gama_ms,censored\n' > "$tmp/typo.csv"
+check "typo.csv:1: unknown column 'gama_ms'" analyze "$tmp/typo.csv"
+check "$tmp/none.csv: no such CSV file" analyze "$tmp/none.csv"
+check "--seed 'x' is not allowed" analyze "$tmp/bad.csv" --seed x
+echo "$(( 23 - fails )) passed, $fails failed"
 [ $fails -eq 0 ]

@@ -17,6 +17,8 @@ not describe the data ("model": true), and how often there was no headline at al
 
 usage: coverage_study.py [--seeds 20] [--shapes exact,smooth,correction] [--jobs 1]
                          [--build build] [--out validation/results/coverage]
+       coverage_study.py --write-csv data.csv [--shape exact] [--seed 1] [--trials 150]
+       (one ensemble as CSV; --trials 200 gives the 12,000-trial timing input)
 Writes OUT/runs.json (every run) and OUT/table.md (the table of docs/validation.md).
 """
 import argparse
@@ -54,14 +56,14 @@ def true_mean(shape, L, sigma):
     return np.exp(BN * np.log(L) - log_g(shape, x, L))
 
 
-def write_csv(path, shape, seed):
+def write_csv(path, shape, seed, trials=TRIALS):
     rng = np.random.default_rng(seed)
     with open(path, "w") as f:
         f.write(f"# coverage_study.py shape={shape} seed={seed}\n")
         f.write("dim,L,sigma,gamma_ms,censored\n")
         for L in SIZES:
             for s in SIGMAS:
-                g = rng.exponential(true_mean(shape, L, s), TRIALS)
+                g = rng.exponential(true_mean(shape, L, s), trials)
                 for v in g:
                     cens = v > GAMMA_MAX
                     f.write(f"2,{L},{s:.6f},{min(v, GAMMA_MAX):.6g},{int(cens)}\n")
@@ -128,7 +130,15 @@ def main():
     ap.add_argument("--jobs", type=int, default=1)
     ap.add_argument("--build", default="build")
     ap.add_argument("--out", default="validation/results/coverage")
+    ap.add_argument("--write-csv", metavar="PATH",
+                    help="only write one ensemble as CSV (--shape, --seed, --trials) and stop")
+    ap.add_argument("--shape", default="exact")
+    ap.add_argument("--seed", type=int, default=1)
+    ap.add_argument("--trials", type=int, default=TRIALS)
     args = ap.parse_args()
+    if args.write_csv:
+        write_csv(args.write_csv, args.shape, args.seed, args.trials)
+        return 0
     shapes = args.shapes.split(",")
     os.makedirs(args.out, exist_ok=True)
     jobs = [(s, 1000 * (i + 1) + seed) for i, s in enumerate(["exact", "smooth", "correction"])

@@ -8,12 +8,18 @@
 
 namespace ys::cli {
 
-// Analyses the database into out_dir (ConfigError for a missing/empty database or a bad fit input).
+// Analyses the database (or a .csv file of trials) into out_dir (ConfigError for a missing/empty
+// input, a bad CSV row or a bad fit input; nothing is written then), then prints every warning
+// and the headline sentences on stderr.
 std::string run_analysis(const std::string& db, const std::string& out_dir,
                          const analysis::AnalysisOptions& opt);
 // Draws the figures and the HTML page of an analysis directory into report_dir (plots/make_report.py
 // with Debian's /usr/bin/python3). Returns the exit status of the report script.
 int run_report(const std::string& analysis_dir, const std::string& report_dir);
+
+// One sentence per (geometry, dim): the headline estimate with its uncertainties and 95 %
+// interval, or why there is none (analysis.json "fss[].headline").
+std::vector<std::string> headline_sentences(const nlohmann::json& analysis);
 
 analysis::AnalysisOptions analysis_options(const std::vector<std::pair<std::string, std::string>>& opts);
 std::pair<std::string, std::vector<std::pair<std::string, std::string>>> parse_db_args(

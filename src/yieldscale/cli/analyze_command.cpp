@@ -16,36 +16,43 @@
 
 namespace ys::cli {
 
-namespace {
-
-// One line per (geometry, dim) on stderr: the headline, or why there is none.
-void print_headline(const nlohmann::json& f) {
-  const std::string label =
-      "fss (" + f.at("geometry").get<std::string>() + ", " + std::to_string(f.at("dim").get<int>()) + ")";
-  const auto& h = f.at("headline");
-  if (h.is_null()) return;
-  if (!h.contains("sigma_c") || h.at("sigma_c").is_null()) {
-    std::cerr << label << ": " << h.value("reason", std::string("no headline estimate")) << '\n';
-    return;
-  }
-  std::cerr << label << " headline:";
-  const char* names[3] = {"Sigma_c", "nu", "beta/nu"};
-  const char* keys[3] = {"sigma_c", "nu", "beta_over_nu"};
-  for (int k = 0; k < 3; ++k) {
-    const auto& u = h.at(keys[k]);
-    char buf[160];
-    if (u.at("err").is_number()) {
-      std::snprintf(buf, sizeof buf, " %s = %.4g +- %.2g (stat %.2g, sys %.2g)", names[k],
-                    u.at("value").get<double>(), u.at("err").get<double>(),
-                    u.at("stat").get<double>(), u.at("sys").get<double>());
-    } else {
-      std::snprintf(buf, sizeof buf, " %s = %.4g (no interval)", names[k], u.at("value").get<double>());
+std::vector<std::string> headline_sentences(const nlohmann::json& analysis) {
+  std::vector<std::string> out;
+  for (const auto& f : analysis.at("fss")) {
+    const std::string label = "fss (" + f.at("geometry").get<std::string>() + ", " +
+                              std::to_string(f.at("dim").get<int>()) + ")";
+    const auto& h = f.at("headline");
+    if (h.is_null()) continue;
+    if (!h.contains("sigma_c") || !h.at("sigma_c").is_object()) {
+      out.push_back(label + ": " + h.value("reason", std::string("no headline estimate")));
+      continue;
     }
-    std::cerr << buf << (k < 2 ? ";" : "\n");
+    std::string line = label + " headline:";
+    const char* names[3] = {"Sigma_c", "nu", "beta/nu"};
+    const char* keys[3] = {"sigma_c", "nu", "beta_over_nu"};
+    for (int k = 0; k < 3; ++k) {
+      const auto& u = h.at(keys[k]);
+      char buf[240];
+      if (u.at("err").is_number() && u.at("interval_95").is_array()) {
+        std::snprintf(buf, sizeof buf, " %s = %.4g +- %.2g (stat %.2g, sys %.2g; 95 %% [%.4g, %.4g])",
+                      names[k], u.at("value").get<double>(), u.at("err").get<double>(),
+                      u.at("stat").get<double>(), u.at("sys").get<double>(),
+                      u.at("interval_95")[0].get<double>(), u.at("interval_95")[1].get<double>());
+      } else {
+        std::snprintf(buf, sizeof buf, " %s = %.4g (no interval)", names[k], u.at("value").get<double>());
+      }
+      line += buf;
+      line += k < 2 ? ";" : "";
+    }
+    if (h.at("reason").is_string()) line += "; " + h.at("reason").get<std::string>();
+    int n_model = 0;
+    for (const auto& w : f.at("warnings")) n_model += w.value("model", false) ? 1 : 0;
+    if (n_model > 0) line += "; " + std::to_string(n_model) + " warning(s) that the model may not describe the data";
+    out.push_back(line);
   }
+  return out;
 }
 
-}  // namespace
 
 bool is_csv(const std::string& path) {
   std::string ext = std::filesystem::path(path).extension().string();
@@ -79,7 +86,7 @@ std::string run_analysis(const std::string& db, const std::string& out_dir,
   }
   analysis::write_analysis(result, out_dir);
   for (const auto& w : result.at("warnings")) std::cerr << "warning: " << w.get<std::string>() << '\n';
-  for (const auto& f : result.at("fss")) print_headline(f);
+  for (const auto& line : headline_sentences(result)) std::cerr << line << '\n';
   return out_dir;
 }
 

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <nlohmann/json.hpp>
 
 #include "yieldscale/campaign/run_campaign.hpp"
 #include "yieldscale/cli/analysis_steps.hpp"
@@ -15,12 +16,14 @@ namespace {
 
 // The default campaign: 2D simple shear around Sigma_c ~ 0.11 at the small sizes a laptop affords.
 // gamma_max is lowered from the paper's 10 to keep the flowing (censored) trials above Sigma_c
-// affordable; the censoring-aware estimator accounts for them.
+// affordable; the censoring-aware estimator accounts for them. The Sigma values are spaced 0.01
+// within X = |Sigma - 0.11|/0.11 <= 0.3 (issue #13): the earlier 0.06 .. 0.18 in steps of 0.02 put
+// only 4 Sigma values (20 points) in the widest window, and no window of the scan was accepted.
 constexpr const char* kDefaultCampaign = R"(# yieldscale default campaign (embedded; `yieldscale demo --print-config`)
 name = "default-2d"
 dim = 2
 L = [6, 8, 10, 12, 14]
-sigma = [0.06, 0.08, 0.10, 0.12, 0.14, 0.16, 0.18]
+sigma = [0.08, 0.09, 0.10, 0.11, 0.12, 0.13, 0.14]
 trials = 30
 seed = 1
 gamma_max = 3.0
@@ -64,6 +67,10 @@ int demo_command(const std::vector<std::string>& args) {
   run_analysis(out + "/campaign.db", out + "/report/analysis", analysis::AnalysisOptions{});
   std::cerr << "[3/3] report -> " << out << "/report/index.html\n";
   const int rc = run_report(out + "/report/analysis", out + "/report");
+  // The result, stated: the headline estimate with its interval, or why there is none.
+  std::ifstream aj(out + "/report/analysis/analysis.json");
+  const nlohmann::json analysis = nlohmann::json::parse(aj);
+  for (const auto& line : headline_sentences(analysis)) std::cerr << "result: " << line << '\n';
   if (rc == 0) std::cerr << "done: open " << out << "/report/index.html\n";
   return rc;
 }

@@ -3,3 +3,11 @@ add_executable(riverbed_profile riverbed_profile.cpp)
 target_link_libraries(riverbed_profile PRIVATE ys_engine)
 add_executable(shear_profile shear_profile.cpp)
 target_link_libraries(shear_profile PRIVATE ys_engine)
+
+# The coverage study of the headline estimate (docs/validation.md "Coverage of the headline
+# estimate"): 60 analyses, about 20 minutes on 2 cores; label validation, so not in the release
+# test preset (`ctest --preset all -L validation`, or run the script directly).
+add_test(NAME validation.coverage
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/coverage_study.py --build ${CMAKE_BINARY_DIR}
+          --out ${CMAKE_CURRENT_BINARY_DIR}/coverage)
+set_tests_properties(validation.coverage PROPERTIES LABELS validation TIMEOUT 3600)

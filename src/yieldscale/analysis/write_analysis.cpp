@@ -65,13 +65,13 @@ void write_analysis(const nlohmann::json& analysis, const std::string& out_dir) 
   const std::vector<std::string> sh{
       "x_max", "L_min",  "n_points",     "n_params",         "dof",  "sigma_c",    "sigma_c_err",
       "nu",    "nu_err", "beta_over_nu", "beta_over_nu_err", "chi2", "chi2_per_n", "converged",
-      "good"};
+      "good",  "settled", "acceptable", "headline"};
   rows.clear();
   for (const auto& fss : analysis.at("fss")) {
     for (const auto& e : fss.at("scan")) {
       std::vector<std::string> r{cell(fss.at("geometry")), cell(fss.at("dim")),
                                  cell(fss.at("estimator"))};
-      for (const auto& k : sh) r.push_back(cell(e.at(k)));
+      for (const auto& k : sh) r.push_back(e.contains(k) ? cell(e.at(k)) : "");
       for (std::size_t k = 0; k < 4; ++k) {
         r.push_back(e.at("poly").is_null() ? "" : cell(e.at("poly").at(k)));
       }

@@ -19,6 +19,8 @@ namespace {
 // affordable; the censoring-aware estimator accounts for them. The Sigma values are spaced 0.01
 // within X = |Sigma - 0.11|/0.11 <= 0.3 (issue #13): the earlier 0.06 .. 0.18 in steps of 0.02 put
 // only 4 Sigma values (20 points) in the widest window, and no window of the scan was accepted.
+// This grid does not support an interval either (docs/validation.md "The default campaign":
+// below Sigma = 0.14 <gamma_ms> hardly depends on L at L <= 14); the demo states why.
 constexpr const char* kDefaultCampaign = R"(# yieldscale default campaign (embedded; `yieldscale demo --print-config`)
 name = "default-2d"
 dim = 2

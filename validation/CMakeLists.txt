@@ -2,7 +2,12 @@
 add_executable(riverbed_profile riverbed_profile.cpp)
 target_link_libraries(riverbed_profile PRIVATE ys_engine)
 add_executable(shear_profile shear_profile.cpp)
-target_link_libraries(shear_profile PRIVATE ys_engine)
+target_link_libraries(shear_profile PRIVATE ys_engine ys_analysis)
+
+# Validation: the default wall and plate do not slip in flow (docs/boundaries.md; ~2 min).
+add_test(NAME validation.boundary_slip
+         COMMAND ${PROJECT_SOURCE_DIR}/tests/protocol/boundary_slip.sh $<TARGET_FILE:shear_profile>)
+set_tests_properties(validation.boundary_slip PROPERTIES LABELS validation TIMEOUT 900)
 
 # The coverage study of the headline estimate (docs/validation.md "Coverage of the headline
 # estimate"): 60 analyses, about 20 minutes on 2 cores; label validation, so not in the release

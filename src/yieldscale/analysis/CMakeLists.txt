@@ -1,4 +1,4 @@
-# Ensemble analysis and finite-size scaling (PROTOCOL.md "Ensemble analysis").
+# Ensemble analysis and finite-size scaling (docs/protocol.md "Ensemble analysis").
 add_library(ys_analysis STATIC
   csv_input.cpp
   headline.cpp
@@ -10,6 +10,7 @@ add_library(ys_analysis STATIC
   estimator.cpp
   exponential_gof.cpp
   fss_entry.cpp
+  flow_profile.cpp
   fss_scan.cpp
   kaplan_meier.cpp
   lm_fit.cpp

@@ -1,5 +1,5 @@
-// yieldscale analyze campaign.db|data.csv [-o DIR] [--estimator E] [--bootstrap N]: ensemble
-// statistics and scaling fits of a campaign database, or of trials in a CSV file
+// yieldscale analyze campaign.db|data.csv [-o DIR] [--estimator E] [--bootstrap N] [--seed N]:
+// ensemble statistics and scaling fits of a campaign database, or of trials in a CSV file
 // (analysis/csv_input.hpp), into DIR (analysis.json, points.csv, fss_scan.csv).
 #include <algorithm>
 #include <cctype>
@@ -7,14 +7,45 @@
 #include <filesystem>
 #include <iostream>
 
+#include <unistd.h>
+
+#include <fmt/format.h>
+
 #include "yieldscale/analysis/analyze.hpp"
 #include "yieldscale/analysis/csv_input.hpp"
 #include "yieldscale/campaign/store.hpp"
 #include "yieldscale/cli/analysis_steps.hpp"
 #include "yieldscale/cli/command_registry.hpp"
+#include "yieldscale/io/atomic_file.hpp"
 #include "yieldscale/io/key_table.hpp"
 
 namespace ys::cli {
+
+namespace {
+
+// The analysis files of write_analysis, each replaced whole: written into a fresh directory
+// beside out_dir, then renamed into it one by one (an error before leaves out_dir as it was).
+void write_analysis_atomic(const nlohmann::json& result, const std::string& out_dir) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::create_directories(out_dir, ec);
+  if (ec || !fs::is_directory(out_dir))
+    throw io::ConfigError("-o: cannot create the output directory '" + out_dir + "'" +
+                          (ec ? ": " + ec.message() : std::string(" (a file is in the way)")));
+  const fs::path tmp = fs::path(out_dir) / fmt::format(".partial-{}", getpid());
+  fs::remove_all(tmp, ec);
+  try {
+    analysis::write_analysis(result, tmp.string());
+    for (const auto& f : fs::directory_iterator(tmp))
+      fs::rename(f.path(), fs::path(out_dir) / f.path().filename());
+  } catch (...) {
+    fs::remove_all(tmp, ec);
+    throw;
+  }
+  fs::remove_all(tmp, ec);
+}
+
+}  // namespace
 
 std::vector<std::string> headline_sentences(const nlohmann::json& analysis) {
   std::vector<std::string> out;
@@ -60,11 +91,25 @@ bool is_csv(const std::string& path) {
   return ext == ".csv";
 }
 
+void refuse_outputs_onto_db(const std::string& db, const std::string& out_dir) {
+  namespace fs = std::filesystem;
+  const fs::path o(out_dir);
+  io::refuse_output_onto_input(out_dir, {db}, "-o");
+  for (const char* f : {"analysis.json", "points.csv", "fss_scan.csv", "index.html"})
+    io::refuse_output_onto_input((o / f).string(), {db}, "-o");
+  io::refuse_output_onto_input((o / "analysis").string(), {db}, "-o");
+  for (const char* f : {"analysis.json", "points.csv", "fss_scan.csv"})
+    io::refuse_output_onto_input((o / "analysis" / f).string(), {db}, "-o");
+}
+
 std::string run_analysis(const std::string& db, const std::string& out_dir,
                          const analysis::AnalysisOptions& base) {
+  if (std::filesystem::is_directory(db))
+    throw io::ConfigError(db + ": is a directory, not a campaign database file");
   std::vector<analysis::TrialRecord> records;
   if (is_csv(db)) {
     if (!std::filesystem::exists(db)) throw io::ConfigError(db + ": no such CSV file");
+    refuse_outputs_onto_db(db, out_dir);
     try {
       records = analysis::read_trials_csv(db);
     } catch (const analysis::CsvError& e) {
@@ -73,6 +118,7 @@ std::string run_analysis(const std::string& db, const std::string& out_dir,
   } else {
     if (!std::filesystem::exists(db))
       throw io::ConfigError(db + ": no such campaign database");
+    refuse_outputs_onto_db(db, out_dir);
     records = campaign::load_trial_records(db);
     if (records.empty()) throw io::ConfigError(db + ": the campaign database holds no trials yet");
   }
@@ -84,7 +130,7 @@ std::string run_analysis(const std::string& db, const std::string& out_dir,
   } catch (const std::runtime_error& e) {
     throw io::ConfigError(std::string("analyze: ") + e.what());
   }
-  analysis::write_analysis(result, out_dir);
+  write_analysis_atomic(result, out_dir);
   for (const auto& w : result.at("warnings")) std::cerr << "warning: " << w.get<std::string>() << '\n';
   for (const auto& line : headline_sentences(result)) std::cerr << line << '\n';
   return out_dir;
@@ -126,7 +172,12 @@ std::pair<std::string, std::vector<std::pair<std::string, std::string>>> parse_d
     const std::string& a = args[i];
     if (a == "-o" || a == "--output" || a == "--estimator" || a == "--bootstrap" || a == "--seed") {
       if (i + 1 >= args.size()) throw io::ConfigError("option '" + a + "' needs a value");
-      opts.emplace_back(a == "-o" || a == "--output" ? "output" : a.substr(2), args[++i]);
+      const std::string key = a == "-o" || a == "--output" ? "output" : a.substr(2);
+      for (const auto& [k, v] : opts)
+        if (k == key)
+          throw io::ConfigError("option '" + a + "' given twice ('" + v + "' and '" + args[i + 1] +
+                                "'); give it once");
+      opts.emplace_back(key, args[++i]);
     } else if (a.rfind("-", 0) == 0) {
       throw io::ConfigError("unknown option '" + a + "' (usage: " + usage + ")");
     } else if (db.empty()) {
@@ -159,8 +210,7 @@ int analyze_command(const std::vector<std::string>& args) {
   return 0;
 }
 
-const RegisterCommand reg("analyze",
-                          "campaign.db|data.csv [-o DIR]  ensemble statistics and scaling fits",
+const RegisterCommand reg("analyze", "campaign.db|data.csv [-o DIR]  ensemble statistics and scaling fits",
                           analyze_command);
 
 }  // namespace

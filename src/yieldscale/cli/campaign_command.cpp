@@ -1,7 +1,8 @@
 // yieldscale campaign run|status|export: grids of trials in one SQLite database
 // (campaign/run_campaign.hpp, docs/campaigns.md).
-#include <fstream>
+#include <algorithm>
 #include <iostream>
+#include <thread>
 
 #include <fmt/format.h>
 
@@ -10,20 +11,13 @@
 #include "yieldscale/campaign/store_dump.hpp"
 #include "yieldscale/cli/command_registry.hpp"
 #include "yieldscale/cli/commands.hpp"
+#include "yieldscale/cli/help_text.hpp"
+#include "yieldscale/io/atomic_file.hpp"
 #include "yieldscale/io/key_table.hpp"
 #include "yieldscale/io/suggest.hpp"
 
 namespace ys::cli {
 namespace {
-
-constexpr const char* kUsage =
-    "usage: yieldscale campaign run campaign.toml [--jobs N] [--quiet]\n"
-    "       yieldscale campaign status campaign.toml|file.db\n"
-    "       yieldscale campaign export file.db --format csv|json [-o FILE]\n"
-    "       yieldscale campaign dump file.db -o FILE.jsonl.gz\n"
-    "       yieldscale campaign import file.db DUMP.jsonl.gz [DUMP ...]\n"
-    "       yieldscale campaign estimate campaign.toml [--jobs N]\n"
-    "see docs/campaigns.md\n";
 
 // Options only: the campaign keys live in the campaign file, never on the command line.
 KeyArgs parse(const std::vector<std::string>& args, const std::vector<std::string>& flags,
@@ -35,7 +29,8 @@ KeyArgs parse(const std::vector<std::string>& args, const std::vector<std::strin
     throw io::ConfigError(fmt::format("command line: '--{}' is a key of the campaign file, not an "
                                       "option of 'campaign {}'", ka.keys.front().first, what));
   if (ka.config_file.empty())
-    throw io::ConfigError(fmt::format("command line: 'campaign {}' needs a file\n{}", what, kUsage));
+    throw io::ConfigError(fmt::format("command line: 'campaign {}' needs a file\n{}", what,
+                                      usage_text(*find_command_help("campaign"))));
   return ka;
 }
 
@@ -45,15 +40,27 @@ int run(const std::vector<std::string>& args) {
   for (const auto& [k, v] : ka.options) {
     if (k == "quiet") opts.progress = v == "false";
     if (k == "jobs") {
+      constexpr long long kMaxJobs = 4096;
+      const std::string allowed =
+          fmt::format("allowed: integer, 1 <= jobs <= {}; this machine has {} cores", kMaxJobs,
+                      std::max(1u, std::thread::hardware_concurrency()));
       std::size_t used = 0;
+      long long jobs = 0;
       try {
-        opts.jobs = std::stoi(v, &used);
+        jobs = std::stoll(v, &used);
+      } catch (const std::out_of_range&) {
+        throw io::ConfigError(fmt::format("command line: --jobs '{}' is far too many threads "
+                                          "(beyond the 64-bit integer range; {})", v, allowed));
       } catch (const std::exception&) {
         used = 0;
       }
-      if (used == 0 || used != v.size() || opts.jobs < 1)
-        throw io::ConfigError(fmt::format("command line: --jobs '{}' is not allowed (allowed: "
-                                          "integer >= 1)", v));
+      if (used == 0 || used != v.size())
+        throw io::ConfigError(fmt::format("command line: --jobs '{}' is not an integer ({})", v, allowed));
+      if (jobs > kMaxJobs)
+        throw io::ConfigError(fmt::format("command line: --jobs {} is too many threads ({})", v, allowed));
+      if (jobs < 1)
+        throw io::ConfigError(fmt::format("command line: --jobs {} is not allowed ({})", v, allowed));
+      opts.jobs = static_cast<int>(jobs);
     }
   }
   campaign::run_campaign(ka.config_file, opts);
@@ -74,9 +81,12 @@ int export_(const std::vector<std::string>& args) {
     campaign::export_trials(ka.config_file, format, std::cout);
     return 0;
   }
-  std::ofstream out(output);
-  if (!out) throw io::ConfigError(fmt::format("-o: cannot write '{}'", output));
-  campaign::export_trials(ka.config_file, format, out);
+  // The database and any existing output stay as they are until the export is complete.
+  io::refuse_output_onto_input(output, {ka.config_file}, "-o");
+  io::check_output_file(output, "-o");
+  io::AtomicFile out(output);
+  campaign::export_trials(ka.config_file, format, out.stream());
+  out.commit();
   return 0;
 }
 
@@ -95,7 +105,8 @@ int dump(const std::vector<std::string>& args) {
 int import(const std::vector<std::string>& args) {
   if (args.size() < 2)
     throw io::ConfigError(fmt::format("command line: 'campaign import' needs a database and at "
-                                      "least one dump\n{}", kUsage));
+                                      "least one dump\n{}",
+                                      usage_text(*find_command_help("campaign"))));
   const std::vector<std::string> inputs(args.begin() + 1, args.end());
   for (const auto& a : args)
     if (a.rfind("--", 0) == 0)
@@ -108,8 +119,8 @@ int import(const std::vector<std::string>& args) {
 }
 
 int campaign_command(const std::vector<std::string>& args) {
-  if (args.empty() || args[0] == "--help" || args[0] == "help") {
-    std::cout << kUsage;
+  if (args.empty() || args[0] == "help") {  // --help anywhere: main.cpp (cli/help_text.cpp)
+    std::cout << usage_text(*find_command_help("campaign"));
     return args.empty() ? 2 : 0;
   }
   const std::vector<std::string> rest(args.begin() + 1, args.end());

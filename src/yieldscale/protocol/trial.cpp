@@ -1,6 +1,8 @@
 #include "yieldscale/protocol/trial.hpp"
 
 #include <chrono>
+#include <cstdio>
+#include <numeric>
 
 #include "yieldscale/core/rng.hpp"
 #include "yieldscale/geometry/riverbed.hpp"
@@ -9,6 +11,7 @@
 #include "yieldscale/io/snapshot_extxyz.hpp"
 #include "yieldscale/io/snapshot_lammps.hpp"
 #include "yieldscale/measure/microstructure.hpp"
+#include "yieldscale/protocol/flow_profile.hpp"
 #include "yieldscale/version.hpp"
 
 namespace ys::protocol {
@@ -65,8 +68,29 @@ nlohmann::json measure_state(const ShearSim<D>& sim, const Params& p) {
 
 // Preparation. Shear: plate load p only. Riverbed: sedimentation at Sigma' = 0 (gravity only)
 // from the same sparse start below a virtual lid at sparse_plate_height (no plate).
+// The stage hooks of a trial's options: progress, checkpoints (tagged with the stage and the
+// build) and, when opt.resume names this stage, the restored sim's book.
 template <int D>
-Packing prepare_d(const Params& p, const Progress& progress) {
+StageHooks<D> stage_hooks(const TrialOptions& opt, const std::string& stage, ShearSim<D>& sim) {
+  StageHooks<D> h;
+  h.progress = stage_progress<D>(opt.progress, stage);
+  if (opt.checkpoint && opt.checkpoint_every_s > 0.0) {
+    h.checkpoint_every_s = opt.checkpoint_every_s;
+    h.checkpoint = [sink = opt.checkpoint, stage](Checkpoint c) {
+      c.stage = stage;
+      c.code_version = version_string();
+      sink(c);
+    };
+  }
+  if (opt.resume && opt.resume->stage == stage) {
+    sim.restore(*opt.resume);
+    h.resume = &opt.resume->book;
+  }
+  return h;
+}
+
+template <int D>
+Packing prepare_d(const Params& p, const TrialOptions& opt) {
   Rng rng(mix_seed({p.seed, static_cast<std::uint64_t>(D), static_cast<std::uint64_t>(p.L),
                     static_cast<std::uint64_t>(p.trial)}));
   const auto diameters = geometry::grain_diameters(p, rng);
@@ -83,11 +107,11 @@ Packing prepare_d(const Params& p, const Progress& progress) {
     return ShearSim<D>(p, std::move(sys), plate);
   };
   ShearSim<D> sim = build();
-  const StageLimits lim{p.f_tol, p.t_max, std::numeric_limits<double>::infinity()};
+  const StageHooks<D> hooks = stage_hooks<D>(opt, "prepare", sim);
   Packing k;
   k.dim = D;
   k.L = p.L;
-  k.prep = run_to_ms<D>(sim, lim, {}, stage_progress<D>(progress, "prepare"));
+  k.prep = run_to_ms<D>(sim, stage_limits(p, false), {}, hooks);
   const auto& s = sim.system();
   k.diameter = diameters;
   k.pos.resize(s.n_grains * D);
@@ -100,6 +124,20 @@ Packing prepare_d(const Params& p, const Progress& progress) {
   k.plate_y = packing_height(sim, p);  // riverbed: the bed height (no plate)
   if constexpr (D == 3) k.plate_z = sim.plate().x[2];
   return k;
+}
+
+// One row of the thermo CSV (thermo_columns()); numbers in the shortest round-trip form.
+template <int D>
+std::string thermo_row(const ShearSim<D>& sim, const Params& p, double strain) {
+  const auto& s = sim.system();
+  double ke = 0.0;
+  for (std::size_t i = 0; i < s.n_grains; ++i) ke += 0.5 * s.mass[i] * norm2(s.vel[i]);
+  ke += 0.5 * sim.plate().mass * norm2(sim.plate().v);
+  const auto c = measure::find_contacts(s, p.K());
+  const std::size_t contacts = c.grain.size() + c.wall.size() + c.plate.size();
+  return fmt::format("{},{},{},{},{},{},{},{},{},{}\n", sim.steps(), sim.time(), strain,
+                     sim.plate().x[0], sim.plate().x[1], sim.plate().v[0], sim.plate().v[1],
+                     sim.grain_residual(), ke, contacts);
 }
 
 template <int D>
@@ -138,19 +176,53 @@ TrialResult shear_d(const Params& p, const Packing& k, const TrialOptions& opt) 
   auto strain = [x0, y0, river](const ShearSim<D>& s) {
     return river ? s.mean_displacement() : plate_strain(s, x0, y0);
   };
-  std::function<void(const ShearSim<D>&)> every;
-  if (!stem.empty() && opt.snapshot_every > 0)
-    every = [&](const ShearSim<D>& s) {
-      write_snapshot<D>(fmt::format("{}_step{:09d}", stem, s.steps()), s, p, "running");
+  StageHooks<D> hooks = stage_hooks<D>(opt, "shear", sim);
+  // The stage's `every` runs every gcd of the intervals of the flow profile's sample (simple
+  // shear), the snapshot frames and the thermo rows; each does its own. The profile's sums go
+  // into the stage's checkpoints and come back on resume, so a resumed trial records the profile
+  // of the whole stage.
+  FlowProfile profile;
+  if (opt.resume && opt.resume->stage == "shear") profile.restore(opt.resume->observers);
+  if (hooks.checkpoint)
+    hooks.checkpoint = [&profile, sink = hooks.checkpoint](Checkpoint c) {
+      c.observers = profile.state();
+      sink(c);
     };
-  const StageLimits lim{p.f_tol, p.t_max, p.gamma_max};
-  r.shear = run_to_ms<D>(sim, lim, strain, stage_progress<D>(opt.progress, "shear"), every,
-                         opt.snapshot_every);
+  const long profile_every = river ? 0 : FlowProfile::kSample;
+  const long snap_every = !stem.empty() && opt.snapshot_every > 0 ? opt.snapshot_every : 0;
+  const long thermo_every = opt.thermo_path.empty() ? 0 : std::max(1L, opt.thermo_every);
+  std::FILE* thermo = nullptr;
+  if (thermo_every > 0) {
+    thermo = std::fopen(opt.thermo_path.c_str(), "wb");
+    if (!thermo) throw io::ConfigError(fmt::format("cannot open '{}' for writing", opt.thermo_path));
+    std::fprintf(thermo, "%s\n", thermo_columns());
+    std::fputs(thermo_row(sim, p, strain(sim)).c_str(), thermo);
+  }
+  const std::string traj = stem + "_trajectory.extxyz";
+  if (snap_every > 0) std::remove(traj.c_str());  // a rerun starts a new trajectory
+  if (profile_every > 0 || snap_every > 0 || thermo_every > 0)
+    hooks.every = [&](const ShearSim<D>& s) {
+      if (profile_every > 0 && s.steps() % profile_every == 0) profile.sample(s);
+      if (snap_every > 0 && s.steps() % snap_every == 0)
+        io::write_extxyz<D>(traj, s.system(), s.plate(), p, "running", true);
+      if (thermo_every > 0 && s.steps() % thermo_every == 0)
+        std::fputs(thermo_row(s, p, strain(s)).c_str(), thermo);
+    };
+  for (long e : {profile_every, snap_every, thermo_every})
+    if (e > 0) hooks.every_steps = hooks.every_steps > 0 ? std::gcd(hooks.every_steps, e) : e;
+  r.shear = run_to_ms<D>(sim, stage_limits(p, true), strain, hooks);
+  if (thermo) {
+    if (thermo_every > 0 && sim.steps() % thermo_every != 0)
+      std::fputs(thermo_row(sim, p, strain(sim)).c_str(), thermo);  // the last step
+    if (std::fclose(thermo) != 0)
+      throw io::ConfigError(fmt::format("error writing '{}'", opt.thermo_path));
+  }
   r.outcome = r.shear.outcome;
   r.reason = r.shear.reason;
   r.y_final = packing_height(sim, p);
   r.plate_dx = sim.plate().x[0] - x0;  // riverbed: 0 (no plate)
   r.gamma_ms = strain(sim);
+  if (!river) r.flow_profile = profile.to_json(sim.time(), r.plate_dx);
   if (opt.measure && r.outcome == Outcome::ms) r.micro_final = measure_state<D>(sim, p);
   if (!stem.empty()) write_snapshot<D>(stem + "_final", sim, p, to_string(r.outcome));
   return r;
@@ -174,9 +246,29 @@ ShearSim<D> make_sim(const Params& p, const Packing& k, double sigma) {
 template ShearSim<2> make_sim<2>(const Params&, const Packing&, double);
 template ShearSim<3> make_sim<3>(const Params&, const Packing&, double);
 
+const char* thermo_columns() {
+  return "step,time,strain,plate_x,plate_y,plate_vx,plate_vy,grain_fmax,kinetic_energy,contacts";
+}
+
 Packing prepare(const Params& p, const Progress& progress) {
+  TrialOptions opt;
+  opt.progress = progress;
+  return prepare(p, opt);
+}
+
+Packing prepare(const Params& p, const TrialOptions& opt) {
   require_riverbed_2d(p);
-  return p.dim == 2 ? prepare_d<2>(p, progress) : prepare_d<3>(p, progress);
+  return p.dim == 2 ? prepare_d<2>(p, opt) : prepare_d<3>(p, opt);
+}
+
+StageLimits stage_limits(const Params& p, bool shear_stage) {
+  StageLimits lim;
+  lim.f_tol = p.f_tol;
+  lim.t_max = p.t_max;
+  lim.gamma_max = shear_stage ? p.gamma_max : std::numeric_limits<double>::infinity();
+  lim.max_steps = p.max_steps;
+  lim.max_wall_s = p.max_wall_s;
+  return lim;
 }
 
 TrialResult shear(const Params& p, const Packing& packing, const Progress& progress) {
@@ -201,7 +293,7 @@ TrialResult run_trial(const Params& p, const Progress& progress) {
 }
 
 TrialResult run_trial(const Params& p, const TrialOptions& opt) {
-  return shear(p, prepare(p, opt.progress), opt);
+  return shear(p, prepare(p, opt), opt);
 }
 
 std::string snapshot_stem(const Params& p, const std::string& dir) {
@@ -235,6 +327,7 @@ nlohmann::json to_json(const TrialResult& r) {
   j["wall_s"] = r.wall_s;
   if (!r.micro_initial.is_null()) j["micro_initial"] = r.micro_initial;
   if (!r.micro_final.is_null()) j["micro_final"] = r.micro_final;
+  if (!r.flow_profile.is_null()) j["flow_profile"] = r.flow_profile;
   j["params"] = io::params_to_json(r.params);
   return j;
 }

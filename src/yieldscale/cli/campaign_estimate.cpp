@@ -65,10 +65,13 @@ int estimate_command(const std::vector<std::string>& args) {
     samples.insert(samples.end(), s.begin(), s.end());
   }
   const campaign::CostModel model(samples, spec.base.gamma_max);
-  const auto tasks = campaign::plan_work(spec, done, packings);
+  const campaign::WorkPlan plan(spec, done, packings);
   std::map<int, std::pair<long, double>> by_L;  // pending trials, CPU seconds
   double total = 0.0, longest = 0.0;
-  for (const auto& t : tasks) {
+  for (std::size_t i = 0; i < plan.slots(); ++i) {
+    const auto task = plan.task(i);
+    if (!task) continue;
+    const campaign::PackingTask& t = *task;
     double task_s = 0.0;
     for (double sigma : t.sigmas) {
       const Params p = spec.trial_params(t.L, sigma, t.trial);
@@ -81,7 +84,7 @@ int estimate_command(const std::vector<std::string>& args) {
     longest = std::max(longest, task_s);
   }
   std::cout << fmt::format("campaign estimate: {} ({}D, {} of {} trials to run)\n", spec.name,
-                           spec.base.dim, campaign::pending_trials(tasks), spec.total_trials());
+                           spec.base.dim, plan.pending(), spec.total_trials());
   std::cout << "model: " << model.describe(spec.base.dim) << "\n";
   if (model.samples(spec.base.dim) == 0)
     std::cout << "  (no stored trials of this dimension to calibrate with: pass --from a "

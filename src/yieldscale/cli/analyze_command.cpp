@@ -1,5 +1,9 @@
-// yieldscale analyze campaign.db [-o DIR] [--estimator E] [--bootstrap N]: ensemble statistics
-// and scaling fits of a campaign database into DIR (analysis.json, points.csv, fss_scan.csv).
+// yieldscale analyze campaign.db|data.csv [-o DIR] [--estimator E] [--bootstrap N] [--seed N]:
+// ensemble statistics and scaling fits of a campaign database, or of trials in a CSV file
+// (analysis/csv_input.hpp), into DIR (analysis.json, points.csv, fss_scan.csv).
+#include <algorithm>
+#include <cctype>
+#include <cstdio>
 #include <filesystem>
 #include <iostream>
 
@@ -8,6 +12,7 @@
 #include <fmt/format.h>
 
 #include "yieldscale/analysis/analyze.hpp"
+#include "yieldscale/analysis/csv_input.hpp"
 #include "yieldscale/campaign/store.hpp"
 #include "yieldscale/cli/analysis_steps.hpp"
 #include "yieldscale/cli/command_registry.hpp"
@@ -42,6 +47,50 @@ void write_analysis_atomic(const nlohmann::json& result, const std::string& out_
 
 }  // namespace
 
+std::vector<std::string> headline_sentences(const nlohmann::json& analysis) {
+  std::vector<std::string> out;
+  for (const auto& f : analysis.at("fss")) {
+    const std::string label = "fss (" + f.at("geometry").get<std::string>() + ", " +
+                              std::to_string(f.at("dim").get<int>()) + ")";
+    const auto& h = f.at("headline");
+    if (h.is_null()) continue;
+    if (!h.contains("sigma_c") || !h.at("sigma_c").is_object()) {
+      out.push_back(label + ": " + h.value("reason", std::string("no headline estimate")));
+      continue;
+    }
+    std::string line = label + " headline:";
+    const char* names[3] = {"Sigma_c", "nu", "beta/nu"};
+    const char* keys[3] = {"sigma_c", "nu", "beta_over_nu"};
+    for (int k = 0; k < 3; ++k) {
+      const auto& u = h.at(keys[k]);
+      char buf[240];
+      if (u.at("err").is_number() && u.at("interval_95").is_array()) {
+        std::snprintf(buf, sizeof buf, " %s = %.4g +- %.2g (stat %.2g, sys %.2g; 95 %% [%.4g, %.4g])",
+                      names[k], u.at("value").get<double>(), u.at("err").get<double>(),
+                      u.at("stat").get<double>(), u.at("sys").get<double>(),
+                      u.at("interval_95")[0].get<double>(), u.at("interval_95")[1].get<double>());
+      } else {
+        std::snprintf(buf, sizeof buf, " %s = %.4g (no interval)", names[k], u.at("value").get<double>());
+      }
+      line += buf;
+      line += k < 2 ? ";" : "";
+    }
+    if (h.at("reason").is_string()) line += "; " + h.at("reason").get<std::string>();
+    int n_model = 0;
+    for (const auto& w : f.at("warnings")) n_model += w.value("model", false) ? 1 : 0;
+    if (n_model > 0) line += "; " + std::to_string(n_model) + " warning(s) that the model may not describe the data";
+    out.push_back(line);
+  }
+  return out;
+}
+
+
+bool is_csv(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  return ext == ".csv";
+}
+
 void refuse_outputs_onto_db(const std::string& db, const std::string& out_dir) {
   namespace fs = std::filesystem;
   const fs::path o(out_dir);
@@ -57,11 +106,22 @@ std::string run_analysis(const std::string& db, const std::string& out_dir,
                          const analysis::AnalysisOptions& base) {
   if (std::filesystem::is_directory(db))
     throw io::ConfigError(db + ": is a directory, not a campaign database file");
-  if (!std::filesystem::exists(db))
-    throw io::ConfigError(db + ": no such campaign database");
-  refuse_outputs_onto_db(db, out_dir);
-  const auto records = campaign::load_trial_records(db);
-  if (records.empty()) throw io::ConfigError(db + ": the campaign database holds no trials yet");
+  std::vector<analysis::TrialRecord> records;
+  if (is_csv(db)) {
+    if (!std::filesystem::exists(db)) throw io::ConfigError(db + ": no such CSV file");
+    refuse_outputs_onto_db(db, out_dir);
+    try {
+      records = analysis::read_trials_csv(db);
+    } catch (const analysis::CsvError& e) {
+      throw io::ConfigError(e.what());
+    }
+  } else {
+    if (!std::filesystem::exists(db))
+      throw io::ConfigError(db + ": no such campaign database");
+    refuse_outputs_onto_db(db, out_dir);
+    records = campaign::load_trial_records(db);
+    if (records.empty()) throw io::ConfigError(db + ": the campaign database holds no trials yet");
+  }
   analysis::AnalysisOptions opt = base;
   opt.source = db;
   nlohmann::json result;
@@ -71,6 +131,8 @@ std::string run_analysis(const std::string& db, const std::string& out_dir,
     throw io::ConfigError(std::string("analyze: ") + e.what());
   }
   write_analysis_atomic(result, out_dir);
+  for (const auto& w : result.at("warnings")) std::cerr << "warning: " << w.get<std::string>() << '\n';
+  for (const auto& line : headline_sentences(result)) std::cerr << line << '\n';
   return out_dir;
 }
 
@@ -89,6 +151,14 @@ analysis::AnalysisOptions analysis_options(const std::vector<std::pair<std::stri
       }
       if (o.bootstrap_resamples < 0 || o.bootstrap_resamples > 100000)
         throw io::ConfigError("--bootstrap '" + v + "' is not allowed (allowed: integer 0..100000)");
+    } else if (k == "seed") {
+      try {
+        std::size_t used = 0;
+        o.seed = std::stoull(v, &used);
+        if (used != v.size() || v[0] == '-') throw std::invalid_argument(v);
+      } catch (const std::exception&) {
+        throw io::ConfigError("--seed '" + v + "' is not allowed (allowed: integer >= 0)");
+      }
     }
   }
   return o;
@@ -100,7 +170,7 @@ std::pair<std::string, std::vector<std::pair<std::string, std::string>>> parse_d
   std::vector<std::pair<std::string, std::string>> opts;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
-    if (a == "-o" || a == "--output" || a == "--estimator" || a == "--bootstrap") {
+    if (a == "-o" || a == "--output" || a == "--estimator" || a == "--bootstrap" || a == "--seed") {
       if (i + 1 >= args.size()) throw io::ConfigError("option '" + a + "' needs a value");
       const std::string key = a == "-o" || a == "--output" ? "output" : a.substr(2);
       for (const auto& [k, v] : opts)
@@ -113,10 +183,10 @@ std::pair<std::string, std::vector<std::pair<std::string, std::string>>> parse_d
     } else if (db.empty()) {
       db = a;
     } else {
-      throw io::ConfigError("more than one database given ('" + db + "', '" + a + "')");
+      throw io::ConfigError("more than one input given ('" + db + "', '" + a + "')");
     }
   }
-  if (db.empty()) throw io::ConfigError("no campaign database given (usage: " + usage + ")");
+  if (db.empty()) throw io::ConfigError("no campaign database given (nor a CSV file; usage: " + usage + ")");
   return {db, opts};
 }
 
@@ -130,7 +200,9 @@ std::string option_or(const std::vector<std::pair<std::string, std::string>>& op
 namespace {
 
 int analyze_command(const std::vector<std::string>& args) {
-  const std::string usage = "yieldscale analyze campaign.db [-o DIR] [--estimator mean_mle|mean|rmean_km] [--bootstrap N]";
+  const std::string usage =
+      "yieldscale analyze campaign.db|data.csv [-o DIR] [--estimator mean_mle|mean|rmean_km] "
+      "[--bootstrap N] [--seed N]";
   const auto [db, opts] = parse_db_args(args, usage);
   const std::string out = option_or(opts, "output", std::filesystem::path(db).replace_extension("").string() + "_analysis");
   run_analysis(db, out, analysis_options(opts));
@@ -138,7 +210,7 @@ int analyze_command(const std::vector<std::string>& args) {
   return 0;
 }
 
-const RegisterCommand reg("analyze", "campaign.db [-o DIR]  ensemble statistics and scaling fits",
+const RegisterCommand reg("analyze", "campaign.db|data.csv [-o DIR]  ensemble statistics and scaling fits",
                           analyze_command);
 
 }  // namespace

@@ -103,17 +103,7 @@ const CostModel::PerDim& CostModel::at(int dim) const {
   return it != dims_.end() ? it->second : dims_.begin()->second;
 }
 
-double CostModel::particles(const Params& p) const {
-  double n = static_cast<double>(p.n_grains());
-  if (!p.riverbed()) {
-    const double nw = p.lattice_count(p.wall_spacing_effective()),
-                 np = p.lattice_count(p.plate_spacing_effective());
-    n += p.dim == 2 ? nw + np : nw * nw + np * np;
-  } else {
-    n += p.L;
-  }
-  return n;
-}
+double CostModel::particles(const Params& p) const { return static_cast<double>(p.n_particles()); }
 
 double CostModel::prep_seconds(const Params& p) const {
   const PerDim& d = at(p.dim);
@@ -174,9 +164,7 @@ std::vector<CostSample> store_cost_samples(const Store& store) {
     s.gamma_max = gamma_max;
     q.L = s.L;
     q.dim = s.dim;
-    const long nw = q.lattice_count(q.wall_spacing_effective()),
-               np = q.lattice_count(q.plate_spacing_effective());
-    s.particles = q.n_grains() + (q.riverbed() ? q.L : (q.dim == 2 ? nw + np : nw * nw + np * np));
+    s.particles = q.n_particles();
     out.push_back(s);
   }
   return out;
@@ -205,12 +193,7 @@ std::vector<CostSample> load_cost_samples(const std::string& path) {
     for (const char* k : {"plate_spacing", "wall_spacing"})
       if (p.contains(k)) io::set_param(q, k, p[k].get<double>(), path);
       else io::set_param(q, k, 1.0, path);  // stores made before the keys: touching lattices
-    s.particles = q.n_grains() + (q.riverbed() ? q.L : 0);
-    if (!q.riverbed()) {
-      const long nw = q.lattice_count(q.wall_spacing_effective()),
-                 np = q.lattice_count(q.plate_spacing_effective());
-      s.particles += q.dim == 2 ? nw + np : nw * nw + np * np;
-    }
+    s.particles = q.n_particles();
     out.push_back(s);
   };
   // A dump (gzip or plain JSONL) or a campaign database.

@@ -81,6 +81,14 @@ struct Params {
   int lattice_count(double s) const {
     return std::max(1, static_cast<int>(std::ceil(static_cast<double>(L) / s - 1e-9)));
   }
+  // Particles of a system: grains plus the wall's and the plate's lattices (riverbed: its wall
+  // of L small disks, no plate).
+  long n_particles() const {
+    if (riverbed()) return n_grains() + L;
+    const long nw = lattice_count(wall_spacing_effective()),
+               np = lattice_count(plate_spacing_effective());
+    return n_grains() + (dim == 2 ? nw + np : nw * nw + np * np);
+  }
   // Area of the plate (and wall), L^(d-1): the plate's mass, drag and load scale with it, not
   // with its particle count (PROTOCOL.md "Simple-shear geometry").
   double boundary_area() const { return dim == 2 ? L : static_cast<double>(L) * L; }

@@ -1,0 +1,87 @@
+// The cost model (campaign/cost_model.hpp) recovers known power laws from samples, rescales
+// censored trials to the campaign's gamma_max, interpolates in Sigma, and `campaign estimate`
+// prints a prediction that follows it.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "campaign_test_util.hpp"
+#include "yieldscale/campaign/cost_model.hpp"
+
+namespace ys::campaign {
+namespace {
+
+Params params(int L, double sigma) {
+  Params p;
+  p.dim = 2;
+  p.L = L;
+  p.sigma = sigma;
+  return p;
+}
+
+// Samples with prep steps 1000 L^2, shear steps b(Sigma) L^3, 3e-8 s per particle-step.
+std::vector<CostSample> samples(double gamma_max, bool censored) {
+  std::vector<CostSample> out;
+  for (int L : {6, 8, 12})
+    for (double sigma : {0.1, 0.2}) {
+      CostSample s;
+      s.dim = 2;
+      s.L = L;
+      s.sigma = sigma;
+      s.gamma_max = gamma_max;
+      s.censored = censored;
+      s.gamma = censored ? gamma_max : 0.1;
+      s.particles = params(L, sigma).n_particles();
+      s.prep_steps = 1000L * L * L;
+      s.shear_steps = static_cast<long>((sigma < 0.15 ? 50.0 : 200.0) * L * L * L);
+      s.cpu_s = 3e-8 * static_cast<double>(s.particles * (s.prep_steps + s.shear_steps));
+      out.push_back(s);
+    }
+  return out;
+}
+
+TEST(CostModel, RecoversPowerLawsAndTheRate) {
+  const CostModel m(samples(10.0, false), 10.0);
+  EXPECT_EQ(m.samples(2), 6);
+  const Params p = params(20, 0.1);
+  const double n = static_cast<double>(p.n_particles());
+  EXPECT_NEAR(m.prep_seconds(p), 3e-8 * n * 1000.0 * 400.0, 1e-9 * m.prep_seconds(p));
+  EXPECT_NEAR(m.shear_seconds(p), 3e-8 * n * 50.0 * 8000.0, 1e-9 * m.shear_seconds(p));
+  // Halfway in Sigma: the mean of the two laws.
+  const Params q = params(20, 0.15);
+  EXPECT_NEAR(m.shear_seconds(q), 3e-8 * n * 125.0 * 8000.0, 1e-9 * m.shear_seconds(q));
+  // Outside the stored Sigma range: the nearest law.
+  EXPECT_NEAR(m.shear_seconds(params(20, 0.3)), 3e-8 * n * 200.0 * 8000.0, 1e-6);
+}
+
+TEST(CostModel, CensoredTrialsScaleWithTheCap) {
+  const CostModel at5(samples(5.0, true), 5.0), at10(samples(5.0, true), 10.0);
+  const Params p = params(12, 0.2);
+  EXPECT_NEAR(at10.shear_seconds(p), 2.0 * at5.shear_seconds(p), 1e-9 * at5.shear_seconds(p));
+  EXPECT_NEAR(at10.prep_seconds(p), at5.prep_seconds(p), 1e-12);
+  // MS trials beyond a smaller cap would have stopped at it: gamma 0.1, cap 0.05 -> half.
+  const CostModel cut(samples(10.0, false), 0.05), full(samples(10.0, false), 10.0);
+  EXPECT_NEAR(cut.shear_seconds(p), 0.5 * full.shear_seconds(p), 1e-9 * full.shear_seconds(p));
+}
+
+TEST(CostModel, BuiltInWithoutSamplesAndEstimateCommand) {
+  const CostModel m;
+  EXPECT_EQ(m.samples(2), 0);
+  EXPECT_GT(m.trial_seconds(params(20, 0.1)), m.trial_seconds(params(10, 0.1)) * 10.0);
+  const test::TempDir dir;
+  test::write_file(dir / "c.toml", test::campaign_toml("[3, 4]", "[0.1, 0.3]", 2));
+  const auto r = test::yieldscale({"campaign", "estimate", dir / "c.toml", "--jobs", "2"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("8 of 8 trials to run"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("(built-in)"), std::string::npos) << r.out;
+  // After running, nothing is left, and the model is fitted to the stored trials.
+  ASSERT_EQ(test::yieldscale({"campaign", "run", dir / "c.toml"}).exit_code, 0);
+  const auto after = test::yieldscale({"campaign", "estimate", dir / "c.toml"});
+  EXPECT_NE(after.out.find("0 of 8 trials to run"), std::string::npos) << after.out;
+  EXPECT_NE(after.out.find("fitted to 8 stored trials"), std::string::npos) << after.out;
+  const auto bad = test::yieldscale({"campaign", "estimate", dir / "c.toml", "--from", dir / "c.toml"});
+  EXPECT_EQ(bad.exit_code, 2) << bad.out;
+}
+
+}  // namespace
+}  // namespace ys::campaign

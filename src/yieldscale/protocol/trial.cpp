@@ -66,8 +66,6 @@ nlohmann::json measure_state(const ShearSim<D>& sim, const Params& p) {
   return measure::measure_packing<D>(sim.system(), sim.plate(), p);
 }
 
-// Preparation. Shear: plate load p only. Riverbed: sedimentation at Sigma' = 0 (gravity only)
-// from the same sparse start below a virtual lid at sparse_plate_height (no plate).
 // The stage hooks of a trial's options: progress, checkpoints (tagged with the stage and the
 // build) and, when opt.resume names this stage, the restored sim's book.
 template <int D>
@@ -89,6 +87,8 @@ StageHooks<D> stage_hooks(const TrialOptions& opt, const std::string& stage, She
   return h;
 }
 
+// Preparation. Shear: plate load p only. Riverbed: sedimentation at Sigma' = 0 (gravity only)
+// from the same sparse start below a virtual lid at sparse_plate_height (no plate).
 template <int D>
 Packing prepare_d(const Params& p, const TrialOptions& opt) {
   Rng rng(mix_seed({p.seed, static_cast<std::uint64_t>(D), static_cast<std::uint64_t>(p.L),

@@ -46,6 +46,19 @@ TEST(PackingBlob, ShearFromStoredPackingIsBitwiseTheSame) {
   EXPECT_EQ(without_wall(protocol::shear(p, *back)), without_wall(protocol::shear(p, k)));
 }
 
+// 3D: the plate's z offset travels too (format 2); before, a reused 3D packing sheared with the
+// plate lattice at z = 0 and gave another result than the fresh one.
+TEST(PackingBlob, ThreeDPackingKeepsThePlateZAndShearsTheSame) {
+  Params p = tiny(1);
+  p.dim = 3;
+  p.L = 4;
+  const protocol::Packing k = protocol::prepare(p);
+  ASSERT_NE(k.plate_z, 0.0);  // the plate drifts in z during the preparation
+  const protocol::Packing back = decode_packing(encode_packing(k), protocol::to_json(k.prep));
+  EXPECT_EQ(back.plate_z, k.plate_z);
+  EXPECT_EQ(without_wall(protocol::shear(p, back)), without_wall(protocol::shear(p, k)));
+}
+
 TEST(PackingBlob, RefusesForeignBytes) {
   const protocol::Packing k = protocol::prepare(tiny(0));
   auto blob = encode_packing(k);

@@ -9,11 +9,14 @@ namespace ys::campaign {
 namespace {
 
 // Layout (native byte order; the store is not meant to move between big- and little-endian
-// machines, and none is in sight): "YSPK", u32 format 1, i32 dim, i32 L, u64 n_grains,
-// f64 plate_x, f64 plate_y, f64 pos[n*dim], f64 diameter[n].
+// machines, and none is in sight): "YSPK", u32 format 2, i32 dim, i32 L, u64 n_grains,
+// f64 plate_x, f64 plate_y, f64 plate_z, f64 pos[n*dim], f64 diameter[n]. Format 1 lacked
+// plate_z, so a 3D packing read back had its plate lattice at z offset 0 instead of where the
+// preparation left it, and a reused 3D packing sheared differently from the fresh one; format-1
+// blobs still read, with plate_z = 0 (what they gave before).
 static_assert(std::endian::native == std::endian::little, "packing blobs assume little-endian");
 constexpr char kMagic[4] = {'Y', 'S', 'P', 'K'};
-constexpr std::uint32_t kFormat = 1;
+constexpr std::uint32_t kFormat = 2;
 
 template <class T>
 void put(std::vector<std::uint8_t>& out, const T& v) {
@@ -51,6 +54,7 @@ std::vector<std::uint8_t> encode_packing(const protocol::Packing& k) {
   put(out, static_cast<std::uint64_t>(k.n_grains()));
   put(out, k.plate_x);
   put(out, k.plate_y);
+  put(out, k.plate_z);
   for (double x : k.pos) put(out, x);
   for (double d : k.diameter) put(out, d);
   return out;
@@ -61,7 +65,8 @@ protocol::Packing decode_packing(const std::vector<std::uint8_t>& blob,
   Reader r{blob};
   char magic[4];
   for (char& c : magic) c = r.get<char>();
-  if (std::memcmp(magic, kMagic, 4) != 0 || r.get<std::uint32_t>() != kFormat)
+  const std::uint32_t format = std::memcmp(magic, kMagic, 4) == 0 ? r.get<std::uint32_t>() : 0;
+  if (format != 1 && format != kFormat)
     throw std::runtime_error("not a yieldscale packing blob (or another format version)");
   protocol::Packing k;
   k.dim = r.get<std::int32_t>();
@@ -69,6 +74,7 @@ protocol::Packing decode_packing(const std::vector<std::uint8_t>& blob,
   const auto n = r.get<std::uint64_t>();
   k.plate_x = r.get<double>();
   k.plate_y = r.get<double>();
+  if (format >= 2) k.plate_z = r.get<double>();
   if (blob.size() != r.at + 8 * n * static_cast<std::uint64_t>(k.dim + 1))
     throw std::runtime_error("packing blob has the wrong size");
   k.pos.resize(n * static_cast<std::uint64_t>(k.dim));

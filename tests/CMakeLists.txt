@@ -9,6 +9,7 @@ add_executable(test_engine
   protocol/test_trial.cpp
   protocol/test_riverbed.cpp
   protocol/test_checkpoint.cpp
+  protocol/test_incremental.cpp
   geometry/test_place_sparse.cpp
 )
 target_link_libraries(test_engine PRIVATE ys_engine GTest::gtest_main)

@@ -72,6 +72,7 @@ nlohmann::json scan_entry_json(const ScanEntry& e) {
           {"converged", ok},
           {"settled", ok && e.stable},
           {"settled_by_intersection", ok && e.settled_by_intersection},
+          {"started_at", v(e.started_at)},
           {"good", e.good}};
 }
 

@@ -38,6 +38,35 @@ ValueErr combine(const std::vector<ScanEntry>& entries, const std::vector<bool>&
   return r;
 }
 
+// A configuration's fit is self-consistent when it converged, its point selection settled, it
+// has dof >= 1 and its Sigma_c lies inside the sampled Sigma range.
+bool self_consistent(const ScanEntry& e, const std::vector<ScalingPoint>& pts) {
+  if (!e.fit.converged || !e.stable || e.fit.dof < 1) return false;
+  const auto [lo, hi] = std::minmax_element(pts.begin(), pts.end(), [](const auto& a, const auto& b) {
+    return a.sigma < b.sigma;
+  });
+  return e.fit.p.sigma_c >= lo->sigma && e.fit.p.sigma_c <= hi->sigma;
+}
+
+bool better_fixed_point(const ScanEntry& t, const ScanEntry& best,
+                        const std::vector<ScalingPoint>& pts) {
+  if (!self_consistent(best, pts)) return true;
+  if (t.fit.dof != best.fit.dof) return t.fit.dof > best.fit.dof;
+  return t.fit.chi2 < best.fit.chi2;
+}
+
+// The sampled Sigma values, nearest to the global centre first (the start of the fixed-point
+// search of a window the global centre leaves without a self-consistent fit).
+std::vector<double> centre_candidates(const std::vector<ScalingPoint>& pts, double sc0) {
+  std::set<double> s;
+  for (const auto& q : pts) s.insert(q.sigma);
+  std::vector<double> c(s.begin(), s.end());
+  std::stable_sort(c.begin(), c.end(), [sc0](double a, double b) {
+    return std::abs(a - sc0) < std::abs(b - sc0);
+  });
+  return c;
+}
+
 }  // namespace
 
 std::vector<std::size_t> select_points(const std::vector<ScalingPoint>& pts, double sigma_c,
@@ -133,8 +162,22 @@ std::vector<ScanEntry> fss_scan(const std::vector<ScalingPoint>& pts, const Scan
   if (sizes.size() < 2) return out;
   sizes.erase(std::prev(sizes.end()));  // L_min must leave at least 2 sizes
   const double sc0 = scan_centre(pts, opt);
+  const std::vector<double> starts = centre_candidates(pts, sc0);
   for (int L_min : sizes) {
-    for (double x_max : opt.x_max) out.push_back(fit_configuration(pts, x_max, L_min, sc0, opt));
+    for (double x_max : opt.x_max) {
+      ScanEntry e = fit_configuration(pts, x_max, L_min, sc0, opt);
+      if (!self_consistent(e, pts)) {
+        // The global centre gives this window no self-consistent fit (too few points around it,
+        // no convergence, or a selection that never settled): search the window's fixed points
+        // from every sampled Sigma and keep the one with the most dof, then the lowest chi2.
+        for (double c : starts) {
+          ScanEntry t = fit_configuration(pts, x_max, L_min, c, opt);
+          t.started_at = c;
+          if (self_consistent(t, pts) && better_fixed_point(t, e, pts)) e = std::move(t);
+        }
+      }
+      out.push_back(std::move(e));
+    }
   }
   return out;
 }

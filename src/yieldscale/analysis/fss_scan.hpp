@@ -24,6 +24,9 @@ struct ScanEntry {
   bool stable = false;                // the selected set stopped changing within max_iterations
   bool settled_by_intersection = false;  // it oscillated; the common points settled (below)
   std::vector<std::size_t> selected;  // indices into the points given to the scan
+  // The Sigma_c the selection started from when it was not the scan's centre (fss_scan's
+  // fixed-point search); NaN when it was.
+  double started_at = kNaN;
 };
 
 // Points with L >= L_min and |Sigma - Sigma_c|/Sigma_c <= x_max (boundary included).
@@ -44,6 +47,11 @@ ScanEntry fit_configuration(const std::vector<ScalingPoint>& pts, double x_max, 
 
 // Every X_max in opt.x_max and every L_min that leaves at least 2 sizes. The initial Sigma_c
 // of every configuration comes from one fit to all the points (the best-determined estimate).
+// A configuration that this centre leaves without a self-consistent fit (converged, settled,
+// dof >= 1, Sigma_c inside the sampled range) starts again from every sampled Sigma, nearest
+// the centre first, and keeps the self-consistent fit with the most dof, then the lowest chi2:
+// over a wide Sigma range the cubic-log model fitted to all points can put the centre at the
+// range's edge (seen on results/repro-2d), where no window has enough points.
 std::vector<ScanEntry> fss_scan(const std::vector<ScalingPoint>& pts, const ScanOptions& opt);
 
 // The initial Sigma_c of fss_scan: the fit to all points, or the grid start's when that fit

@@ -143,6 +143,9 @@ std::vector<KeySpec> make_keys() {
                                 "shear strain at which a trial is censored [10]"),
                        "a packing still flowing after 1e4 strains has yielded; a larger cap "
                        "only costs time"));
+  k.push_back(real_key("sigma_step", &Params::sigma_step, 0.0, 10.0, false, false,
+                       "incremental protocol: Sigma raised from 0 in steps of this size, each run "
+                       "to MS, strain summed (paper Sec. II); 0 = Sigma applied at once [0]"));
   k.push_back(narrowed(real_key("t_max", &Params::t_max, 0.0, 1e9, true, false,
                                 "simulated time per stage at which a trial is censored"),
                        "1e9 is ~3e11 steps at the default dt (weeks of one core); beyond it "
@@ -284,6 +287,11 @@ void validate(const Params& p, const std::string& where) {
         "{}: key 'fluid_height' = {} applies only to geometry = 'riverbed' (this is '{}'; the "
         "shear geometries have no fluid)",
         where, fmt_num(p.fluid_height), p.geometry));
+  if (p.riverbed() && p.sigma_step != 0.0)
+    throw ConfigError(fmt::format(
+        "{}: key 'sigma_step' = {} applies only to geometry = 'shear' (the riverbed's stress "
+        "is applied at once)",
+        where, fmt_num(p.sigma_step)));
   // A boundary lattice must stop grains passing through it: the gap between neighbouring
   // particles (2D) or the hole of a square cell (3D, diagonal) smaller than a small grain.
   for (auto [key, s] : {std::pair{"plate_spacing", p.plate_spacing_effective()},

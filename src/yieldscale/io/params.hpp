@@ -34,6 +34,9 @@ struct Params {
   double dt_frac = 0.05;                // dt = dt_frac * t_c, t_c = pi sqrt(m_eff/K), small pair
   double gamma_max = 10.0;              // censor the shear stage at this strain (riverbed: at
                                         // this mean grain displacement delta, units D)
+  double sigma_step = 0.0;              // 0: Sigma applied in one step (the default); > 0: the
+                                        // paper's incremental protocol, Sigma raised from 0 in
+                                        // steps of this size, each run to MS, strain summed
   double t_max = 1e6;                   // censor any stage at this simulated time
   long long max_steps = 0;              // censor any stage after this many steps (0: no limit)
   double max_wall_s = 0.0;              // censor any stage after this wall time (0: no limit;

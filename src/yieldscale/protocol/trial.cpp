@@ -147,6 +147,52 @@ void write_snapshot(const std::string& stem, const ShearSim<D>& sim, const Param
   io::write_lammps_data<D>(stem + ".data", sim.system(), sim.plate());
 }
 
+// The paper's incremental protocol (Sec. II: "similar results when Sigma is increased
+// incrementally in small steps, and the total strain is integrated"): the load goes from 0 to
+// Sigma in steps of sigma_step, each step runs to MS from the previous MS state, and the strain
+// of each step (plate displacement over the step's mean height) is summed into `gamma`; the sum
+// is what gamma_max censors. A step that does not reach MS ends the trial. The stage result
+// counts steps, time and builds over all steps; checkpoints are not taken (a killed trial
+// reruns from its packing).
+template <int D>
+StageResult shear_incremental(ShearSim<D>& sim, const Params& p, StageHooks<D> hooks,
+                              double& gamma) {
+  if (hooks.resume)
+    throw io::ConfigError("a checkpoint cannot resume an incremental (sigma_step > 0) trial");
+  hooks.checkpoint = {};
+  const StageLimits lim = stage_limits(p, true);
+  const long n_steps = std::max(1L, static_cast<long>(std::ceil(p.sigma / p.sigma_step - 1e-9)));
+  StageResult total;
+  double inertial_sum = 0.0, wall = 0.0;
+  long builds = 0;
+  gamma = 0.0;
+  for (long k = 1; k <= n_steps; ++k) {
+    const double s_k = k == n_steps ? p.sigma : static_cast<double>(k) * p.sigma_step;
+    sim.plate().set_load(s_k * 1.0, 1.0, p.boundary_area());
+    const double xk = sim.plate().x[0], yk = sim.plate().x[1], before = gamma;
+    auto strain = [xk, yk, before](const ShearSim<D>& s) { return before + plate_strain(s, xk, yk); };
+    StageResult r = run_to_ms<D>(sim, lim, strain, hooks);
+    gamma = strain(sim);
+    inertial_sum += r.mean_inertial * static_cast<double>(r.steps);  // r.steps: the sim's total
+    builds += r.neighbor_builds;
+    wall += r.wall_s;
+    total.max_inertial = std::max(total.max_inertial, r.max_inertial);
+    total.outcome = r.outcome;
+    total.reason = r.outcome == Outcome::ms
+                       ? r.reason
+                       : fmt::format("{} (at Sigma = {:g}, step {} of {})", r.reason, s_k, k, n_steps);
+    total.steps = r.steps;
+    total.time = r.time;
+    total.grain_residual = r.grain_residual;
+    total.plate_residual = r.plate_residual;
+    if (r.outcome != Outcome::ms) break;
+  }
+  total.neighbor_builds = builds;
+  total.wall_s = wall;
+  total.mean_inertial = total.steps > 0 ? inertial_sum / static_cast<double>(total.steps) : 0.0;
+  return total;
+}
+
 template <int D>
 TrialResult shear_d(const Params& p, const Packing& k, const TrialOptions& opt) {
   TrialResult r;
@@ -210,7 +256,12 @@ TrialResult shear_d(const Params& p, const Packing& k, const TrialOptions& opt) 
     };
   for (long e : {profile_every, snap_every, thermo_every})
     if (e > 0) hooks.every_steps = hooks.every_steps > 0 ? std::gcd(hooks.every_steps, e) : e;
-  r.shear = run_to_ms<D>(sim, stage_limits(p, true), strain, hooks);
+  if (p.sigma_step > 0.0) {
+    r.shear = shear_incremental<D>(sim, p, hooks, r.gamma_ms);
+  } else {
+    r.shear = run_to_ms<D>(sim, stage_limits(p, true), strain, hooks);
+    r.gamma_ms = strain(sim);
+  }
   if (thermo) {
     if (thermo_every > 0 && sim.steps() % thermo_every != 0)
       std::fputs(thermo_row(sim, p, strain(sim)).c_str(), thermo);  // the last step
@@ -221,7 +272,6 @@ TrialResult shear_d(const Params& p, const Packing& k, const TrialOptions& opt) 
   r.reason = r.shear.reason;
   r.y_final = packing_height(sim, p);
   r.plate_dx = sim.plate().x[0] - x0;  // riverbed: 0 (no plate)
-  r.gamma_ms = strain(sim);
   if (!river) r.flow_profile = profile.to_json(sim.time(), r.plate_dx);
   if (opt.measure && r.outcome == Outcome::ms) r.micro_final = measure_state<D>(sim, p);
   if (!stem.empty()) write_snapshot<D>(stem + "_final", sim, p, to_string(r.outcome));

@@ -1,0 +1,215 @@
+#!/usr/bin/python3
+"""Robustness of the gamma_ms ensemble at one near-critical point (issue #14, docs/validation.md
+"Robustness"): the same trial indices run with one key changed at a time against the defaults.
+
+    validation/robustness_study.py [--ys build/yieldscale] [--dim 2] [--L 10] [--sigma 0.11]
+        [--trials 100] [--jobs 2] [--tables dt,damping,stiffness,drag,cap,protocol]
+
+Tables (each row one setting; the default setting is the reference row of every table):
+  dt         dt_frac 0.025 / 0.05 / 0.1 (a larger step with the same ensemble halves the cost)
+  damping    Gamma 3 / 5 / 8
+  stiffness  kappa 200 / 1000 / 5000
+  drag       drag_scaling uniform / mass
+  cap        gamma_max 1 / 3 / 10: the censoring-aware estimates (exponential MLE, Kaplan-Meier
+             restricted mean and median) and the cost; same packings as the default
+  protocol   Sigma applied at once / raised in steps of 0.01 (sigma_step, the paper's
+             incremental protocol); same packings
+Every row gives n, MS / censored / failed counts, the exponential MLE mean with its standard
+error, the Kaplan-Meier median, z of the MLE mean against the default row, the two-sample
+Kolmogorov-Smirnov p against the default row (on gamma_ms, censored values as stored, so only
+where neither row is censored it is exact), the shear stage's inertial number (mean over trials
+of the time-averaged I, and the largest I seen) and the CPU seconds per trial.
+Writes validation/results/robustness_<dim>d_L<L>_S<sigma>.{md,json} (--out to change). Settings
+that change the preparation (dt_frac, Gamma, kappa, drag_scaling) give other packings: those rows
+compare ensembles, not trials. Results of a run are cached in the JSON: a rerun only runs rows
+that are missing (--fresh to rerun all).
+"""
+import argparse
+import json
+import math
+import os
+import subprocess
+import sys
+import time
+from concurrent.futures import ThreadPoolExecutor
+
+TABLES = {
+    "dt": ("dt_frac", [0.025, 0.05, 0.1], 0.05),
+    "damping": ("Gamma", [3, 5, 8], 5),
+    "stiffness": ("kappa", [200, 1000, 5000], 1000),
+    "drag": ("drag_scaling", ["uniform", "mass"], "uniform"),
+    "cap": ("gamma_max", [1, 3, 10], 10),
+    "protocol": ("sigma_step", [0, 0.01], 0),
+}
+
+
+def run_one(ys, base, key, value, trial):
+    cmd = [ys, "trial", "--quiet"] + base + ["--trial", str(trial), f"--{key}", str(value)]
+    out = subprocess.run(cmd, capture_output=True, text=True)
+    if out.returncode not in (0, 1):
+        raise RuntimeError(f"{' '.join(cmd)} failed: {out.stderr.strip()}")
+    j = json.loads(out.stdout)
+    return {"trial": trial, "status": j["status"], "gamma_ms": j["gamma_ms"],
+            "wall_s": j["wall_s"], "steps": j["prepare"]["steps"] + j["shear"]["steps"],
+            "shear_steps": j["shear"]["steps"], "mean_inertial": j["shear"]["mean_inertial"],
+            "max_inertial": j["shear"]["max_inertial"]}
+
+
+def km(values, censored):
+    """Kaplan-Meier: median and the restricted mean (area under S up to the largest value)."""
+    pts = sorted(zip(values, censored))
+    n = len(pts)
+    s, t_prev, area, median = 1.0, 0.0, 0.0, float("nan")
+    at_risk = n
+    i = 0
+    while i < n:
+        t = pts[i][0]
+        d = c = 0
+        while i < n and pts[i][0] == t:
+            d += not pts[i][1]
+            c += pts[i][1]
+            i += 1
+        area += s * (t - t_prev)
+        t_prev = t
+        if d:
+            s *= 1.0 - d / at_risk
+            if math.isnan(median) and s <= 0.5:
+                median = t
+        at_risk -= d + c
+    return median, area
+
+
+def ks_p(a, b):
+    """Two-sample Kolmogorov-Smirnov: asymptotic p-value (Kolmogorov distribution)."""
+    a, b = sorted(a), sorted(b)
+    na, nb = len(a), len(b)
+    if na == 0 or nb == 0:
+        return float("nan")
+    i = j = 0
+    d = 0.0
+    while i < na and j < nb:
+        x = min(a[i], b[j])
+        while i < na and a[i] == x:
+            i += 1
+        while j < nb and b[j] == x:
+            j += 1
+        d = max(d, abs(i / na - j / nb))
+    ne = na * nb / (na + nb)
+    lam = (math.sqrt(ne) + 0.12 + 0.11 / math.sqrt(ne)) * d
+    p = 2.0 * sum((-1) ** (k - 1) * math.exp(-2.0 * k * k * lam * lam) for k in range(1, 101))
+    return min(1.0, max(0.0, p))
+
+
+def summarize(rows):
+    ok = [r for r in rows if r["status"] != "failed"]
+    g = [r["gamma_ms"] for r in ok]
+    cens = [r["status"] == "censored" for r in ok]
+    n_ms = sum(r["status"] == "ms" for r in rows)
+    mle = sum(g) / n_ms if n_ms else float("nan")
+    med, rmean = km(g, cens) if g else (float("nan"), float("nan"))
+    return {"n": len(rows), "n_ms": n_ms, "n_censored": sum(cens),
+            "n_failed": len(rows) - len(ok), "mean_mle": mle,
+            "sem_mle": mle / math.sqrt(n_ms) if n_ms else float("nan"),
+            "km_median": med, "km_rmean": rmean,
+            "mean_inertial": sum(r["mean_inertial"] for r in ok) / max(len(ok), 1),
+            "max_inertial": max((r["max_inertial"] for r in ok), default=float("nan")),
+            "cpu_s_per_trial": sum(r["wall_s"] for r in rows) / max(len(rows), 1),
+            "steps_per_trial": sum(r["steps"] for r in rows) / max(len(rows), 1)}
+
+
+def fmt(x, spec=".4g"):
+    return "–" if x is None or (isinstance(x, float) and math.isnan(x)) else format(x, spec)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
+    ap.add_argument("--ys", default="build/yieldscale")
+    ap.add_argument("--dim", type=int, default=2)
+    ap.add_argument("--L", type=int, default=10)
+    ap.add_argument("--sigma", type=float, default=0.11)
+    ap.add_argument("--trials", type=int, default=100)
+    ap.add_argument("--seed", type=int, default=1)
+    ap.add_argument("--jobs", type=int, default=os.cpu_count())
+    ap.add_argument("--tables", default=",".join(TABLES))
+    ap.add_argument("--out", default=None)
+    ap.add_argument("--fresh", action="store_true")
+    a = ap.parse_args()
+    tables = [t.strip() for t in a.tables.split(",") if t.strip()]
+    for t in tables:
+        if t not in TABLES:
+            sys.exit(f"robustness_study: unknown table '{t}' (allowed: {', '.join(TABLES)})")
+    stem = a.out or f"validation/results/robustness_{a.dim}d_L{a.L}_S{a.sigma:g}"
+    base = ["--dim", str(a.dim), "--L", str(a.L), "--sigma", repr(a.sigma), "--seed", str(a.seed)]
+    cache = {}
+    if os.path.exists(stem + ".json") and not a.fresh:
+        old = json.load(open(stem + ".json"))
+        if old.get("base") == base and old.get("trials") == a.trials:
+            cache = old.get("raw", {})
+    # Every distinct setting once: the default row is shared by all tables.
+    settings = []
+    for t in tables:
+        key, values, _ = TABLES[t]
+        for v in values:
+            settings.append((key, v))
+    default_id = "default"
+    ids = {}
+    for key, v in settings:
+        is_default = any(TABLES[t][0] == key and TABLES[t][2] == v for t in TABLES)
+        ids[(key, v)] = default_id if is_default else f"{key}={v}"
+    todo = sorted({ids[s] for s in settings} - set(cache), key=lambda s: s != default_id)
+    t0 = time.time()
+    total = len(todo) * a.trials
+    done = 0
+    with ThreadPoolExecutor(max_workers=a.jobs) as pool:
+        for sid in todo:
+            key, v = ("dt_frac", 0.05) if sid == default_id else sid.split("=", 1)
+            futs = [pool.submit(run_one, a.ys, base, key, v, t) for t in range(a.trials)]
+            rows = []
+            for fu in futs:
+                rows.append(fu.result())
+                done += 1
+                el = time.time() - t0
+                print(f"\rrobustness: {done}/{total} trials ({sid}), {60 * done / el:.1f}/min, "
+                      f"{el / done * (total - done):.0f} s left   ", end="", file=sys.stderr)
+            cache[sid] = rows
+            json.dump({"base": base, "trials": a.trials, "raw": cache}, open(stem + ".json", "w"))
+    print(file=sys.stderr)
+
+    ref = summarize(cache[default_id])
+    ref_g = [r["gamma_ms"] for r in cache[default_id] if r["status"] != "failed"]
+    lines = [f"# Robustness at {a.dim}D, L = {a.L}, Sigma = {a.sigma:g} ({a.trials} trials per row, "
+             f"seed {a.seed}; `{' '.join(['validation/robustness_study.py'] + sys.argv[1:])}`)", ""]
+    summary = {}
+    for t in tables:
+        key, values, dflt = TABLES[t]
+        lines += [f"## {t}: {key}", "",
+                  f"| {key} | MS / cens / failed | <gamma_ms> (MLE) | KM median | z vs default | "
+                  "KS p | mean I | max I | CPU s/trial |",
+                  "|---|---|---|---|---|---|---|---|---|"]
+        for v in values:
+            sid = ids[(key, v)]
+            s = summarize(cache[sid])
+            g = [r["gamma_ms"] for r in cache[sid] if r["status"] != "failed"]
+            if sid == default_id:
+                z, p = float("nan"), float("nan")
+            else:
+                z = (s["mean_mle"] - ref["mean_mle"]) / math.hypot(s["sem_mle"], ref["sem_mle"])
+                p = ks_p(g, ref_g)
+            s["z"], s["ks_p"] = z, p
+            summary[sid] = s
+            mark = " (default)" if sid == default_id else ""
+            lines.append(f"| {v}{mark} | {s['n_ms']} / {s['n_censored']} / {s['n_failed']} | "
+                         f"{fmt(s['mean_mle'])} ± {fmt(s['sem_mle'], '.2g')} | {fmt(s['km_median'])} | "
+                         f"{fmt(z, '+.2f')} | {fmt(p, '.3f')} | {fmt(s['mean_inertial'], '.2e')} | "
+                         f"{fmt(s['max_inertial'], '.2e')} | {fmt(s['cpu_s_per_trial'], '.3g')} |")
+        lines.append("")
+    md = "\n".join(lines)
+    print(md)
+    open(stem + ".md", "w").write(md + "\n")
+    json.dump({"base": base, "trials": a.trials, "summary": summary, "raw": cache},
+              open(stem + ".json", "w"))
+    print(f"robustness: written {stem}.md and {stem}.json ({time.time() - t0:.0f} s)", file=sys.stderr)
+
+
+if __name__ == "__main__":
+    main()

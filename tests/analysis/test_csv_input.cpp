@@ -49,8 +49,11 @@ TEST(CsvInput, BadRowsNameFileLineColumnAndValue) {
   EXPECT_EQ(error_of(write("ys_csv_b1.csv", head + "2,10,0.1,0.5,0\n2,ten,0.1,0.5,0\n")),
             std::filesystem::temp_directory_path().string() +
                 "/ys_csv_b1.csv:3: column 'L' = 'ten' is not allowed (allowed: integer, 2 <= L <= 1000000)");
-  EXPECT_NE(error_of(write("ys_csv_b2.csv", head + "2,10,0.1,-1,0\n")).find(":2: column 'gamma_ms' = '-1'"),
+  // A censored trial stopped at a negative strain is impossible; an MS trial's strain may be
+  // negative (a plate that settled backwards: results/repro-2d has one at -0.0047).
+  EXPECT_NE(error_of(write("ys_csv_b2.csv", head + "2,10,0.1,-1,1\n")).find(":2: column 'gamma_ms' = '-1'"),
             std::string::npos);
+  EXPECT_EQ(error_of(write("ys_csv_b2n.csv", head + "2,10,0.1,-0.0047,0\n")), "no error");
   EXPECT_NE(error_of(write("ys_csv_b3.csv", head + "2,10,0.1,nan,0\n")).find("column 'gamma_ms' = 'nan'"),
             std::string::npos);
   EXPECT_NE(error_of(write("ys_csv_b4.csv", head + "2,10,0.1,0.5,maybe\n")).find("column 'censored' = 'maybe'"),

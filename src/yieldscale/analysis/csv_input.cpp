@@ -115,11 +115,14 @@ std::vector<TrialRecord> read_trials_csv(const std::string& path) {
     const auto sigma = to_real(fields[col.at("sigma")]);
     if (!sigma || !std::isfinite(*sigma) || *sigma < 0.0) throw bad("sigma", "finite real >= 0");
     r.sigma = *sigma;
+    // An MS trial's strain may be slightly negative (a plate that settled backwards; the
+    // campaign store keeps such trials), a censored trial's is where it was stopped, >= 0.
     const auto g = to_real(fields[col.at("gamma_ms")]);
-    if (!g || !std::isfinite(*g) || *g < 0.0) throw bad("gamma_ms", "finite real >= 0");
+    if (!g || !std::isfinite(*g)) throw bad("gamma_ms", "finite real (>= 0 when censored)");
     r.gamma = *g;
     const std::string& c = fields[col.at("censored")];
     if (c == "1" || c == "true" || c == "True" || c == "TRUE") {
+      if (*g < 0.0) throw bad("gamma_ms", "finite real (>= 0 when censored)");
       r.status = TrialStatus::censored;
     } else if (c == "0" || c == "false" || c == "False" || c == "FALSE") {
       r.status = TrialStatus::ms;

@@ -4,6 +4,7 @@ include(GoogleTest)
 # Engine unit and physics tests (fast; label engine).
 add_executable(test_engine
   contact/test_linear_spring.cpp
+  contact/test_engine_kernel.cpp
   neighbor/test_neighbor_list.cpp
   dynamics/test_energy.cpp
   protocol/test_trial.cpp

@@ -3,7 +3,9 @@
 // 2 % in y so that the per-grain net forces are large) is exported with io::write_lammps_data.
 //  * Forces, `run 0`: the per-atom forces compared are the engine kernel's (the ShearSim the
 //    packing is loaded into evaluates them with contact/pair_kernel.hpp, passes A and B, as in a
-//    trial); per-contact forces and the virial are the measurement room's (measure::
+//    trial), at every vector width this CPU runs and with both pass-A paths (fused, batched:
+//    ShearSim::set_simd, set_pass_a, forces recomputed through save/restore), each compared with
+//    LAMMPS; per-contact forces and the virial are the measurement room's (measure::
 //    find_contacts, compute_microstructure). The masses LAMMPS assigns from the data file
 //    (atom_style sphere density) must equal the engine's.
 //    - pair_style granular, normal hooke with k_n = K / D_ij per type pair, no damping, no
@@ -30,7 +32,7 @@
 #include <sstream>
 
 #include "prepared_sim.hpp"
-#include "yieldscale/contact/pair_forces.hpp"
+#include "yieldscale/contact/spring_law_batch.hpp"
 #include "yieldscale/io/snapshot_lammps.hpp"
 #include "yieldscale/measure/microstructure.hpp"
 #include "yieldscale/protocol/shear_sim.hpp"
@@ -210,12 +212,29 @@ void compare(const Params& p, const System<D>& sys0, const dynamics::Plate<D>& p
       ASSERT_NE(it, r.pair_force.end()) << "pair " << i << " " << j;
       for (int a = 0; a < D; ++a) dpair = std::max(dpair, std::abs(it->second[a] - s * q.f[a]));
     }
-  // Per atom (grains and boundary particles).
+  // Per atom (grains and boundary particles): the engine kernel's forces, as the trial's sim has
+  // them and again at every width and pass-A path (the grain order is the same: the sim's sort
+  // of its own sorted positions is the identity).
   double datom = 0.0, fatom = 0.0;
-  for (std::size_t i = 0; i < sys.size(); ++i)
-    for (int a = 0; a < D; ++a) {
-      datom = std::max(datom, std::abs(r.f.at(static_cast<long>(i) + 1)[a] - sys.force[i][a]));
-      fatom = std::max(fatom, std::abs(sys.force[i][a]));
+  auto per_atom = [&](const System<D>& s) {
+    ASSERT_EQ(s.size(), sys.size());
+    for (std::size_t i = 0; i < s.size(); ++i)
+      for (int a = 0; a < D; ++a) {
+        datom = std::max(datom, std::abs(r.f.at(static_cast<long>(i) + 1)[a] - s.force[i][a]));
+        fatom = std::max(fatom, std::abs(s.force[i][a]));
+      }
+  };
+  per_atom(sys);
+  int engine_runs = 1;
+  for (auto w : {contact::SimdWidth::sse2, contact::SimdWidth::avx2, contact::SimdWidth::avx512})
+    for (auto path : {contact::PassA::fused, contact::PassA::batched}) {
+      if (!contact::simd_supported(w)) continue;
+      protocol::ShearSim<D> s(p, sys, plate);
+      s.set_simd(w);
+      s.set_pass_a(path);
+      s.restore(s.save());  // forces of the same state, with this width and path
+      per_atom(s.system());
+      ++engine_runs;
     }
   // Virial: LAMMPS W_ab = P_ab * vol = sum_pairs r_a f_b = V sigma_all_ab.
   const int idx[6][2] = {{0, 0}, {1, 1}, {2, 2}, {0, 1}, {0, 2}, {1, 2}};
@@ -228,8 +247,9 @@ void compare(const Params& p, const System<D>& sys0, const dynamics::Plate<D>& p
     wscale = std::max(wscale, std::abs(ours));
   }
   std::printf("[ %s ] contacts %zu  max|dF_pair|/Fmax %.3e  max|dF_atom|/Fmax %.3e (max atom "
-              "force %.3e)  max|dW|/Wmax %.3e\n",
-              tag.c_str(), n_c, dpair / fscale, datom / fscale, fatom, dvir / wscale);
+              "force %.3e; engine kernel at %d widths/paths)  max|dW|/Wmax %.3e\n",
+              tag.c_str(), n_c, dpair / fscale, datom / fscale, fatom, engine_runs,
+              dvir / wscale);
   EXPECT_LT(dpair / fscale, tol);
   EXPECT_LT(datom / fscale, tol);
   EXPECT_LT(dvir / wscale, tol);

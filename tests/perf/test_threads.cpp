@@ -128,5 +128,43 @@ void pass_a_shear_case(int L) {
 TEST(PassA, Shear2DBatchedAndFusedBitwiseIdentical) { pass_a_shear_case<2>(6); }
 TEST(PassA, Shear3DBatchedAndFusedBitwiseIdentical) { pass_a_shear_case<3>(5); }
 
+// Every law (contact_law) through the whole engine at every vector width this CPU runs
+// (ShearSim::set_simd): the batched stage at each width, the fused loop, and 2 threads, all
+// bitwise the same shear trajectory from an MS packing prepared with that law.
+template <int D>
+void widths_case(const char* law, int L) {
+  Params p;
+  p.dim = D;
+  p.L = L;
+  p.seed = 79;
+  p.f_tol = 1e-3;
+  p.contact_law = law;
+  const protocol::Packing k = protocol::prepare(p);
+  ASSERT_EQ(k.prep.outcome, protocol::Outcome::ms) << k.prep.reason;
+  auto ref = protocol::make_sim<D>(p, k, 0.1);
+  ref.set_pass_a(contact::PassA::fused);
+  for (int s = 0; s < 1500; ++s) ref.step();
+  int checked = 0;
+  for (auto w : {contact::SimdWidth::sse2, contact::SimdWidth::avx2, contact::SimdWidth::avx512}) {
+    if (!contact::simd_supported(w)) continue;
+    SCOPED_TRACE(::testing::Message() << law << " " << contact::simd_name(w));
+    auto b = protocol::make_sim<D>(p, k, 0.1);
+    b.set_simd(w);
+    b.set_pass_a(contact::PassA::batched);
+    if (w == contact::SimdWidth::avx2) b.set_threads(2);
+    ASSERT_EQ(b.simd(), w);
+    ASSERT_TRUE(b.pass_a_batched());
+    for (int s = 0; s < 1500; ++s) b.step();
+    expect_identical(ref, b);
+    ++checked;
+  }
+  EXPECT_GE(checked, 1);
+}
+
+TEST(Widths, Linear2D) { widths_case<2>("linear", 6); }
+TEST(Widths, Linear3D) { widths_case<3>("linear", 4); }
+TEST(Widths, Hertz2D) { widths_case<2>("hertz", 6); }
+TEST(Widths, Hertz3D) { widths_case<3>("hertz", 4); }
+
 }  // namespace
 }  // namespace ys

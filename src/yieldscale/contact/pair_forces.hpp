@@ -7,12 +7,22 @@
 #include <cmath>
 #include <concepts>
 
+#include "yieldscale/contact/contact_law.hpp"
+#include "yieldscale/contact/simd.hpp"
 #include "yieldscale/neighbor/neighbor_list.hpp"
 
 namespace ys::contact {
 
+// A contact law (contact/linear_spring.hpp is the model): F/r written once as a member template
+// f_over_r(r, 1/D_ij) over double and the vector types of contact/simd.hpp (so that the engine's
+// kernel instantiates it at every width, contact/pair_kernel.hpp), force_over_r(r, D_ij) =
+// f_over_r(r, 1/D_ij), and the pair energy.
 template <class Law>
 concept PairLaw = requires(const Law& law, double r, double dij) {
+  { law.template f_over_r<double>(r, 1.0 / dij) } -> std::same_as<double>;
+#if defined(__SSE2__)
+  { law.template f_over_r<simd::D2>(simd::D2(r), simd::D2(dij)) } -> std::same_as<simd::D2>;
+#endif
   { law.force_over_r(r, dij) } -> std::convertible_to<double>;
   { law.energy(r, dij) } -> std::convertible_to<double>;
 };
@@ -41,7 +51,7 @@ inline Vec<D> row_force(std::size_t i, const Vec<D>* pos, const double* dia, Vec
     const double dij = 0.5 * (di + dia[j]);
     if (r2 >= dij * dij) continue;
     const double r = std::sqrt(r2);
-    const Vec<D> f = d * law.force_over_r(r, dij);  // force on j
+    const Vec<D> f = d * law.f_over_r(r, 1.0 / dij);  // force on j (= force_over_r(r, dij))
     fi -= f;
     frc[j] += f;
     const double ratio2 = r2 / (dij * dij);
@@ -68,6 +78,14 @@ ContactStats compute_contact_forces(System<D>& sys, const neighbor::NeighborList
                                     min_ratio2, &st);
   st.min_gap_ratio = std::sqrt(min_ratio2);
   return st;
+}
+
+// The same for the law chosen at run time (contact_law; ShearSim::law()).
+template <bool WithEnergy = false, int D>
+ContactStats compute_contact_forces(System<D>& sys, const neighbor::NeighborList<D>& nl,
+                                    const ContactLaw& law) {
+  return std::visit(
+      [&](const auto& l) { return compute_contact_forces<WithEnergy>(sys, nl, l); }, law);
 }
 
 }  // namespace ys::contact

@@ -4,14 +4,21 @@
 // rebuilds: the row i, D_ij^2 and 1/D_ij (no per-step division by D_ij, no gather of the
 // diameters), and the reverse index (CSR over j of the pairs (i, j), in pair order).
 //
-// Pass A (evaluate): for every pair the force on j, d * K (1/r - 1/D_ij) with d = (x_j - x_i) +
-// shift (LinearSpring::force_over_r_inv: bitwise force_over_r), zero for non-contacts; flat over
+// The kernel is generic in the contact law: evaluate() takes any PairLaw (contact/pair_forces.hpp;
+// ShearSim passes the one contact_law names) and calls its f_over_r, written once over the
+// vector types of contact/simd.hpp, at the SSE2 width of the fused loop, at the width of the
+// batched stage and in the scalar tails: the same law, the same IEEE operations everywhere.
+//
+// Pass A (evaluate): for every pair the force on j, d * law.f_over_r(r, 1/D_ij) with
+// d = (x_j - x_i) + shift (bitwise the reference loop's d * law.force_over_r(r, D_ij)), zero for
+// non-contacts; flat over
 // the pairs, branchless (no mispredicted contact test, no row-end exits), two pairs at a time
 // with SSE2 (sqrtpd, divpd: correctly rounded, so SSE2 and scalar lanes agree bitwise). Pure
 // stores: no read-modify-write of forces, hence no store-to-load chains between pairs.
-// In cache (n <= in_cache_max) on a CPU with AVX2 or AVX-512, pass A runs batched instead: the
-// separations of 256 pairs are gathered first, then f/r of the batch is one contiguous pass at the
-// widest vector width (spring_law_batch.hpp), then d f is stored. The same IEEE operations on the
+// In cache (n <= in_cache_max) with a width (set_simd; default simd_default(): the CPU's widest,
+// or YS_SIMD) of AVX2 or AVX-512, pass A runs batched instead: the separations of 256 pairs are
+// gathered first, then f/r of the batch is one contiguous pass at that width
+// (spring_law_batch.hpp), then d f is stored. The same IEEE operations on the
 // same numbers, so the forces are bitwise those of the fused loop (tests/contact, tests/perf).
 // Pass B (sum_forces): particle i sums its reverse entries (+f, pair order) and, apart, its own
 // row (0 - f ...), and adds the two. Both passes split over threads without changing a single
@@ -23,7 +30,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "yieldscale/contact/linear_spring.hpp"
+#include "yieldscale/contact/pair_forces.hpp"  // PairLaw
+#include "yieldscale/contact/simd.hpp"
 #include "yieldscale/contact/spring_law_batch.hpp"
 #include "yieldscale/neighbor/neighbor_list.hpp"
 
@@ -53,7 +61,7 @@ class PairKernel {
                int threads) {
     const std::size_t m = nl.n_pairs();
     prefetch_ = n > in_cache_max;
-    batched_ = path_ == PassA::automatic ? n <= in_cache_max && simd_width() != SimdWidth::sse2
+    batched_ = path_ == PassA::automatic ? n <= in_cache_max && simd_ != SimdWidth::sse2
                                          : path_ == PassA::batched;
     row_.resize(m);
     dij2_.resize(m);
@@ -104,7 +112,8 @@ class PairKernel {
 
   // Pass A: the force on j of every pair into pair_force() (0 for non-contacts), parallel over
   // pairs with threads > 1. Returns the smallest r/D_ij over contacts (1 if none).
-  double evaluate(const Vec<D>* pos, const neighbor::NeighborList<D>& nl, const LinearSpring& law,
+  template <PairLaw Law>
+  double evaluate(const Vec<D>* pos, const neighbor::NeighborList<D>& nl, const Law& law,
                   int threads) {
     const long m = static_cast<long>(nl.n_pairs());
     if (threads <= 1) return run(pos, nl, law, 0, m);
@@ -126,14 +135,19 @@ class PairKernel {
 
   // Pass A over pairs [b, e) only (one thread; ShearSim interleaves it with pass B by blocks of
   // rows so the pair forces are summed while still in cache).
-  double evaluate_pairs(const Vec<D>* pos, const neighbor::NeighborList<D>& nl,
-                        const LinearSpring& law, long b, long e) {
+  template <PairLaw Law>
+  double evaluate_pairs(const Vec<D>* pos, const neighbor::NeighborList<D>& nl, const Law& law,
+                        long b, long e) {
     return run(pos, nl, law, b, e);
   }
 
-  // Takes effect at the next prepare().
+  // Take effect at the next prepare().
   void set_pass_a(PassA p) { path_ = p; }
+  // The width of the batched stage (simd_supported(w) must hold; default simd_default()). With
+  // PassA::automatic, sse2 means the fused loop in cache too.
+  void set_simd(SimdWidth w) { simd_ = w; }
   bool batched() const { return batched_; }
+  SimdWidth simd() const { return simd_; }
 
   const Vec<D>* pair_force() const { return fv_.data(); }
   const std::uint32_t* row() const { return row_.data(); }
@@ -168,17 +182,20 @@ class PairKernel {
   }
 
   // Pairs [b, e): batched when prepare() chose it, else fused; bitwise the same either way.
-  double run(const Vec<D>* pos, const neighbor::NeighborList<D>& nl, const LinearSpring& law,
-             long b, long e) {
+  // The law by value into the loops: a local copy, so its constants are not reloaded after every
+  // store to the pair forces (which could alias them).
+  template <class Law>
+  double run(const Vec<D>* pos, const neighbor::NeighborList<D>& nl, const Law law, long b,
+             long e) {
     if (batched_) return run_batched(pos, nl, law, b, e);
     return prefetch_ ? run_fused<true>(pos, nl, law, b, e) : run_fused<false>(pos, nl, law, b, e);
   }
 
   // Pairs [b, e) in one fused loop, two pairs at a time (SSE2): the divider work overlaps the
   // latency of the gathers, which is what counts past the caches or without AVX2.
-  template <bool Prefetch>
-  double run_fused(const Vec<D>* pos, const neighbor::NeighborList<D>& nl, const LinearSpring& law,
-                   long b, long e) {
+  template <bool Prefetch, class Law>
+  double run_fused(const Vec<D>* pos, const neighbor::NeighborList<D>& nl, const Law& law, long b,
+                   long e) {
     const std::uint32_t* jj = nl.j.data();
     const std::uint8_t* img = nl.image.data();
     const Vec<D>* shift = nl.shift;
@@ -189,7 +206,7 @@ class PairKernel {
     double min_ratio = 1.0;
     long k = b;
 #if defined(__SSE2__)
-    const __m128d K = _mm_set1_pd(law.K), one = _mm_set1_pd(1.0);
+    const __m128d one = _mm_set1_pd(1.0);
     __m128d mr = one;
     const long last = e - 1;
     for (; k + 1 < e; k += 2) {
@@ -210,8 +227,7 @@ class PairKernel {
       // Non-contacts take r2 = 1 (finite; masked out below).
       const __m128d r2c = _mm_or_pd(_mm_and_pd(contact, r2), _mm_andnot_pd(contact, one));
       const __m128d r = _mm_sqrt_pd(r2c);
-      const __m128d ir = _mm_div_pd(one, r);
-      const __m128d f = _mm_and_pd(contact, _mm_mul_pd(K, _mm_sub_pd(ir, id)));
+      const __m128d f = _mm_and_pd(contact, law.f_over_r(simd::D2(r), simd::D2(id)).v);
       mr = _mm_min_pd(mr, _mm_or_pd(_mm_and_pd(contact, _mm_mul_pd(r, id)),
                                     _mm_andnot_pd(contact, one)));
       const __m128d fx = _mm_mul_pd(d[0], f), fy = _mm_mul_pd(d[1], f);
@@ -233,7 +249,7 @@ class PairKernel {
       const bool contact = r2 < dij2[k];
       const double r2c = contact ? r2 : 1.0;
       const double r = std::sqrt(r2c);
-      const double f = contact ? law.force_over_r_inv(1.0 / r, inv_dij[k]) : 0.0;
+      const double f = contact ? law.f_over_r(r, inv_dij[k]) : 0.0;
       if (contact) min_ratio = std::min(min_ratio, r * inv_dij[k]);
       fv[k] = d * f;
     }
@@ -241,10 +257,11 @@ class PairKernel {
   }
 
   // Pairs [b, e), by batches of `batch` pairs: (1) gather the separations d and r^2 into small
-  // stack buffers (SSE2, two pairs at a time), (2) f/r for the whole batch at the CPU's widest
-  // vector width (spring_law_batch.hpp: the divider stage, contiguous), (3) the pair forces d f.
-  double run_batched(const Vec<D>* pos, const neighbor::NeighborList<D>& nl,
-                     const LinearSpring& law, long b, long e) {
+  // stack buffers (SSE2, two pairs at a time), (2) f/r for the whole batch at the kernel's
+  // vector width (simd_) (spring_law_batch.hpp: the divider stage, contiguous), (3) the pair forces d f.
+  template <class Law>
+  double run_batched(const Vec<D>* pos, const neighbor::NeighborList<D>& nl, const Law& law,
+                     long b, long e) {
     const std::uint32_t* jj = nl.j.data();
     const std::uint8_t* img = nl.image.data();
     const Vec<D>* shift = nl.shift;
@@ -278,9 +295,9 @@ class PairKernel {
         for (int a = 0; a < D; ++a) dbuf[a][q] = d[a];
         r2buf[q] = norm2(d);
       }
-      min_ratio = std::min(min_ratio, spring_f_over_r(r2buf, dij2_.data() + c0,
-                                                      inv_dij_.data() + c0, law.K, fbuf,
-                                                      static_cast<std::size_t>(n)));
+      min_ratio = std::min(min_ratio, law_f_over_r(simd_, law, r2buf, dij2_.data() + c0,
+                                                   inv_dij_.data() + c0, fbuf,
+                                                   static_cast<std::size_t>(n)));
       for (long t = 0; t < n; ++t)
         for (int a = 0; a < D; ++a) fv[c0 + t][a] = dbuf[a][t] * fbuf[t];
     }
@@ -290,6 +307,7 @@ class PairKernel {
   static constexpr long batch = 256;  // pairs per batch: buffers of 5 x 2 kB on the stack
 
   PassA path_ = PassA::automatic;
+  SimdWidth simd_ = simd_default();
   bool batched_ = false;
   bool prefetch_ = false;
   std::vector<std::uint32_t> row_;

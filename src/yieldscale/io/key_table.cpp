@@ -101,6 +101,8 @@ std::vector<KeySpec> make_keys() {
                        "number fraction of small grains [2/3]"));
   k.push_back(choice_key("drag_scaling", &Params::drag_scaling, {"uniform", "diameter", "mass"},
                          "B_i = B x (1 | D_i/D | m_i/m)"));
+  k.push_back(choice_key("contact_law", &Params::contact_law, {"linear", "hertz"},
+                         "'linear' = F = K (1 - r/D_ij); 'hertz' = F = K (1 - r/D_ij)^(3/2) (contact/contact_law.hpp)"));
   {
     KeySpec b = choice_key("bottom_wall", &Params::bottom_wall, {"rough", "no_slip"},
                            "'rough' = the fixed small disks only; 'no_slip' = also no tangential "

@@ -21,6 +21,7 @@ struct Params {
   double size_ratio = 0.0;              // D_large/D_small; 0 = the paper's (1.4 in 2D, 1.2 in 3D)
   double small_fraction = 2.0 / 3.0;    // number fraction of small grains
   std::string drag_scaling = "uniform"; // uniform | diameter | mass : B_i = B * (1 | D_i | m_i)
+  std::string contact_law = "linear";   // linear | hertz (contact/contact_law.hpp)
   std::string bottom_wall;              // rough: fixed small disks only | no_slip: a grain touching
                                         // them has no tangential motion (shear_sim.hpp); unset =
                                         // by geometry (bottom_wall_effective)

@@ -158,7 +158,7 @@ void write_extxyz(const std::string& path, const protocol::Packing& k, const Par
     dynamics::Plate<D> plate;
     System<D> sys = snapshot_detail::assemble_packing<D>(k, p, plate);
     std::vector<Vec<D>> f(sys.size());
-    const auto c = measure::find_contacts(sys, p.K());
+    const auto c = measure::find_contacts(sys, contact::make_law(p.contact_law, p.K()));
     for (const auto* set : {&c.grain, &c.wall, &c.plate})
       for (const auto& q : *set) {
         f[q.j] += q.f;

@@ -3,14 +3,14 @@
 #include <algorithm>
 #include <cmath>
 
-#include "yieldscale/contact/linear_spring.hpp"
+#include "yieldscale/contact/contact_law.hpp"
 #include "yieldscale/neighbor/cell_list.hpp"
 
 namespace ys::measure {
 namespace {
 
 template <int D>
-void add_contact(ContactSet<D>& out, const System<D>& sys, const contact::LinearSpring& law,
+void add_contact(ContactSet<D>& out, const System<D>& sys, const contact::ContactLaw& law,
                  std::size_t i, std::size_t j, const Vec<D>& r) {
   const double dij = 0.5 * (sys.diameter[i] + sys.diameter[j]);
   const double r2 = norm2(r);
@@ -21,7 +21,8 @@ void add_contact(ContactSet<D>& out, const System<D>& sys, const contact::Linear
   c.r = r;
   c.dist = std::sqrt(r2);
   c.dij = dij;
-  c.f = r * law.force_over_r(c.dist, dij);  // identical arithmetic to contact/pair_forces.hpp
+  // Identical arithmetic to contact/pair_forces.hpp.
+  c.f = r * std::visit([&](const auto& l) { return l.force_over_r(c.dist, dij); }, law);
   const Kind kj = sys.kind[j];
   (kj == Kind::grain ? out.grain : kj == Kind::wall ? out.wall : out.plate).push_back(c);
 }
@@ -32,7 +33,12 @@ bool interacting(Kind a, Kind b) { return a == Kind::grain || b == Kind::grain; 
 
 template <int D>
 ContactSet<D> find_contacts(const System<D>& sys, double K, double y_period) {
-  const contact::LinearSpring law{K};
+  return find_contacts(sys, contact::ContactLaw{contact::LinearSpring{K}}, y_period);
+}
+
+template <int D>
+ContactSet<D> find_contacts(const System<D>& sys, const contact::ContactLaw& law,
+                            double y_period) {
   ContactSet<D> out;
   double dmax = 0.0;
   for (double d : sys.diameter) dmax = std::max(dmax, d);
@@ -138,6 +144,8 @@ RattlerInfo find_rattlers(std::size_t n_grains, const ContactSet<D>& c) {
 
 template ContactSet<2> find_contacts<2>(const System<2>&, double, double);
 template ContactSet<3> find_contacts<3>(const System<3>&, double, double);
+template ContactSet<2> find_contacts<2>(const System<2>&, const contact::ContactLaw&, double);
+template ContactSet<3> find_contacts<3>(const System<3>&, const contact::ContactLaw&, double);
 template RattlerInfo find_rattlers<2>(std::size_t, const ContactSet<2>&);
 template RattlerInfo find_rattlers<3>(std::size_t, const ContactSet<3>&);
 

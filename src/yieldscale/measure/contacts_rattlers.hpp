@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "yieldscale/contact/contact_law.hpp"
 #include "yieldscale/core/system.hpp"
 
 namespace ys::measure {
@@ -36,6 +37,10 @@ struct ContactSet {
 // pair within reach is a separate contact, as in the force loop.
 template <int D>
 ContactSet<D> find_contacts(const System<D>& sys, double K, double y_period = 0.0);
+// The same with a given contact law (contact_law; the K version is the linear spring).
+template <int D>
+ContactSet<D> find_contacts(const System<D>& sys, const contact::ContactLaw& law,
+                            double y_period = 0.0);
 
 struct RattlerInfo {
   std::vector<std::uint8_t> rattler;  // per grain: 1 if removed as a rattler
@@ -60,6 +65,10 @@ RattlerInfo find_rattlers(std::size_t n_grains,
 
 extern template ContactSet<2> find_contacts<2>(const System<2>&, double, double);
 extern template ContactSet<3> find_contacts<3>(const System<3>&, double, double);
+extern template ContactSet<2> find_contacts<2>(const System<2>&, const contact::ContactLaw&,
+                                               double);
+extern template ContactSet<3> find_contacts<3>(const System<3>&, const contact::ContactLaw&,
+                                               double);
 extern template RattlerInfo find_rattlers<2>(std::size_t, const ContactSet<2>&);
 extern template RattlerInfo find_rattlers<3>(std::size_t, const ContactSet<3>&);
 

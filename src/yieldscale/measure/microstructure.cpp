@@ -34,12 +34,18 @@ nlohmann::json tensor_array(const Tensor<D>& t) {
 template <int D>
 Microstructure<D> compute_microstructure(const System<D>& sys, double H, double K,
                                          double y_period) {
+  return compute_microstructure(sys, H, contact::ContactLaw{contact::LinearSpring{K}}, y_period);
+}
+
+template <int D>
+Microstructure<D> compute_microstructure(const System<D>& sys, double H,
+                                         const contact::ContactLaw& law, double y_period) {
   Microstructure<D> m;
   m.H = H;
   m.V = cell_volume(sys, H);
   m.phi_ms = packing_fraction(sys, H);
   m.n_grains = sys.n_grains;
-  const ContactSet<D> c = find_contacts(sys, K, y_period);
+  const ContactSet<D> c = find_contacts(sys, law, y_period);
   m.n_contacts_grain = c.grain.size();
   m.n_contacts_wall = c.wall.size();
   m.n_contacts_plate = c.plate.size();
@@ -102,11 +108,16 @@ nlohmann::json to_json(const Microstructure<D>& m) {
 template <int D>
 nlohmann::json measure_packing(const System<D>& sys, const dynamics::Plate<D>& plate,
                                const Params& p) {
-  return to_json(compute_microstructure(sys, plate.x[1], p.K()));
+  return to_json(
+      compute_microstructure(sys, plate.x[1], contact::make_law(p.contact_law, p.K())));
 }
 
 template Microstructure<2> compute_microstructure<2>(const System<2>&, double, double, double);
 template Microstructure<3> compute_microstructure<3>(const System<3>&, double, double, double);
+template Microstructure<2> compute_microstructure<2>(const System<2>&, double,
+                                                    const contact::ContactLaw&, double);
+template Microstructure<3> compute_microstructure<3>(const System<3>&, double,
+                                                    const contact::ContactLaw&, double);
 template nlohmann::json to_json<2>(const Microstructure<2>&);
 template nlohmann::json to_json<3>(const Microstructure<3>&);
 template nlohmann::json measure_packing<2>(const System<2>&, const dynamics::Plate<2>&,

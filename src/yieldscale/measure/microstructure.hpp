@@ -29,19 +29,28 @@ struct Microstructure {
 template <int D>
 Microstructure<D> compute_microstructure(const System<D>& sys, double H, double K,
                                          double y_period = 0.0);
+// The same with a given contact law (contact_law; the K version is the linear spring).
+template <int D>
+Microstructure<D> compute_microstructure(const System<D>& sys, double H,
+                                         const contact::ContactLaw& law, double y_period = 0.0);
 
 // Flat JSON of numeric scalars (key list in docs/microstructure.md) plus "tensors": full
 // row-major arrays of sigma, sigma_all and R.
 template <int D>
 nlohmann::json to_json(const Microstructure<D>& m);
 
-// What the trial records at an MS packing: to_json(compute_microstructure(sys, plate.x[1], p.K())).
+// What the trial records at an MS packing: to_json(compute_microstructure(sys, plate.x[1], law))
+// with the law of p.contact_law and p.K().
 template <int D>
 nlohmann::json measure_packing(const System<D>& sys, const dynamics::Plate<D>& plate,
                                const Params& p);
 
 extern template Microstructure<2> compute_microstructure<2>(const System<2>&, double, double, double);
 extern template Microstructure<3> compute_microstructure<3>(const System<3>&, double, double, double);
+extern template Microstructure<2> compute_microstructure<2>(const System<2>&, double,
+                                                           const contact::ContactLaw&, double);
+extern template Microstructure<3> compute_microstructure<3>(const System<3>&, double,
+                                                           const contact::ContactLaw&, double);
 extern template nlohmann::json to_json<2>(const Microstructure<2>&);
 extern template nlohmann::json to_json<3>(const Microstructure<3>&);
 extern template nlohmann::json measure_packing<2>(const System<2>&, const dynamics::Plate<2>&,

@@ -17,12 +17,15 @@
 // (and z) are set to zero, i.e. the wall supplies whatever tangential force holds it (infinite
 // wall friction); the normal (y) balance is unchanged and is all that such a grain contributes to
 // the MS residual.
+// The contact law is the one contact_law names (contact/contact_law.hpp), chosen at
+// construction; each step resolves it once (std::visit around the force passes), so every law
+// runs its own inlined instantiation of the kernel.
 #pragma once
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
-#include "yieldscale/contact/linear_spring.hpp"
+#include "yieldscale/contact/contact_law.hpp"
 #include "yieldscale/contact/pair_forces.hpp"  // compute_contact_forces (energies, tests)
 #include "yieldscale/contact/pair_kernel.hpp"
 #include "yieldscale/dynamics/body_force.hpp"
@@ -41,7 +44,7 @@ class ShearSim {
       : sys_(std::move(sys)),
         plate_(plate),
         body_(body),
-        law_{p.K()},
+        law_(contact::make_law(p.contact_law, p.K())),
         no_slip_(p.no_slip_bottom()),
         verlet_(p.ratio() > 1.0 ? p.ratio() : 1.0, p.skin, neighbor::ListLayout::engine),
         integrator_(sys_, plate_, p.dt()) {
@@ -81,6 +84,14 @@ class ShearSim {
     prepare_kernel();
   }
   bool pass_a_batched() const { return kernel_.batched(); }
+  // The vector width of pass A's batched stage (contact/spring_law_batch.hpp; default
+  // contact::simd_default(), i.e. the CPU's widest or YS_SIMD): tests and benchmarks. Any width
+  // gives the same trajectory.
+  void set_simd(contact::SimdWidth w) {
+    kernel_.set_simd(w);
+    prepare_kernel();
+  }
+  contact::SimdWidth simd() const { return kernel_.simd(); }
 
   // MS residuals (docs/protocol.md): largest grain net force; plate net force per D^(d-1) of
   // plate area (= per plate particle of a touching lattice; docs/boundaries.md), so the
@@ -99,7 +110,7 @@ class ShearSim {
   const System<D>& system() const { return sys_; }
   dynamics::Plate<D>& plate() { return plate_; }
   const dynamics::Plate<D>& plate() const { return plate_; }
-  const contact::LinearSpring& law() const { return law_; }
+  const contact::ContactLaw& law() const { return law_; }
   const neighbor::VerletList<D>& verlet() const { return verlet_; }
   double time() const { return time_; }
   long steps() const { return steps_; }
@@ -179,6 +190,10 @@ class ShearSim {
   // per particle, either split over threads without changing any addition.
   template <bool Kick>
   void forces() {
+    std::visit([this](const auto& law) { forces<Kick>(law); }, law_);
+  }
+  template <bool Kick, class Law>
+  void forces(const Law& law) {
     const auto& nl = verlet_.list();
     const Vec<D>* pos = sys_.pos.data();
     Vec<D>* frc = sys_.force.data();
@@ -194,7 +209,7 @@ class ShearSim {
     // Pass B's per-particle end: body force, no-slip hold, the force, the grain's second half
     // kick; returns the grain's |F|^2 for the MS residual (0 for wall and plate particles).
     // Captures by value: the pointers then stay in registers across the force and velocity
-    // stores (by reference they were reloaded from the closure every particle; +3-5 %).
+    // stores (docs/performance.md, "Kernel notes").
     auto done = [=, this](std::size_t i, const Vec<D>& fc) {
       Vec<D> f = body.enabled && i < n_grains ? fc + body.at<D>(mass[i], drag[i], pos[i]) : fc;
       if (no_slip_ && i < n_grains) hold_if_on_wall(i, vel[i], f);
@@ -210,11 +225,11 @@ class ShearSim {
           n > static_cast<long>(contact::PairKernel<D>::in_cache_max) ? 2048 : std::max(n, 1L);
       for (long b0 = 0; b0 < n; b0 += block) {
         const long b1 = std::min(n, b0 + block);
-        min_ratio = std::min(min_ratio, kernel_.evaluate_pairs(pos, nl, law_, off[b0], off[b1]));
+        min_ratio = std::min(min_ratio, kernel_.evaluate_pairs(pos, nl, law, off[b0], off[b1]));
         fmax2 = fold(fmax2, kernel_.sum_forces(nl, b0, b1, done));
       }
     } else {
-      min_ratio = kernel_.evaluate(pos, nl, law_, threads_);
+      min_ratio = kernel_.evaluate(pos, nl, law, threads_);
 #pragma omp parallel num_threads(threads_)
       {
 #if defined(_OPENMP)
@@ -254,7 +269,7 @@ class ShearSim {
   System<D> sys_;
   dynamics::Plate<D> plate_;
   dynamics::BodyForce body_;
-  contact::LinearSpring law_;
+  contact::ContactLaw law_;
   bool no_slip_ = false;
   neighbor::VerletList<D> verlet_;
   dynamics::DampedVerlet<D> integrator_;

@@ -62,7 +62,7 @@ template <int D>
 nlohmann::json measure_state(const ShearSim<D>& sim, const Params& p) {
   if (p.riverbed())  // phi and the stress volume use the bed height
     return measure::to_json(
-        measure::compute_microstructure<D>(sim.system(), packing_height(sim, p), p.K()));
+        measure::compute_microstructure<D>(sim.system(), packing_height(sim, p), sim.law()));
   return measure::measure_packing<D>(sim.system(), sim.plate(), p);
 }
 

@@ -51,7 +51,9 @@ class DampedVerlet {
     const double* kk = kick_.data();
     const long n = static_cast<long>(sys.n_grains);
     const double dt = dt_;  // a local: the stores to pos and vel could alias the member
-    auto body = [&](long i, double& disp2) {
+    // always_inline: a call per grain otherwise, whenever the translation unit has grown past
+    // GCC's inlining budget (it happened when ShearSim gained a second contact law: -8 %).
+    auto body = [&](long i, double& disp2) __attribute__((always_inline)) {
       const Vec<D> v = vel[i] * ex[i] + frc[i] * kk[i];
       vel[i] = v;
       pos[i] += v * dt;

@@ -33,7 +33,8 @@ void BM_ForceKernel(benchmark::State& state) {
 BENCHMARK(BM_ForceKernel)->Arg(4096)->Arg(100000);
 
 // The engine's kernel (contact/pair_kernel.hpp): per-pair 1/D_ij cached, flat branchless pass.
-// Second argument: pass A fused (0) or batched (1, the law at the CPU's widest vector width).
+// Second argument: pass A fused (0) or batched (1, the law at the kernel's width: the CPU's widest
+// or YS_SIMD).
 void BM_PairKernel(benchmark::State& state) {
   ys::Params p;
   auto sys = make(state.range(0), p);
@@ -43,7 +44,7 @@ void BM_PairKernel(benchmark::State& state) {
   ys::contact::PairKernel<3> kernel;
   kernel.set_pass_a(state.range(1) ? ys::contact::PassA::batched : ys::contact::PassA::fused);
   kernel.prepare(vl.list(), sys.diameter.data(), sys.size(), 1);
-  state.SetLabel(state.range(1) ? ys::contact::simd_name(ys::contact::simd_width()) : "fused");
+  state.SetLabel(state.range(1) ? ys::contact::simd_name(kernel.simd()) : "fused");
   const auto& nl = vl.list();
   for (auto _ : state) {
     benchmark::DoNotOptimize(kernel.evaluate(sys.pos.data(), nl, law, 1));

@@ -1,5 +1,8 @@
 #include "yieldscale/analysis/headline.hpp"
 
+#include <optional>
+#include <set>
+
 #include <fmt/format.h>
 #include <gsl/gsl_cdf.h>
 
@@ -217,6 +220,42 @@ nlohmann::json headline_json(const HeadlineInputs& in, std::vector<Warning>& war
            fmt::format("{}: the acceptable windows disagree by more than twice what statistics "
                        "allows for {}: the scaling form may not hold over the sampled range",
                        label, which));
+    }
+  }
+  // Corrections to scaling: the headline against the window of the same X_max with the largest
+  // L_min that still spans rule.min_sizes sizes (converged, settled, dof >= 1). The difference's
+  // spread is its standard deviation over the bootstrap of the whole procedure (both windows
+  // fitted on the same resamples, so their correlation is in it); a shift beyond
+  // kDriftSigmas of it in any critical value says the smallest sizes pull the estimate.
+  if (have_boot) {
+    constexpr double kDriftSigmas = 2.5;
+    std::optional<std::size_t> far;
+    for (std::size_t w = 0; w < scan.size(); ++w) {
+      const ScanEntry& e = scan[w];
+      if (e.x_max != h.x_max || e.L_min <= h.L_min || !e.fit.converged || !e.stable || e.fit.dof < 1)
+        continue;
+      std::set<int> sizes;
+      for (std::size_t i : e.selected) sizes.insert(pts[i].L);
+      if (static_cast<int>(sizes.size()) < in.rule.min_sizes) continue;
+      if (!far || e.L_min > scan[*far].L_min) far = w;
+    }
+    if (far) {
+      const auto vf = critical_values(scan[*far].fit.p);
+      std::string which;
+      for (std::size_t k = 0; k < 3; ++k) {
+        const double sd = diff_spread[*far][k];
+        if (std::isfinite(sd) && sd > 0.0 && std::abs(vf[k] - v[k]) > kDriftSigmas * sd) {
+          which += fmt::format("{}{} {:.4g} -> {:.4g} ({:.1f} sd)", which.empty() ? "" : ", ",
+                               kNames[k], v[k], vf[k], std::abs(vf[k] - v[k]) / sd);
+        }
+      }
+      out["drift_window"] = {{"x_max", scan[*far].x_max}, {"L_min", scan[*far].L_min}};
+      if (!which.empty()) {
+        warn(warnings, "finite_size_drift", true,
+             fmt::format("{}: dropping the smallest sizes (L_min = {} -> {}, X_max = {}) moves {}: "
+                         "corrections to scaling pull the headline, which may be biased",
+                         label, h.L_min, scan[*far].L_min, h.x_max, which));
+      }
     }
   }
   // Houdayer-Hartmann, which does not assume a polynomial g.

@@ -52,7 +52,7 @@ void write_lammps_atomic(const std::string& path, const ys::protocol::ShearSim<D
   const auto& s = sim.system();
   std::ofstream out(path);
   const double L = s.box.L;
-  const double ytop = sim.plate().x[1] + 0.5 * L + 5.0;
+  const double ytop = sim.plate()->x[1] + 0.5 * L + 5.0;
   double ylo = 0.0;  // one diameter below the lowest particle (no assumption on the wall lattice)
   for (std::size_t i = 0; i < s.size(); ++i) ylo = std::min(ylo, s.pos[i][1] - s.diameter[i]);
   out << "yieldscale packing for the LAMMPS peer\n\n" << s.size() << " atoms\n4 atom types\n\n";
@@ -61,7 +61,7 @@ void write_lammps_atomic(const std::string& path, const ys::protocol::ShearSim<D
   // Plate particles share the plate mass M = m L^(d-1) (bench/lammps/in.shear also spreads the
   // plate's drag and load over however many particles it has).
   out << fmt::format("\nMasses\n\n1 1\n2 {:.17g}\n3 1\n4 {:.17g}\n\nAtoms # atomic\n\n",
-                     std::pow(ratio, D), sim.plate().mass / static_cast<double>(s.n_plate()));
+                     std::pow(ratio, D), sim.plate()->mass / static_cast<double>(s.n_plate()));
   for (std::size_t i = 0; i < s.size(); ++i) {
     int type = s.kind[i] == ys::Kind::wall ? 3 : s.kind[i] == ys::Kind::plate ? 4 : (s.diameter[i] > 1.0 ? 2 : 1);
     auto x = s.pos[i];
@@ -108,15 +108,15 @@ int run(int L, long steps, const std::string& data, double sigma, double skin, d
   // of the force pass).
   const long reps = 1'000'000;
   volatile double sink = 0.0;
-  const double h0 = sim.plate().x[1];
+  const double h0 = sim.plate()->x[1];
   t0 = std::chrono::steady_clock::now();
   for (long r = 0; r < reps; ++r) {
     const double fg = sim.grain_residual(), fp = sim.plate_residual();
-    const bool bad = !std::isfinite(fg) || !std::isfinite(fp) || !std::isfinite(sim.plate().x[1]) ||
+    const bool bad = !std::isfinite(fg) || !std::isfinite(fp) || !std::isfinite(sim.plate()->x[1]) ||
                      sim.min_gap_ratio() < 0.5;
     const bool ms = fg <= prep_ftol && fp <= prep_ftol;
     const double g = ys::protocol::plate_strain(sim, k.plate_x, k.plate_y);
-    const double inertial = std::abs(sim.plate().v[0]) / (0.5 * (h0 + sim.plate().x[1]));
+    const double inertial = std::abs(sim.plate()->v[0]) / (0.5 * (h0 + sim.plate()->x[1]));
     sink = sink + g + inertial + (bad ? 1.0 : 0.0) + (ms ? 1.0 : 0.0);
   }
   const double check_ns =

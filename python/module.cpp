@@ -14,6 +14,7 @@
 #include "yieldscale/campaign/store.hpp"
 #include "yieldscale/io/key_table.hpp"
 #include "yieldscale/protocol/trial.hpp"
+#include "yieldscale/snapshot/trial_files.hpp"
 
 namespace py = pybind11;
 
@@ -79,6 +80,7 @@ PYBIND11_MODULE(_yieldscale, m) {
           const ys::Params p = params_from(kw);
           ys::protocol::TrialOptions opt;
           opt.snapshot_dir = snapshot_dir;
+          if (!snapshot_dir.empty()) opt.snapshot_writer = &ys::io::snapshot_files();
           opt.snapshot_every = snapshot_every;
           opt.thermo_path = thermo;
           opt.thermo_every = thermo_every;

@@ -36,3 +36,8 @@ foreach(room measure campaign analysis report perf)
   endif()
 endforeach()
 
+
+# The rooms' include rules (ARCHITECTURE.md "Rooms"; scripts/check_rooms.py).
+add_test(NAME rooms.includes COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/check_rooms.py
+  ${PROJECT_SOURCE_DIR}/src)
+set_tests_properties(rooms.includes PROPERTIES LABELS build)

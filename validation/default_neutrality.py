@@ -43,7 +43,7 @@ def main():
         a, b = trial(old, args), trial(new, args)
         same = json.dumps(a, sort_keys=True) == json.dumps(b, sort_keys=True)
         ok &= same
-        print(" ".join(args), "->", "bitwise equal" if same else "DIFFER", a["status"], a["gamma_ms"])
+        print(" ".join(args), "->", "bitwise equal" if same else "DIFFER", a["status"], a.get("gamma_ms", a.get("delta_ms")))
     with tempfile.TemporaryDirectory() as d:
         a, b = campaign_rows(old, d, "old"), campaign_rows(new, d, "new")
         ok &= a == b

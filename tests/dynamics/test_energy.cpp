@@ -21,14 +21,14 @@ double total_energy(protocol::ShearSim<D>& sim) {
   s.force = keep;
   double e = st.energy;
   for (std::size_t i = 0; i < s.n_grains; ++i) e += 0.5 * s.mass[i] * norm2(s.vel[i]);
-  const auto& pl = sim.plate();
+  const auto& pl = *sim.plate();
   e += 0.5 * pl.mass * norm2(pl.v) - dot(pl.f_ext, pl.x);
   return e;
 }
 
 template <int D>
 double kinetic(protocol::ShearSim<D>& sim) {
-  double e = 0.5 * sim.plate().mass * norm2(sim.plate().v);
+  double e = 0.5 * sim.plate()->mass * norm2(sim.plate()->v);
   for (std::size_t i = 0; i < sim.system().n_grains; ++i)
     e += 0.5 * sim.system().mass[i] * norm2(sim.system().vel[i]);
   return e;
@@ -109,7 +109,7 @@ TYPED_TEST(EnergyTest, DampedLossEqualsDragWork) {
   kick_randomly(sim, 0.05);
   const double e0 = total_energy(sim), ke0 = kinetic(sim);
   auto drag_power = [&]() {
-    double w = sim.plate().drag * norm2(sim.plate().v);
+    double w = sim.plate()->drag * norm2(sim.plate()->v);
     for (std::size_t i = 0; i < sim.system().n_grains; ++i)
       w += sim.system().drag[i] * norm2(sim.system().vel[i]);
     return w;

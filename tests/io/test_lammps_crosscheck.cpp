@@ -31,7 +31,7 @@
 
 #include "prepared_sim.hpp"
 #include "yieldscale/contact/pair_forces.hpp"
-#include "yieldscale/io/snapshot_lammps.hpp"
+#include "yieldscale/snapshot/lammps_data.hpp"
 #include "yieldscale/measure/microstructure.hpp"
 #include "yieldscale/protocol/shear_sim.hpp"
 
@@ -176,7 +176,7 @@ void compare(const Params& p, const System<D>& sys0, const dynamics::Plate<D>& p
   // the engine kernel (and sorts the grains: the exported order is the sim's).
   const protocol::ShearSim<D> sim(p, sys0, plate0);
   const System<D>& sys = sim.system();
-  const dynamics::Plate<D>& plate = sim.plate();
+  const dynamics::Plate<D>& plate = *sim.plate();
   const double K = p.K();
   const auto c = measure::find_contacts(sys, K);
   const auto m = measure::compute_microstructure(sys, plate.x[1], K);
@@ -242,11 +242,11 @@ void crosscheck(int L, bool table, double tol) {
   const auto pr = testing_ms::prepare_sim<D>(p);
   ASSERT_EQ(pr.st.outcome, protocol::Outcome::ms);
   const std::string kind = table ? "table" : "granular";
-  compare<D>(p, pr.sim->system(), pr.sim->plate(), table, fmt::format("{}d_L{}_ms_{}", D, L, kind),
+  compare<D>(p, pr.sim->system(), *pr.sim->plate(), table, fmt::format("{}d_L{}_ms_{}", D, L, kind),
              tol);
   // Compressed by 2 % in y (grains and plate): large net forces per grain.
   System<D> s = pr.sim->system();
-  dynamics::Plate<D> plate = pr.sim->plate();
+  dynamics::Plate<D> plate = *pr.sim->plate();
   for (auto& x : s.pos) x[1] *= 0.98;
   plate.x[1] *= 0.98;
   compare<D>(p, s, plate, table, fmt::format("{}d_L{}_compressed_{}", D, L, kind), tol);
@@ -269,7 +269,7 @@ void trajectory(int L) {
   const auto pr = testing_ms::prepare_sim<D>(p);
   ASSERT_EQ(pr.st.outcome, protocol::Outcome::ms);
   System<D> s0 = pr.sim->system();
-  dynamics::Plate<D> plate0 = pr.sim->plate();
+  dynamics::Plate<D> plate0 = *pr.sim->plate();
   for (auto& x : s0.pos) x[1] *= 0.98;
   plate0.x[1] *= 0.98;
   for (auto& v : s0.vel) v = Vec<D>{};
@@ -278,11 +278,11 @@ void trajectory(int L) {
   plate0.set_load(sigma, 1.0, static_cast<double>(s0.n_plate()));
   protocol::ShearSim<D> sim(p, s0, plate0);
   const System<D> start = sim.system();  // the order LAMMPS ids follow
-  const Vec<D> plate_start = sim.plate().x;
+  const Vec<D> plate_start = sim.plate()->x;
   const std::string tag = fmt::format("traj{}d_L{}", D, L);
   const fs::path dir = fs::temp_directory_path() / ("ys_lammps_" + tag);
   fs::create_directories(dir);
-  io::write_lammps_data<D>((dir / "pk.data").string(), start, sim.plate());
+  io::write_lammps_data<D>((dir / "pk.data").string(), start, *sim.plate());
 
   // Per-type drag and the plate's per-atom share of its mass, drag and load.
   std::array<double, 5> drag{};
@@ -294,7 +294,7 @@ void trajectory(int L) {
   if (drag[2] == 0.0) drag[2] = drag[1];
   const double np = static_cast<double>(start.n_plate());
   // The data file gives each plate atom plate.mass / np, so the rigid body has the plate's mass.
-  const Vec<D> fext = sim.plate().f_ext;
+  const Vec<D> fext = sim.plate()->f_ext;
   std::ofstream in(dir / "in.traj");
   in << "units lj\ndimension " << D << "\nboundary p f p\natom_style sphere\n"
      << "atom_modify map array\ncomm_modify vel yes\n"
@@ -306,7 +306,7 @@ void trajectory(int L) {
      << fmt::format("timestep {:.17g}\n", p.dt())
      << "fix integrate grains nve\n"
      << fmt::format("fix drag grains viscous {:.17g} scale 2 {:.17g}\n", drag[1], drag[2] / drag[1])
-     << fmt::format("fix pdrag plate viscous {:.17g}\n", sim.plate().drag / np)
+     << fmt::format("fix pdrag plate viscous {:.17g}\n", sim.plate()->drag / np)
      << fmt::format("fix pload plate addforce {:.17g} {:.17g} {:.17g}\n", fext[0] / np,
                     fext[1] / np, D == 3 ? fext[D == 3 ? 2 : 0] / np : 0.0)
      << "fix rigid plate rigid single force * on on " << (D == 3 ? "on" : "off")
@@ -364,7 +364,7 @@ void trajectory(int L) {
   double perr = 0.0, pmoved = 0.0;
   for (int k = 0; k < D; ++k) {
     const int lk = k;  // LAMMPS com components x, y, z
-    const double ours = sim.plate().x[k] - plate_start[k], theirs = pc1[lk] - pc0[lk];
+    const double ours = sim.plate()->x[k] - plate_start[k], theirs = pc1[lk] - pc0[lk];
     perr = std::max(perr, std::abs(ours - theirs));
     pmoved = std::max(pmoved, std::abs(ours));
   }

@@ -4,7 +4,8 @@
 
 #include <filesystem>
 
-#include "yieldscale/io/snapshot_extxyz.hpp"
+#include "yieldscale/snapshot/extxyz.hpp"
+#include "yieldscale/snapshot/trial_files.hpp"
 #include "yieldscale/protocol/trial.hpp"
 
 namespace ys {
@@ -30,6 +31,7 @@ void resume_matches(int L) {
   std::filesystem::create_directories(dir);
   protocol::TrialOptions opt;
   opt.snapshot_dir = dir.string();
+  opt.snapshot_writer = &io::snapshot_files();
   const auto full = protocol::run_trial(p, opt);
   ASSERT_EQ(full.outcome, protocol::Outcome::ms);
   const std::string stem = protocol::snapshot_stem(p, dir.string());
@@ -38,7 +40,7 @@ void resume_matches(int L) {
   const auto k = io::read_snapshot(stem + "_initial.extxyz");
   const auto resumed = protocol::shear(p, k, protocol::TrialOptions{});
   EXPECT_EQ(comparable(resumed), comparable(full));
-  EXPECT_EQ(resumed.gamma_ms, full.gamma_ms);  // bitwise
+  EXPECT_EQ(resumed.strain_ms, full.strain_ms);  // bitwise
   const auto fin = io::read_snapshot(stem + "_final.extxyz");
   EXPECT_EQ(fin.plate_y, full.y_final);
   std::filesystem::remove_all(dir);

@@ -10,8 +10,8 @@
 #include <sstream>
 
 #include "yieldscale/io/key_table.hpp"
-#include "yieldscale/io/snapshot_extxyz.hpp"
-#include "yieldscale/io/snapshot_lammps.hpp"
+#include "yieldscale/snapshot/extxyz.hpp"
+#include "yieldscale/snapshot/lammps_data.hpp"
 
 namespace ys {
 namespace {

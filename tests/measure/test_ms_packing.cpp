@@ -27,7 +27,7 @@ void check_prepared(int L) {
   const Prepared<D> pr = prepare_sim<D>(p);
   ASSERT_EQ(pr.st.outcome, protocol::Outcome::ms) << pr.st.reason;
   const System<D>& sys = pr.sim->system();
-  const dynamics::Plate<D>& plate = pr.sim->plate();
+  const dynamics::Plate<D>& plate = *pr.sim->plate();
   const protocol::Packing k = protocol::prepare(p);  // same trial through the public API
   ASSERT_EQ(k.plate_y, plate.x[1]);
   ASSERT_EQ(k.prep.grain_residual, pr.st.grain_residual);
@@ -79,7 +79,7 @@ void check_rebuilt(int L) {
   dynamics::Plate<D> plate;
   const System<D> sys =
       geometry::assemble<D>(p, x, k.diameter, k.plate_x, k.plate_y, plate, k.plate_z);
-  const auto m_live = measure::compute_microstructure(pr.sim->system(), pr.sim->plate().x[1], p.K());
+  const auto m_live = measure::compute_microstructure(pr.sim->system(), pr.sim->plate()->x[1], p.K());
   const auto m_rebuilt = measure::compute_microstructure(sys, plate.x[1], p.K());
   EXPECT_EQ(m_rebuilt.n_contacts_grain, m_live.n_contacts_grain);
   EXPECT_NEAR(m_rebuilt.sigma_all[1][1], m_live.sigma_all[1][1], 1e-10);  // plate particles carry rounding drift

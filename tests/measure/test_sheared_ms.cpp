@@ -24,7 +24,7 @@ void check_sheared(int L, double sigma) {
   auto strain = [&](const protocol::ShearSim<D>& s) { return protocol::plate_strain(s, k.plate_x, k.plate_y); };
   const auto st = protocol::run_to_ms<D>(sim, {p.f_tol, p.t_max, p.gamma_max}, strain);
   ASSERT_EQ(st.outcome, protocol::Outcome::ms) << st.reason;
-  const auto m = measure::compute_microstructure(sim.system(), sim.plate().x[1], p.K());
+  const auto m = measure::compute_microstructure(sim.system(), sim.plate()->x[1], p.K());
   EXPECT_TRUE(testing_ms::check_ms_packing<D>(sim.system(), m, p.K(), sigma, 1.0,
                                               st.grain_residual, st.plate_residual));
   // sigma_xy + Sigma sigma_yy = e1 - Sigma b_yy + Sigma e2 with |e1| <= flux + b_xy, |e2| <= flux.

@@ -27,7 +27,7 @@ void expect_identical(const protocol::ShearSim<D>& a, const protocol::ShearSim<D
   EXPECT_TRUE(same_bits(a.system().pos, b.system().pos));
   EXPECT_TRUE(same_bits(a.system().vel, b.system().vel));
   EXPECT_TRUE(same_bits(a.system().force, b.system().force));
-  EXPECT_EQ(std::memcmp(&a.plate().x, &b.plate().x, sizeof(Vec<D>)), 0);
+  EXPECT_EQ(std::memcmp(&a.plate()->x, &b.plate()->x, sizeof(Vec<D>)), 0);
   const double ra = a.grain_residual(), rb = b.grain_residual();
   EXPECT_EQ(std::memcmp(&ra, &rb, sizeof ra), 0);
   EXPECT_EQ(a.min_gap_ratio(), b.min_gap_ratio());

@@ -51,7 +51,7 @@ void expect_bitwise_resume(const Params& p, const std::string& stage, int n) {
   const protocol::TrialResult r = interrupted_then_resumed(p, stage, n, &at);
   EXPECT_GT(at, 0);
   EXPECT_EQ(comparable(r).dump(), comparable(ref).dump()) << "stage " << stage << " at step " << at;
-  EXPECT_EQ(std::bit_cast<std::uint64_t>(r.gamma_ms), std::bit_cast<std::uint64_t>(ref.gamma_ms));
+  EXPECT_EQ(std::bit_cast<std::uint64_t>(r.strain_ms), std::bit_cast<std::uint64_t>(ref.strain_ms));
 }
 
 Params small_2d() {
@@ -139,7 +139,7 @@ TEST(StageLimits, ShearStepLimitAppliesToTheShearStage) {
   EXPECT_EQ(r.outcome, protocol::Outcome::censored);
   EXPECT_EQ(r.shear.steps, 5000);
   EXPECT_EQ(r.reason, "max_steps = 5000 reached");
-  EXPECT_GT(r.gamma_ms, 0.0);  // the strain reached, a lower bound
+  EXPECT_GT(r.strain_ms, 0.0);  // the strain reached, a lower bound
 }
 
 TEST(StageLimits, WallClockLimitCensorsWithItsReason) {

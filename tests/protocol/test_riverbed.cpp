@@ -118,9 +118,9 @@ TEST(Riverbed, FreeGrainRelaxesToTheFluidVelocity) {
   const double v0 = p.sigma / p.Gamma, H = p.riverbed_H(), B = p.B();
   for (double d : {1.0, 1.4}) {
     const double m = d * d, y = 4.0, vinf = v0 * y / H;
-    dynamics::Plate<2> plate;
-    System<2> sys = geometry::assemble_riverbed(p, {Vec<2>{1.0, y}}, {d}, plate);
-    protocol::ShearSim<2> sim(p, std::move(sys), plate, dynamics::BodyForce{true, 0.0, v0 / H});
+    System<2> sys = geometry::assemble_riverbed(p, {Vec<2>{1.0, y}}, {d});
+    protocol::ShearSim<2> sim(p, std::move(sys), std::nullopt,
+                              dynamics::BodyForce{true, 0.0, v0 / H});
     for (double t_check : {0.1, 0.5, 3.0}) {
       while (sim.time() < t_check - 1e-12) sim.step();
       const double t = sim.time(), e = std::exp(-B * t / m);
@@ -156,9 +156,9 @@ TEST(Riverbed, SmallShieldsNumberStopsWithForceBalance) {
   // The full trial: same numbers, delta_ms in gamma_ms, bed heights recorded.
   const auto r = protocol::run_trial(p);
   ASSERT_EQ(r.outcome, protocol::Outcome::ms) << r.reason;
-  EXPECT_DOUBLE_EQ(r.gamma_ms, sim.mean_displacement());
-  EXPECT_GT(r.gamma_ms, 0.0);
-  EXPECT_LT(r.gamma_ms, 0.5);  // the bed creeps a little and stops
+  EXPECT_DOUBLE_EQ(r.strain_ms, sim.mean_displacement());
+  EXPECT_GT(r.strain_ms, 0.0);
+  EXPECT_LT(r.strain_ms, 0.5);  // the bed creeps a little and stops
   EXPECT_DOUBLE_EQ(r.y_initial, k.plate_y);
   EXPECT_NEAR(r.y_final, r.y_initial, 0.5);
   EXPECT_EQ(r.plate_dx, 0.0);
@@ -179,8 +179,8 @@ TEST(Riverbed, LargeShieldsNumberIsCensoredAtTheDisplacementCap) {
     p.trial = t;
     const auto r = protocol::run_trial(p);
     EXPECT_EQ(r.outcome, protocol::Outcome::censored) << r.reason;
-    EXPECT_GE(r.gamma_ms, 2.0);
-    EXPECT_LT(r.gamma_ms, 2.01);
+    EXPECT_GE(r.strain_ms, 2.0);
+    EXPECT_LT(r.strain_ms, 2.01);
     EXPECT_NE(r.reason.find("gamma_max"), std::string::npos);
   }
 }
@@ -196,8 +196,8 @@ TEST(Riverbed, OnlySigmaOverFluidHeightEntersTheMotion) {
   const auto ra = protocol::run_trial(a), rb = protocol::run_trial(b);
   ASSERT_EQ(ra.outcome, protocol::Outcome::ms) << ra.reason;
   ASSERT_EQ(rb.outcome, protocol::Outcome::ms) << rb.reason;
-  EXPECT_GT(ra.gamma_ms, 0.0);
-  EXPECT_EQ(ra.gamma_ms, rb.gamma_ms);
+  EXPECT_GT(ra.strain_ms, 0.0);
+  EXPECT_EQ(ra.strain_ms, rb.strain_ms);
   EXPECT_EQ(ra.shear.steps, rb.shear.steps);
   // At rest: B v0 y/H with H = 8.
   protocol::Packing k;
@@ -247,9 +247,9 @@ TEST(Riverbed, NoSlipWallHoldsAGrainThatSlidesOnTheRoughWall) {
     const double y_pocket = std::sqrt(0.75);
     const double y0 = 0.866;                         // just touching both disks
     const double grad = 1.0 / (p.B() * y_pocket);    // B grad y = 1 = the weight, in the pocket
-    dynamics::Plate<2> plate;
-    System<2> sys = geometry::assemble_riverbed(p, {Vec<2>{1.0, y0}}, {1.0}, plate);
-    protocol::ShearSim<2> sim(p, std::move(sys), plate, dynamics::BodyForce{true, 1.0, grad});
+    System<2> sys = geometry::assemble_riverbed(p, {Vec<2>{1.0, y0}}, {1.0});
+    protocol::ShearSim<2> sim(p, std::move(sys), std::nullopt,
+                              dynamics::BodyForce{true, 1.0, grad});
     for (int s = 0; s < 20000; ++s) sim.step();  // t = 70, 14 relaxation times m/B
     const auto& g = sim.system();
     if (wall == "no_slip") {

@@ -25,16 +25,16 @@ void check_ms_balance(const Params& p) {
   EXPECT_EQ(static_cast<double>(s.n_plate()), std::pow(p.lattice_count(p.plate_spacing_effective()), D - 1));
   EXPECT_LT(s.n_plate(), area);  // the default plate has gaps (docs/boundaries.md)
   // Force of the grains on the plate = -(tau, -p) L^(d-1) up to f_tol per D^(d-1) of area.
-  const auto& pl = sim.plate();
+  const auto& pl = *sim.plate();
   EXPECT_NEAR(pl.f_contact[0], -p.sigma * area, p.f_tol * area);
   EXPECT_NEAR(pl.f_contact[1], 1.0 * area, p.f_tol * area);
   if constexpr (D == 3) EXPECT_NEAR(pl.f_contact[2], 0.0, p.f_tol * area);
   // And the same through the full trial: gamma_ms = dx / ((y_i + y_f)/2).
   const auto r = protocol::run_trial(p);
   ASSERT_EQ(r.outcome, protocol::Outcome::ms);
-  EXPECT_DOUBLE_EQ(r.gamma_ms, r.plate_dx / (0.5 * (r.y_initial + r.y_final)));
+  EXPECT_DOUBLE_EQ(r.strain_ms, r.plate_dx / (0.5 * (r.y_initial + r.y_final)));
   EXPECT_DOUBLE_EQ(r.plate_dx, pl.x[0] - k.plate_x);
-  EXPECT_GT(r.gamma_ms, 0.0);
+  EXPECT_GT(r.strain_ms, 0.0);
   EXPECT_LE(r.shear.grain_residual, p.f_tol);
   EXPECT_LE(r.shear.plate_residual, p.f_tol);
 }
@@ -97,8 +97,8 @@ TEST(Trial, CensoredAtGammaMax) {
   const auto r = protocol::run_trial(p);
   EXPECT_EQ(r.outcome, protocol::Outcome::censored);
   EXPECT_TRUE(r.censored());
-  EXPECT_GE(r.gamma_ms, 0.3);
-  EXPECT_LT(r.gamma_ms, 0.31);
+  EXPECT_GE(r.strain_ms, 0.3);
+  EXPECT_LT(r.strain_ms, 0.31);
   EXPECT_NE(r.reason.find("gamma_max"), std::string::npos);
 }
 

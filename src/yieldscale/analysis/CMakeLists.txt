@@ -12,6 +12,7 @@ add_library(ys_analysis STATIC
   fss_entry.cpp
   flow_profile.cpp
   fss_scan.cpp
+  gsl_errors.cpp
   kaplan_meier.cpp
   lm_fit.cpp
   micro.cpp
@@ -24,9 +25,7 @@ add_library(ys_analysis STATIC
 target_compile_features(ys_analysis PUBLIC cxx_std_20)
 target_include_directories(ys_analysis PUBLIC ${PROJECT_SOURCE_DIR}/src)
 find_package(Threads REQUIRED)
+# ys_core: "version" in analysis.json (core/version.hpp).
 target_link_libraries(ys_analysis
-  PUBLIC nlohmann_json::nlohmann_json GSL::gsl Threads::Threads
+  PUBLIC ys_core nlohmann_json::nlohmann_json GSL::gsl Threads::Threads
   PRIVATE fmt::fmt ys_warnings)
-# "version" in analysis.json: the build-time version.hpp of src/yieldscale/CMakeLists.txt.
-target_include_directories(ys_analysis PRIVATE ${YS_GENERATED_INCLUDE})
-add_dependencies(ys_analysis ys_version)

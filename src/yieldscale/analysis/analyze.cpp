@@ -13,9 +13,7 @@
 #include "yieldscale/analysis/nu_j.hpp"
 #include "yieldscale/analysis/points.hpp"
 #include "yieldscale/analysis/rng.hpp"
-#include "yieldscale/version.hpp"  // generated at build time (src/yieldscale/CMakeLists.txt)
-
-#define YS_ANALYSIS_VERSION "yieldscale " YS_VERSION " (git " YS_GIT ")"
+#include "yieldscale/core/version.hpp"
 
 namespace ys::analysis {
 
@@ -81,7 +79,7 @@ nlohmann::json analyze(const std::vector<TrialRecord>& records, const AnalysisOp
   const std::vector<PointGroup> groups = group_points(records);
 
   nlohmann::json out = {{"schema", 1},
-                        {"version", YS_ANALYSIS_VERSION},
+                        {"version", version_string()},
                         {"source", opt.source},
                         {"observable", observable(groups)},
                         {"points", nlohmann::json::array()},

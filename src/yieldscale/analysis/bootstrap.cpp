@@ -7,6 +7,7 @@
 #include <set>
 #include <thread>
 
+#include "yieldscale/analysis/gsl_errors.hpp"
 #include "yieldscale/analysis/rng.hpp"
 
 namespace ys::analysis {
@@ -104,7 +105,7 @@ ProcedureBootstrap bootstrap_procedure(const ProcedureInputs& in, int n_resample
   ProcedureBootstrap res;
   res.n_resamples = n_resamples;
   if (n_resamples <= 0) return res;
-  gsl_set_error_handler_off();
+  const GslErrorsReturned gsl_errors;
   // Windows with fewer than rule.min_sizes sizes at L >= L_min can be acceptable in no
   // resample; they are not refitted (the rule would reject them).
   ProcedureInputs work = in;

@@ -9,6 +9,8 @@
 #include <cmath>
 #include <map>
 
+#include "yieldscale/analysis/gsl_errors.hpp"
+
 namespace ys::analysis {
 
 namespace {
@@ -94,7 +96,7 @@ HHResult minimise_hh(const std::vector<ScalingPoint>& pts, const ScalingParams& 
                      const HHBounds& bounds, bool with_errors) {
   HHResult r;
   if (!std::isfinite(start.sigma_c) || !(start.nu > 0.0)) return r;
-  gsl_set_error_handler_off();
+  const GslErrorsReturned gsl_errors;
   Problem pr{&pts, bounds};
   gsl_multimin_function f{objective, 3, &pr};
   gsl_vector* x = gsl_vector_alloc(3);

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <map>
 
+#include "yieldscale/analysis/gsl_errors.hpp"
 #include "yieldscale/analysis/fss_entry.hpp"
 #include "yieldscale/analysis/json_util.hpp"
 #include "yieldscale/analysis/reference_check.hpp"
@@ -89,6 +90,7 @@ std::string headline_rule_text(const WindowRule& r) {
 }
 
 nlohmann::json headline_json(const HeadlineInputs& in, std::vector<Warning>& warnings) {
+  const GslErrorsReturned gsl_errors;  // gsl_cdf_chisq_Q of a bad fit: NaN, not an abort
   const auto& scan = *in.scan;
   const auto& pts = *in.pts;
   const WindowChoice& c = *in.choice;

@@ -8,6 +8,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "yieldscale/analysis/gsl_errors.hpp"
+
 namespace ys::analysis {
 
 namespace {
@@ -52,8 +54,7 @@ LmResult lm_fit(std::size_t n, const std::vector<double>& p0, const ResidualFn& 
                 int max_iterations, const JacobianFn& jacobian) {
   const std::size_t np = p0.size();
   if (n <= np) throw std::invalid_argument("lm_fit: need more residuals than parameters");
-  // The analysis reports failures through LmResult; GSL must not abort the process.
-  gsl_set_error_handler_off();
+  const GslErrorsReturned gsl_errors;  // failures come back through LmResult
 
   Problem pr{&residuals, p0, std::vector<double>(n), nullptr, {}};
   if (jacobian) {

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <set>
 
+#include "yieldscale/analysis/gsl_errors.hpp"
 #include "yieldscale/analysis/lm_fit.hpp"
 #include "yieldscale/analysis/weighted_lsq.hpp"
 
@@ -82,7 +83,7 @@ double reduced_chi2(double chi2, int n_points, int n_params) {
 ScalingParams grid_start(const std::vector<ScalingPoint>& pts, const GridOptions& g) {
   ScalingParams best;
   if (pts.size() < 6 || n_sizes(pts) < 2) return best;
-  gsl_set_error_handler_off();
+  const GslErrorsReturned gsl_errors;
   double lo = pts[0].sigma, hi = pts[0].sigma;
   for (const auto& q : pts) {
     lo = std::min(lo, q.sigma);

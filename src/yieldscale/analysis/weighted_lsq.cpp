@@ -1,4 +1,5 @@
 #include "yieldscale/analysis/weighted_lsq.hpp"
+#include "yieldscale/analysis/gsl_errors.hpp"
 
 #include <gsl/gsl_multifit.h>
 
@@ -8,6 +9,7 @@ namespace ys::analysis {
 
 bool weighted_lsq(const std::vector<double>& X, std::size_t p, const std::vector<double>& y,
                   const std::vector<double>& w, std::vector<double>& c, double& chi2) {
+  const GslErrorsReturned gsl_errors;  // a failed fit is the returned status
   const std::size_t n = y.size();
   gsl_matrix* gX = gsl_matrix_alloc(n, p);
   gsl_vector* gy = gsl_vector_alloc(n);

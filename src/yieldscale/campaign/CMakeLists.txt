@@ -14,7 +14,7 @@ add_library(ys_campaign STATIC
   trial_records.cpp
   work_plan.cpp)
 find_package(ZLIB REQUIRED)
-target_link_libraries(ys_campaign PUBLIC ys_engine ys_analysis SQLite::SQLite3 PRIVATE ys_warnings ZLIB::ZLIB)
+target_link_libraries(ys_campaign PUBLIC ys_protocol ys_analysis SQLite::SQLite3 PRIVATE ys_warnings ZLIB::ZLIB)
 find_package(Threads REQUIRED)
 target_link_libraries(ys_campaign PUBLIC Threads::Threads)
 # MPI is optional: without it `campaign run` is the thread runner and everything else works.

@@ -11,6 +11,7 @@
 #include "yieldscale/campaign/sqlite_db.hpp"
 #include "yieldscale/campaign/store.hpp"
 #include "yieldscale/io/key_table.hpp"
+#include "yieldscale/protocol/trial.hpp"
 
 namespace ys::campaign {
 namespace {
@@ -180,7 +181,8 @@ std::vector<CostSample> load_cost_samples(const std::string& path) {
     s.sigma = p.at("sigma").get<double>();
     s.gamma_max = p.value("gamma_max", 10.0);
     s.censored = r.value("censored", false);
-    s.gamma = r.at("gamma_ms").is_number() ? r.at("gamma_ms").get<double>() : 0.0;
+    const nlohmann::json g = protocol::strain_ms_of(r);  // gamma_ms or delta_ms
+    s.gamma = g.is_number() ? g.get<double>() : 0.0;
     s.prep_steps = r.at("prepare").value("steps", 0L);
     s.shear_steps = r.at("shear").value("steps", 0L);
     s.cpu_s = r.value("wall_s", 0.0);

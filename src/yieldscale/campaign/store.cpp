@@ -12,6 +12,7 @@
 #include "yieldscale/campaign/packing_blob.hpp"
 #include "yieldscale/campaign/runner_lease.hpp"
 #include "yieldscale/io/key_table.hpp"
+#include "yieldscale/protocol/trial.hpp"
 
 namespace ys::campaign {
 namespace {
@@ -265,7 +266,7 @@ void Store::put_result(const nlohmann::json& r) {
       .bind(4, par.at("dim").get<long long>())
       .bind(5, r.at("status").get<std::string>())
       .bind(6, r.at("reason").get<std::string>())
-      .bind(7, num(r.at("gamma_ms")))
+      .bind(7, num(protocol::strain_ms_of(r)))  // gamma_ms or delta_ms
       .bind(8, static_cast<long long>(r.at("censored").get<bool>()))
       .bind(9, num(r.at("y_initial")))
       .bind(10, num(r.at("y_final")))

@@ -14,6 +14,7 @@
 #include "yieldscale/campaign/campaign_spec.hpp"
 #include "yieldscale/campaign/store.hpp"
 #include "yieldscale/io/key_table.hpp"
+#include "yieldscale/protocol/trial.hpp"
 
 namespace ys::campaign {
 namespace {
@@ -80,9 +81,10 @@ Dump read_dump(const std::string& path) {
       continue;
     }
     if (!j.is_object() || !j.contains("params") || !j.contains("status") ||
-        !j.contains("gamma_ms") || !j.contains("prepare") || !j.contains("shear"))
-      throw ConfigError(fmt::format("{}:{}: not a trial result (needs params, status, gamma_ms, "
-                                    "prepare, shear)", path, n));
+        !(j.contains("gamma_ms") || j.contains("delta_ms")) || !j.contains("prepare") ||
+        !j.contains("shear"))
+      throw ConfigError(fmt::format("{}:{}: not a trial result (needs params, status, gamma_ms "
+                                    "or delta_ms, prepare, shear)", path, n));
     d.trials.push_back(std::move(j));
   }
   if (d.head.is_null()) throw ConfigError(fmt::format("{}: empty dump", path));
@@ -168,8 +170,8 @@ ImportSummary import_dumps(const std::string& db_path, const std::vector<std::st
       ++s.read;
       const TrialKey k = key_of(r);
       const std::pair<std::string, double> v{r.at("status").get<std::string>(),
-                                             r.at("gamma_ms").is_number()
-                                                 ? r.at("gamma_ms").get<double>()
+                                             protocol::strain_ms_of(r).is_number()
+                                                 ? protocol::strain_ms_of(r).get<double>()
                                                  : std::nan("")};
       if (const auto it = have.find(k); it != have.end()) {
         const bool same = it->second.first == v.first &&

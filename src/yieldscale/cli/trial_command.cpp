@@ -12,7 +12,8 @@
 #include "yieldscale/cli/commands.hpp"
 #include "yieldscale/io/atomic_file.hpp"
 #include "yieldscale/io/key_table.hpp"
-#include "yieldscale/io/snapshot_extxyz.hpp"
+#include "yieldscale/snapshot/extxyz.hpp"
+#include "yieldscale/snapshot/trial_files.hpp"
 #include "yieldscale/protocol/trial.hpp"
 
 namespace ys::cli {
@@ -42,7 +43,10 @@ int trial_command(const std::vector<std::string>& args) {
   for (const auto& [k, v] : ka.options) {
     if (k == "quiet") quiet = v != "false";
     if (k == "output") output = v;
-    if (k == "snapshot-dir") opt.snapshot_dir = v;
+    if (k == "snapshot-dir") {
+      opt.snapshot_dir = v;
+      opt.snapshot_writer = &io::snapshot_files();
+    }
     if (k == "from-snapshot") from_snapshot = v;
     if (k == "snapshot-every") opt.snapshot_every = steps(k, v, 0);
     if (k == "thermo") opt.thermo_path = v;

@@ -6,10 +6,11 @@
 //   v(t+dt)   = (v(t+dt/2) + (dt/2m) F(t+dt)) / (1 + dt B/2m)
 // Grains integrate individually; plate particles move rigidly with the Plate. Wall particles
 // never move. Per-particle coefficients are precomputed once (no division per step). The step is
-// split into pieces so ShearSim can fuse them with the neighbour check and the force loop (fewer
-// passes over memory).
+// split into pieces so ShearSim can fuse them with the neighbour check and the force loop
+// (docs/performance.md). A geometry without plate (riverbed) has no plate to integrate.
 #pragma once
 #include <algorithm>
+#include <optional>
 #include <vector>
 
 #include "yieldscale/dynamics/plate.hpp"
@@ -19,7 +20,7 @@ namespace ys::dynamics {
 template <int D>
 class DampedVerlet {
  public:
-  DampedVerlet(const System<D>& sys, const Plate<D>& plate, double dt) : dt_(dt) {
+  DampedVerlet(const System<D>& sys, const std::optional<Plate<D>>& plate, double dt) : dt_(dt) {
     const std::size_t n = sys.n_grains;
     explicit_.resize(n);
     kick_.resize(n);
@@ -30,10 +31,10 @@ class DampedVerlet {
       kick_[i] = 0.5 * dt / sys.mass[i];
       implicit_[i] = 1.0 / (1.0 + h);
     }
-    if (plate.mass > 0.0) {  // a massless plate (riverbed: no plate) never moves
-      const double hp = 0.5 * dt * plate.drag / plate.mass;
+    if (plate) {
+      const double hp = 0.5 * dt * plate->drag / plate->mass;
       plate_explicit_ = 1.0 - hp;
-      plate_kick_ = 0.5 * dt / plate.mass;
+      plate_kick_ = 0.5 * dt / plate->mass;
       plate_implicit_ = 1.0 / (1.0 + hp);
     }
   }
@@ -41,8 +42,9 @@ class DampedVerlet {
   double dt() const { return dt_; }
 
   // First half kick with F(t) and the drift of the grains (the force pass then overwrites F;
-  // threads > 1 splits the loop, bitwise the same result). Returns the largest squared displacement from ref (the positions at the
-  // last neighbour build), so the Verlet-list check costs no pass of its own.
+  // threads > 1 splits the loop, bitwise the same result). Returns the largest squared
+  // displacement from ref (the positions at the last neighbour build), so the Verlet-list check
+  // costs no pass of its own.
   double kick_drift_grains(System<D>& sys, const Vec<D>* ref, int threads = 1) const {
     Vec<D>* pos = sys.pos.data();
     Vec<D>* vel = sys.vel.data();
@@ -59,9 +61,9 @@ class DampedVerlet {
       disp2 = d2 > disp2 ? d2 : disp2;
     };
     double disp2 = 0.0;
-    if (threads <= 1) {  // no OpenMP runtime call on the default path (campaign threads)
-      // Two running maxima (grains even and odd), so consecutive grains do not wait on one
-      // another's compare; the maximum is the same (ignoring NaN either way, as before).
+    if (threads <= 1) {  // the default path (campaign threads): no OpenMP region
+      // Two running maxima (grains even and odd; docs/performance.md); the maximum is the same
+      // (ignoring NaN either way).
       double odd = 0.0;
       long i = 0;
       for (; i + 1 < n; i += 2) {

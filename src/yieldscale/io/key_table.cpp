@@ -320,7 +320,7 @@ void validate(const Params& p, const std::string& where) {
           "(allowed: f_tol >= 1e3 kappa eps = {:.3g}; the MS test could never pass)",
           where, fmt_num(p.f_tol), fmt_num(p.kappa), f_min));
   }
-  const double contact_max = p.ratio() > 1.0 ? p.ratio() : 1.0;
+  const double contact_max = p.contact_max();
   if (p.L <= contact_max + p.skin)
     throw ConfigError(fmt::format(
         "{}: key 'L' = {} is too small for the contact range {:g} + skin {:g} (allowed: L > {:g})",

@@ -47,6 +47,9 @@ struct Params {
   double K() const { return kappa; }
   double B() const { return Gamma; }
   double ratio() const { return size_ratio > 0.0 ? size_ratio : (dim == 2 ? 1.4 : 1.2); }
+  // The largest contact distance D_ij of a system (the large diameter, at least the small one):
+  // the neighbour list's cutoff is this plus the skin.
+  double contact_max() const { return ratio() > 1.0 ? ratio() : 1.0; }
   // Binary collision time of two small grains, m_eff = m/2 (docs/protocol.md "Integration").
   double t_c() const { return std::numbers::pi * std::sqrt(0.5 / K()); }
   double dt() const { return dt_frac * t_c(); }

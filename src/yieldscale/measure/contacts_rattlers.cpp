@@ -26,8 +26,6 @@ void add_contact(ContactSet<D>& out, const System<D>& sys, const contact::Linear
   (kj == Kind::grain ? out.grain : kj == Kind::wall ? out.wall : out.plate).push_back(c);
 }
 
-bool interacting(Kind a, Kind b) { return a == Kind::grain || b == Kind::grain; }
-
 }  // namespace
 
 template <int D>
@@ -43,7 +41,7 @@ ContactSet<D> find_contacts(const System<D>& sys, double K, double y_period) {
     const int ny = 3, nz = D == 3 ? 3 : 1;
     for (std::size_t i = 0; i < sys.size(); ++i)
       for (std::size_t j = i + 1; j < sys.size(); ++j) {
-        if (!interacting(sys.kind[i], sys.kind[j])) continue;
+        if (!neighbor::interacting(sys.kind[i], sys.kind[j])) continue;
         for (int ix = -1; ix <= 1; ++ix)
           for (int iy = 0; iy < ny; ++iy)
             for (int iz = 0; iz < nz; ++iz) {

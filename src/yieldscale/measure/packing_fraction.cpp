@@ -1,12 +1,6 @@
 #include "yieldscale/measure/packing_fraction.hpp"
 
-#include <numbers>
-
 namespace ys::measure {
-
-double sphere_volume(int dim, double d) {
-  return dim == 2 ? std::numbers::pi / 4.0 * d * d : std::numbers::pi / 6.0 * d * d * d;
-}
 
 template <int D>
 double grain_volume(const System<D>& sys) {

@@ -1,12 +1,12 @@
 // Packing fraction of an MS packing (docs/protocol.md): phi_ms = grain volume / (L^(d-1) H), H the
 // plate height above the wall centres (the plate's y coordinate; the wall sits at y = 0).
 #pragma once
+#include "yieldscale/core/sphere.hpp"
 #include "yieldscale/core/system.hpp"
 
 namespace ys::measure {
 
-// Volume (area in 2D) of a d-sphere of diameter d.
-double sphere_volume(int dim, double diameter);
+using ys::sphere_volume;  // core/sphere.hpp
 
 // Sum of grain volumes of sys (grains only).
 template <int D>

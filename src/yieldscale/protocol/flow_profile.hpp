@@ -23,7 +23,7 @@ class FlowProfile {
   template <int D>
   void sample(const ShearSim<D>& s) {
     const auto& sys = s.system();
-    const double h = s.plate().x[1], w = static_cast<double>(kSample) * s.dt();
+    const double h = s.plate()->x[1], w = static_cast<double>(kSample) * s.dt();
     if (!(h > 0.0)) return;
     for (std::size_t i = 0; i < sys.n_grains; ++i) {
       const int b = std::clamp(static_cast<int>(kBands * sys.pos[i][1] / h), 0, kBands - 1);

@@ -8,10 +8,11 @@
 //   3. per particle the sum of its pair forces, with the grain's second half kick and the MS
 //      residual max |F_i|^2 fused in.
 // set_threads(t > 1) splits passes 1-3 over t threads with bitwise the same results.
-// An enabled dynamics::BodyForce (riverbed) is added to each grain's contact sum in pass 3, so it
-// is part of F in both half kicks and of the MS residual; then the sim also accumulates the mean
-// grain x displacement (mean_displacement()). A system without plate particles (riverbed) has
-// plate_residual() = 0 and an inert, massless Plate.
+// The sim is built from a geometry's Built (geometry/geometry.hpp): system, optional plate, body
+// force. An enabled dynamics::BodyForce (riverbed) is added to each grain's contact sum in pass
+// 3, so it is part of F in both half kicks and of the MS residual; then the sim also accumulates
+// the mean grain x displacement (mean_displacement()). Without a plate (riverbed) plate() is
+// empty and plate_residual() = 0.
 // bottom_wall = "no_slip" (Params::no_slip_bottom(); the riverbed's default): a grain in contact
 // with a wall particle has no tangential motion: in pass 3 its velocity and net force along x
 // (and z) are set to zero, i.e. the wall supplies whatever tangential force holds it (infinite
@@ -20,6 +21,7 @@
 #pragma once
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 
 #include "yieldscale/contact/linear_spring.hpp"
@@ -27,6 +29,7 @@
 #include "yieldscale/contact/pair_kernel.hpp"
 #include "yieldscale/dynamics/body_force.hpp"
 #include "yieldscale/dynamics/damped_verlet.hpp"
+#include "yieldscale/geometry/geometry.hpp"
 #include "yieldscale/io/params.hpp"
 #include "yieldscale/neighbor/verlet_list.hpp"
 #include "yieldscale/protocol/checkpoint.hpp"
@@ -36,24 +39,26 @@ namespace ys::protocol {
 template <int D>
 class ShearSim {
  public:
-  ShearSim(const Params& p, System<D> sys, dynamics::Plate<D> plate,
+  ShearSim(const Params& p, System<D> sys, std::optional<dynamics::Plate<D>> plate,
            dynamics::BodyForce body = {})
       : sys_(std::move(sys)),
         plate_(plate),
         body_(body),
         law_{p.K()},
         no_slip_(p.no_slip_bottom()),
-        verlet_(p.ratio() > 1.0 ? p.ratio() : 1.0, p.skin, neighbor::ListLayout::engine),
+        verlet_(p.contact_max(), p.skin, neighbor::ListLayout::engine),
         integrator_(sys_, plate_, p.dt()) {
     rebuild();
     for (auto& f : sys_.force) f = Vec<D>{};
     forces<false>();
   }
+  ShearSim(const Params& p, geometry::Built<D> b)
+      : ShearSim(p, std::move(b.system), b.plate, b.body) {}
 
   void step() {
     const Vec<D>* ref = verlet_.reference();
-    const double disp2 = std::max(integrator_.kick_drift_grains(sys_, ref, threads_),
-                                  integrator_.kick_drift_plate(sys_, plate_, ref));
+    double disp2 = integrator_.kick_drift_grains(sys_, ref, threads_);
+    if (plate_) disp2 = std::max(disp2, integrator_.kick_drift_plate(sys_, *plate_, ref));
     if (body_.enabled) {
       // Mean x displacement of the grains: x moved by dt v(t+dt/2) this step. A sum over all
       // grains, so invariant under the spatial sort and the wrapping at rebuilds.
@@ -87,8 +92,8 @@ class ShearSim {
   // criterion does not change with the plate's particle spacing.
   double grain_residual() const { return std::sqrt(grain_fmax2_); }
   double plate_residual() const {
-    if (sys_.n_plate() == 0) return 0.0;  // riverbed: no plate
-    return norm(plate_.net_force()) / plate_.area;
+    if (!plate_ || sys_.n_plate() == 0) return 0.0;  // riverbed: no plate
+    return norm(plate_->net_force()) / plate_->area;
   }
   // Mean unwrapped x displacement of the grains since construction (only with a body force).
   double mean_displacement() const { return mean_dx_; }
@@ -97,8 +102,9 @@ class ShearSim {
 
   System<D>& system() { return sys_; }
   const System<D>& system() const { return sys_; }
-  dynamics::Plate<D>& plate() { return plate_; }
-  const dynamics::Plate<D>& plate() const { return plate_; }
+  // The rigid plate, if the geometry has one.
+  std::optional<dynamics::Plate<D>>& plate() { return plate_; }
+  const std::optional<dynamics::Plate<D>>& plate() const { return plate_; }
   const contact::LinearSpring& law() const { return law_; }
   const neighbor::VerletList<D>& verlet() const { return verlet_; }
   double time() const { return time_; }
@@ -122,8 +128,8 @@ class ShearSim {
         c.vel[i * D + a] = sys_.vel[i][a];
       }
     for (int a = 0; a < D; ++a) {
-      c.plate_x[a] = plate_.x[a];
-      c.plate_v[a] = plate_.v[a];
+      c.plate_x[a] = plate_ ? plate_->x[a] : 0.0;
+      c.plate_v[a] = plate_ ? plate_->v[a] : 0.0;
     }
     c.time = time_;
     c.mean_dx = mean_dx_;
@@ -153,10 +159,11 @@ class ShearSim {
         sys_.pos[i][a] = c.pos[i * D + a];
         sys_.vel[i][a] = c.vel[i * D + a];
       }
-    for (int a = 0; a < D; ++a) {
-      plate_.x[a] = c.plate_x[a];
-      plate_.v[a] = c.plate_v[a];
-    }
+    if (plate_)
+      for (int a = 0; a < D; ++a) {
+        plate_->x[a] = c.plate_x[a];
+        plate_->v[a] = c.plate_v[a];
+      }
     time_ = c.time;
     mean_dx_ = c.mean_dx;
     steps_ = c.steps;
@@ -191,18 +198,22 @@ class ShearSim {
     auto fold = contact::PairKernel<D>::max_nan_sticky;  // NaN sticks
     const long n = static_cast<long>(sys_.size());
     double fmax2 = 0.0, min_ratio = 1.0;
-    // Pass B's per-particle end: body force, no-slip hold, the force, the grain's second half
-    // kick; returns the grain's |F|^2 for the MS residual (0 for wall and plate particles).
-    // Captures by value: the pointers then stay in registers across the force and velocity
-    // stores (by reference they were reloaded from the closure every particle; +3-5 %).
-    auto done = [=, this](std::size_t i, const Vec<D>& fc) {
-      Vec<D> f = body.enabled && i < n_grains ? fc + body.at<D>(mass[i], drag[i], pos[i]) : fc;
-      if (no_slip_ && i < n_grains) hold_if_on_wall(i, vel[i], f);
-      frc[i] = f;
-      if (i >= n_grains) return 0.0;
+    const bool no_slip = no_slip_;
+    // Pass B's end for particle i, whose contact forces sum to fc: the physics of one grain, in
+    // order, fused into the sum so F is not read back from memory (docs/performance.md, which
+    // also says why the lambda captures by value). Returns |F_i|^2 for the MS residual.
+    auto finish = [=, this](std::size_t i, const Vec<D>& fc) {
+      if (i >= n_grains) {  // wall and plate particles: the contact force (the plate sums it)
+        frc[i] = fc;
+        return 0.0;
+      }
+      Vec<D> f = body.enabled ? fc + body.at<D>(mass[i], drag[i], pos[i]) : fc;  // 1. body force
+      if (no_slip) hold_if_on_wall(i, vel[i], f);  // 2. the bottom wall's boundary condition
+      frc[i] = f;                                  // 3. F(t + dt)
+      // 4. the second half kick (not in the first force pass of a stage); 5. the MS residual.
       return Kick ? integrator_.kick_grain(i, vel[i], f) : norm2(f);
     };
-    if (threads_ <= 1) {  // no OpenMP runtime call on the default path (campaign threads)
+    if (threads_ <= 1) {  // the default path (campaign threads): no OpenMP region
       // Large systems go by blocks of rows: pass A on the block's pairs, then pass B on its
       // particles (their pairs all lie in rows up to theirs), so the pair forces are summed
       // while still in cache. Small ones (all in cache anyway) take one block.
@@ -211,7 +222,7 @@ class ShearSim {
       for (long b0 = 0; b0 < n; b0 += block) {
         const long b1 = std::min(n, b0 + block);
         min_ratio = std::min(min_ratio, kernel_.evaluate_pairs(pos, nl, law_, off[b0], off[b1]));
-        fmax2 = fold(fmax2, kernel_.sum_forces(nl, b0, b1, done));
+        fmax2 = fold(fmax2, kernel_.sum_forces(nl, b0, b1, finish));
       }
     } else {
       min_ratio = kernel_.evaluate(pos, nl, law_, threads_);
@@ -224,15 +235,17 @@ class ShearSim {
 #endif
         const long chunk = (n + nt - 1) / nt;
         const long p0 = std::min(n, t * chunk), p1 = std::min(n, p0 + chunk);
-        const double m = p0 < p1 ? kernel_.sum_forces(nl, p0, p1, done) : 0.0;
+        const double m = p0 < p1 ? kernel_.sum_forces(nl, p0, p1, finish) : 0.0;
 #pragma omp critical(ys_fmax)
         fmax2 = fold(m, fmax2);
       }
     }
     grain_fmax2_ = fmax2;
     min_gap_ratio_ = min_ratio;
-    plate_.gather_contact_force(sys_);
-    if constexpr (Kick) integrator_.kick_plate(plate_);
+    if (plate_) {
+      plate_->gather_contact_force(sys_);
+      if constexpr (Kick) integrator_.kick_plate(*plate_);
+    }
   }
 
   // bottom_wall = "no_slip": grain i touches a wall particle when a pair of its row (walls come
@@ -252,7 +265,7 @@ class ShearSim {
   }
 
   System<D> sys_;
-  dynamics::Plate<D> plate_;
+  std::optional<dynamics::Plate<D>> plate_;
   dynamics::BodyForce body_;
   contact::LinearSpring law_;
   bool no_slip_ = false;

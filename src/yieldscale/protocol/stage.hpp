@@ -57,8 +57,8 @@ struct StageHooks {
   const StageBook* resume = nullptr;
 };
 
-// strain(sim) returns the current strain for censoring (0 in the preparation; riverbed: the mean
-// grain displacement delta, censored at lim.gamma_max). Stops, in this order of checks before
+// strain(sim) returns the current strain for censoring (0 in the preparation; the geometry's
+// measure: the riverbed's is the mean grain displacement delta, censored at lim.gamma_max). Stops, in this order of checks before
 // each step: failure (non-finite, overlap beyond D/2), MS, gamma_max, t_max, max_steps,
 // max_wall_s (the wall clock is read every 1024 steps, fewer for large systems: clock_every).
 template <int D>
@@ -73,7 +73,7 @@ StageResult run_to_ms(ShearSim<D>& sim, const StageLimits& lim,
     book = *hooks.resume;
   } else {
     book.builds0 = sim.verlet().n_builds();
-    book.h0 = sim.plate().x[1];
+    book.h0 = sim.plate() ? sim.plate()->x[1] : 0.0;
   }
   const double h0 = book.h0;
   auto wall = [&] { return book.wall_before + std::chrono::duration<double>(clock::now() - t0).count(); };
@@ -98,7 +98,8 @@ StageResult run_to_ms(ShearSim<D>& sim, const StageLimits& lim,
   };
   for (;;) {
     const double fg = sim.grain_residual(), fp = sim.plate_residual();
-    if (!std::isfinite(fg) || !std::isfinite(fp) || !std::isfinite(sim.plate().x[1]))
+    if (!std::isfinite(fg) || !std::isfinite(fp) ||
+        (sim.plate() && !std::isfinite(sim.plate()->x[1])))
       return finish(Outcome::failed, "non-finite force or position");
     if (sim.min_gap_ratio() < 0.5)
       return finish(Outcome::failed,
@@ -119,9 +120,9 @@ StageResult run_to_ms(ShearSim<D>& sim, const StageLimits& lim,
     sim.step();
     // Inertial number from the plate: gamma_dot = v_x / h, I = gamma_dot sqrt(m/p), m = p = 1
     // (0 without a plate: riverbed).
-    const double inertial = sim.system().n_plate() == 0
+    const double inertial = !sim.plate() || sim.system().n_plate() == 0
                                 ? 0.0
-                                : std::abs(sim.plate().v[0]) / (0.5 * (h0 + sim.plate().x[1]));
+                                : std::abs(sim.plate()->v[0]) / (0.5 * (h0 + sim.plate()->x[1]));
     book.inertial_sum += inertial;
     if (inertial > r.max_inertial) r.max_inertial = inertial;
     if (hooks.every && hooks.every_steps > 0 && sim.steps() % hooks.every_steps == 0)

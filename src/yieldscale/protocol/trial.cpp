@@ -3,16 +3,14 @@
 #include <chrono>
 #include <cstdio>
 #include <numeric>
+#include <optional>
+#include <type_traits>
 
 #include "yieldscale/core/rng.hpp"
-#include "yieldscale/geometry/riverbed.hpp"
-#include "yieldscale/geometry/simple_shear.hpp"
+#include "yieldscale/geometry/geometries.hpp"
 #include "yieldscale/io/key_table.hpp"
-#include "yieldscale/io/snapshot_extxyz.hpp"
-#include "yieldscale/io/snapshot_lammps.hpp"
 #include "yieldscale/measure/microstructure.hpp"
 #include "yieldscale/protocol/flow_profile.hpp"
-#include "yieldscale/version.hpp"
 
 namespace ys::protocol {
 namespace {
@@ -34,36 +32,30 @@ std::vector<Vec<D>> unpack(const Packing& k) {
   return x;
 }
 
-void require_riverbed_2d(const Params& p) {
-  if (p.riverbed() && p.dim != 2)
-    throw io::ConfigError(fmt::format(
-        "key 'geometry' = 'riverbed' needs dim = 2, not dim = {} (allowed: 'shear' in 2D or 3D, "
-        "'riverbed' in 2D)",
-        p.dim));
+template <class G>
+geometry::Built<G::dim> built_of(const G&, const Params& p, const Packing& k, double sigma) {
+  return G::shear(p, unpack<G::dim>(k), k.diameter,
+                  geometry::PlateAt{k.plate_x, k.plate_y, k.plate_z}, sigma);
 }
 
-// Riverbed: no plate, gravity g' = 1 and the fluid force B_i v0 y_i/H on every grain.
-ShearSim<2> riverbed_sim(const Params& p, System<2> sys, const dynamics::Plate<2>& plate,
-                         double sigma) {
-  return ShearSim<2>(p, std::move(sys), plate,
-                     dynamics::BodyForce::riverbed(sigma / p.B(), p.riverbed_H()));
-}
-
-// Height of the packing: the plate's above the wall (shear), the bed's (riverbed,
-// geometry::bed_height).
+// What the trial needs of a geometry's plate, as numbers (0 without a plate).
 template <int D>
-double packing_height(const ShearSim<D>& sim, const Params& p) {
-  if constexpr (D == 2)
-    if (p.riverbed()) return geometry::bed_height(sim.system());
-  return sim.plate().x[1];
+double plate_at(const std::optional<dynamics::Plate<D>>& plate, int a) {
+  return plate ? plate->x[a] : 0.0;
 }
 
-template <int D>
-nlohmann::json measure_state(const ShearSim<D>& sim, const Params& p) {
-  if (p.riverbed())  // phi and the stress volume use the bed height
-    return measure::to_json(
-        measure::compute_microstructure<D>(sim.system(), packing_height(sim, p), p.K()));
-  return measure::measure_packing<D>(sim.system(), sim.plate(), p);
+// Microstructure of the sim's packing in the geometry's measurement volume (its height).
+template <class G>
+nlohmann::json measure_state(const ShearSim<G::dim>& sim, const Params& p) {
+  const auto& s = sim.system();
+  return measure::to_json(
+      measure::compute_microstructure<G::dim>(s, G::height(s, sim.plate()), p.K()));
+}
+
+// The shear stage's sim of a stored packing for geometry G.
+template <class G>
+ShearSim<G::dim> sim_of(const G& geo, const Params& p, const Packing& k, double sigma) {
+  return ShearSim<G::dim>(p, built_of(geo, p, k, sigma));
 }
 
 // The stage hooks of a trial's options: progress, checkpoints (tagged with the stage and the
@@ -87,26 +79,17 @@ StageHooks<D> stage_hooks(const TrialOptions& opt, const std::string& stage, She
   return h;
 }
 
-// Preparation. Shear: plate load p only. Riverbed: sedimentation at Sigma' = 0 (gravity only)
-// from the same sparse start below a virtual lid at sparse_plate_height (no plate).
-template <int D>
-Packing prepare_d(const Params& p, const TrialOptions& opt) {
+// Preparation: the geometry's preparation stage (simple shear: plate load p only; riverbed:
+// sedimentation at Sigma' = 0 below a virtual lid at sparse_plate_height) from the sparse start.
+template <class G>
+Packing prepare_g(const G&, const Params& p, const TrialOptions& opt) {
+  constexpr int D = G::dim;
   Rng rng(mix_seed({p.seed, static_cast<std::uint64_t>(D), static_cast<std::uint64_t>(p.L),
                     static_cast<std::uint64_t>(p.trial)}));
   const auto diameters = geometry::grain_diameters(p, rng);
   const double h0 = geometry::sparse_plate_height(p, diameters);
   const auto grains = geometry::place_sparse<D>(p, diameters, h0, rng);
-  dynamics::Plate<D> plate;
-  auto build = [&]() -> ShearSim<D> {
-    if constexpr (D == 2)
-      if (p.riverbed())
-        return riverbed_sim(p, geometry::assemble_riverbed(p, grains, diameters, plate), plate,
-                            0.0);
-    System<D> sys = geometry::assemble<D>(p, grains, diameters, 0.0, h0, plate);
-    plate.set_load(0.0, 1.0, p.boundary_area());
-    return ShearSim<D>(p, std::move(sys), plate);
-  };
-  ShearSim<D> sim = build();
+  ShearSim<D> sim(p, G::prepare(p, grains, diameters, h0));
   const StageHooks<D> hooks = stage_hooks<D>(opt, "prepare", sim);
   Packing k;
   k.dim = D;
@@ -120,9 +103,9 @@ Packing prepare_d(const Params& p, const TrialOptions& opt) {
     s.box.wrap(x);
     for (int a = 0; a < D; ++a) k.pos[i * D + a] = x[a];
   }
-  k.plate_x = sim.plate().x[0];
-  k.plate_y = packing_height(sim, p);  // riverbed: the bed height (no plate)
-  if constexpr (D == 3) k.plate_z = sim.plate().x[2];
+  k.plate_x = plate_at(sim.plate(), 0);
+  k.plate_y = G::height(s, sim.plate());  // riverbed: the bed height (no plate)
+  if constexpr (D == 3) k.plate_z = plate_at(sim.plate(), 2);
   return k;
 }
 
@@ -132,24 +115,20 @@ std::string thermo_row(const ShearSim<D>& sim, const Params& p, double strain) {
   const auto& s = sim.system();
   double ke = 0.0;
   for (std::size_t i = 0; i < s.n_grains; ++i) ke += 0.5 * s.mass[i] * norm2(s.vel[i]);
-  ke += 0.5 * sim.plate().mass * norm2(sim.plate().v);
+  if (sim.plate()) ke += 0.5 * sim.plate()->mass * norm2(sim.plate()->v);
   const auto c = measure::find_contacts(s, p.K());
   const std::size_t contacts = c.grain.size() + c.wall.size() + c.plate.size();
+  const auto& pl = sim.plate();
   return fmt::format("{},{},{},{},{},{},{},{},{},{}\n", sim.steps(), sim.time(), strain,
-                     sim.plate().x[0], sim.plate().x[1], sim.plate().v[0], sim.plate().v[1],
+                     plate_at(pl, 0), plate_at(pl, 1), pl ? pl->v[0] : 0.0, pl ? pl->v[1] : 0.0,
                      sim.grain_residual(), ke, contacts);
 }
 
-template <int D>
-void write_snapshot(const std::string& stem, const ShearSim<D>& sim, const Params& p,
-                    const std::string& outcome) {
-  io::write_extxyz<D>(stem + ".extxyz", sim.system(), sim.plate(), p, outcome);
-  io::write_lammps_data<D>(stem + ".data", sim.system(), sim.plate());
-}
-
-template <int D>
-TrialResult shear_d(const Params& p, const Packing& k, const TrialOptions& opt) {
+template <class G>
+TrialResult shear_g(const G& geo, const Params& p, const Packing& k, const TrialOptions& opt) {
+  constexpr int D = G::dim;
   TrialResult r;
+  r.strain_key = G::strain_key;
   r.params = p;
   r.prep = k.prep;
   r.y_initial = k.plate_y;
@@ -158,23 +137,23 @@ TrialResult shear_d(const Params& p, const Packing& k, const TrialOptions& opt) 
     r.reason = "preparation: " + k.prep.reason;
     return r;
   }
-  ShearSim<D> sim = make_sim<D>(p, k, p.sigma);
+  ShearSim<D> sim = sim_of(geo, p, k, p.sigma);
   const std::string stem = opt.snapshot_dir.empty() ? "" : snapshot_stem(p, opt.snapshot_dir);
-  if (opt.measure) r.micro_initial = measure_state<D>(sim, p);
+  const SnapshotWriter* snaps = opt.snapshot_writer;
+  if (!stem.empty() && !snaps)
+    throw io::ConfigError("snapshot_dir is set but no snapshot writer (io::snapshot_files())");
+  if (opt.measure) r.micro_initial = measure_state<G>(sim, p);
   if (!stem.empty()) {
-    if (p.riverbed()) {  // the Packing writers assume a plate
-      write_snapshot<D>(stem + "_initial", sim, p, to_string(k.prep.outcome));
-    } else {
-      io::write_extxyz(stem + "_initial.extxyz", k, p);
-      io::write_lammps_data(stem + "_initial.data", k, p);
-    }
+    if (sim.plate())  // the stored packing, rebuilt with its plate lattice
+      snaps->packing(stem + "_initial", k, p);
+    else
+      snaps->state(stem + "_initial", sim.system(), nullptr, p, to_string(k.prep.outcome));
   }
   const double x0 = k.plate_x, y0 = k.plate_y;
-  const bool river = p.riverbed();
-  // Shear: plate strain. Riverbed: delta = mean unwrapped grain x displacement (censored at
-  // gamma_max, reported in gamma_ms).
-  auto strain = [x0, y0, river](const ShearSim<D>& s) {
-    return river ? s.mean_displacement() : plate_strain(s, x0, y0);
+  // The geometry's strain measure (censored at gamma_max): the plate's strain, or the riverbed's
+  // delta, the mean unwrapped grain x displacement.
+  auto strain = [x0, y0](const ShearSim<D>& s) {
+    return G::strain(s.plate(), s.mean_displacement(), x0, y0);
   };
   StageHooks<D> hooks = stage_hooks<D>(opt, "shear", sim);
   // The stage's `every` runs every gcd of the intervals of the flow profile's sample (simple
@@ -188,7 +167,7 @@ TrialResult shear_d(const Params& p, const Packing& k, const TrialOptions& opt) 
       c.observers = profile.state();
       sink(c);
     };
-  const long profile_every = river ? 0 : FlowProfile::kSample;
+  const long profile_every = G::records_flow_profile ? FlowProfile::kSample : 0;
   const long snap_every = !stem.empty() && opt.snapshot_every > 0 ? opt.snapshot_every : 0;
   const long thermo_every = opt.thermo_path.empty() ? 0 : std::max(1L, opt.thermo_every);
   std::FILE* thermo = nullptr;
@@ -204,7 +183,7 @@ TrialResult shear_d(const Params& p, const Packing& k, const TrialOptions& opt) 
     hooks.every = [&](const ShearSim<D>& s) {
       if (profile_every > 0 && s.steps() % profile_every == 0) profile.sample(s);
       if (snap_every > 0 && s.steps() % snap_every == 0)
-        io::write_extxyz<D>(traj, s.system(), s.plate(), p, "running", true);
+        snaps->frame(traj, s.system(), s.plate() ? &*s.plate() : nullptr, p);
       if (thermo_every > 0 && s.steps() % thermo_every == 0)
         std::fputs(thermo_row(s, p, strain(s)).c_str(), thermo);
     };
@@ -219,29 +198,35 @@ TrialResult shear_d(const Params& p, const Packing& k, const TrialOptions& opt) 
   }
   r.outcome = r.shear.outcome;
   r.reason = r.shear.reason;
-  r.y_final = packing_height(sim, p);
-  r.plate_dx = sim.plate().x[0] - x0;  // riverbed: 0 (no plate)
-  r.gamma_ms = strain(sim);
-  if (!river) r.flow_profile = profile.to_json(sim.time(), r.plate_dx);
-  if (opt.measure && r.outcome == Outcome::ms) r.micro_final = measure_state<D>(sim, p);
-  if (!stem.empty()) write_snapshot<D>(stem + "_final", sim, p, to_string(r.outcome));
+  r.y_final = G::height(sim.system(), sim.plate());
+  r.plate_dx = plate_at(sim.plate(), 0) - x0;  // riverbed: 0 (no plate)
+  r.strain_ms = strain(sim);
+  if (G::records_flow_profile) r.flow_profile = profile.to_json(sim.time(), r.plate_dx);
+  if (opt.measure && r.outcome == Outcome::ms) r.micro_final = measure_state<G>(sim, p);
+  if (!stem.empty())
+    snaps->state(stem + "_final", sim.system(), sim.plate() ? &*sim.plate() : nullptr, p,
+                 to_string(r.outcome));
   return r;
 }
 
 }  // namespace
 
 template <int D>
+geometry::Built<D> build_packing(const Params& p, const Packing& k, double sigma) {
+  if (k.dim != D || p.dim != D || k.L != p.L)
+    throw io::ConfigError(fmt::format("packing (dim {}, L {}) does not match the parameters "
+                                      "(dim {}, L {})", k.dim, k.L, p.dim, p.L));
+  return geometry::visit_geometry(p, [&](const auto& geo) -> geometry::Built<D> {
+    if constexpr (std::decay_t<decltype(geo)>::dim == D) return built_of(geo, p, k, sigma);
+    throw std::logic_error("unreachable: dimension checked above");
+  });
+}
+template geometry::Built<2> build_packing<2>(const Params&, const Packing&, double);
+template geometry::Built<3> build_packing<3>(const Params&, const Packing&, double);
+
+template <int D>
 ShearSim<D> make_sim(const Params& p, const Packing& k, double sigma) {
-  require_riverbed_2d(p);
-  dynamics::Plate<D> plate;
-  if constexpr (D == 2)
-    if (p.riverbed())
-      return riverbed_sim(p, geometry::assemble_riverbed(p, unpack<2>(k), k.diameter, plate),
-                          plate, sigma);
-  System<D> sys =
-      geometry::assemble<D>(p, unpack<D>(k), k.diameter, k.plate_x, k.plate_y, plate, k.plate_z);
-  plate.set_load(sigma * 1.0, 1.0, p.boundary_area());  // tau = Sigma p, p = 1
-  return ShearSim<D>(p, std::move(sys), plate);
+  return ShearSim<D>(p, build_packing<D>(p, k, sigma));
 }
 template ShearSim<2> make_sim<2>(const Params&, const Packing&, double);
 template ShearSim<3> make_sim<3>(const Params&, const Packing&, double);
@@ -257,8 +242,7 @@ Packing prepare(const Params& p, const Progress& progress) {
 }
 
 Packing prepare(const Params& p, const TrialOptions& opt) {
-  require_riverbed_2d(p);
-  return p.dim == 2 ? prepare_d<2>(p, opt) : prepare_d<3>(p, opt);
+  return geometry::visit_geometry(p, [&](const auto& geo) { return prepare_g(geo, p, opt); });
 }
 
 StageLimits stage_limits(const Params& p, bool shear_stage) {
@@ -282,7 +266,8 @@ TrialResult shear(const Params& p, const Packing& packing, const TrialOptions& o
     throw io::ConfigError(fmt::format("packing (dim {}, L {}) does not match the parameters "
                                       "(dim {}, L {})", packing.dim, packing.L, p.dim, p.L));
   const auto t0 = std::chrono::steady_clock::now();
-  TrialResult r = p.dim == 2 ? shear_d<2>(p, packing, opt) : shear_d<3>(p, packing, opt);
+  TrialResult r = geometry::visit_geometry(
+      p, [&](const auto& geo) { return shear_g(geo, p, packing, opt); });
   r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() +
              packing.prep.wall_s;
   return r;
@@ -314,7 +299,7 @@ nlohmann::json to_json(const TrialResult& r) {
   j["status"] = to_string(r.outcome);
   j["censored"] = r.censored();
   j["reason"] = r.reason;
-  j["gamma_ms"] = r.gamma_ms;
+  j[r.strain_key] = r.strain_ms;
   j["y_initial"] = r.y_initial;
   j["y_final"] = r.y_final;
   j["plate_dx"] = r.plate_dx;
@@ -332,6 +317,10 @@ nlohmann::json to_json(const TrialResult& r) {
   return j;
 }
 
-std::string version_string() { return std::string("yieldscale ") + YS_VERSION + " (" + YS_GIT + ")"; }
+nlohmann::json strain_ms_of(const nlohmann::json& result) {
+  for (const char* key : {"delta_ms", "gamma_ms"})
+    if (const auto it = result.find(key); it != result.end() && it->is_number()) return *it;
+  return nullptr;
+}
 
 }  // namespace ys::protocol

@@ -3,12 +3,15 @@
 //      depends only on (seed, dim, L, trial) and the physics keys, so it serves every Sigma.
 //   2. shear(): from a Packing (velocities zeroed), apply tau = Sigma p, integrate to MS again.
 //   3. gamma_ms = plate x displacement / ((y_initial + y_final)/2).
+// The geometry (geometry/geometries.hpp: simple shear, riverbed) supplies the systems of both
+// stages, the strain measure and the height; the trial dispatches on it once.
 // Riverbed (p.geometry == "riverbed", 2D; docs/protocol.md "Riverbed geometry (2D)"): prepare()
 // sediments the grains under gravity g' = 1 at Sigma' = 0 (no plate) until MS; shear() applies the
 // fluid force B_i v0 y_i/H, v0 = Sigma'/Gamma', until MS again, censored at t_max or when the
-// mean grain displacement reaches gamma_max. TrialResult.gamma_ms then holds delta_ms, the mean
-// unwrapped x displacement of the grains between the two MS states (units D), and y_initial /
-// y_final the bed height (top of the highest grain above the wall centres); plate_dx is 0.
+// mean grain displacement reaches gamma_max. TrialResult.strain_ms then holds delta_ms (its JSON
+// name), the mean unwrapped x displacement of the grains between the two MS states (units D), and
+// y_initial / y_final the bed height (top of the highest grain above the wall centres); plate_dx
+// is 0.
 #pragma once
 #include <functional>
 #include <string>
@@ -16,8 +19,10 @@
 
 #include <nlohmann/json.hpp>
 
+#include "yieldscale/geometry/simple_shear.hpp"
 #include "yieldscale/io/params.hpp"
 #include "yieldscale/protocol/shear_sim.hpp"
+#include "yieldscale/core/version.hpp"
 #include "yieldscale/protocol/stage.hpp"
 
 namespace ys::protocol {
@@ -40,8 +45,11 @@ struct TrialResult {
   Params params;
   Outcome outcome = Outcome::failed;
   std::string reason;
-  double gamma_ms = 0.0;  // at MS; for censored trials the strain reached (lower bound);
-                          // riverbed: delta_ms, the mean grain displacement
+  // The geometry's strain measure at MS (for censored trials the strain reached, a lower bound),
+  // named strain_key in the JSON: "gamma_ms" (simple shear) or "delta_ms" (riverbed: the mean
+  // grain displacement). strain_ms_of() reads either from a trial's JSON.
+  double strain_ms = 0.0;
+  std::string strain_key = "gamma_ms";
   double y_initial = 0.0, y_final = 0.0, plate_dx = 0.0;
   StageResult prep, shear;
   double wall_s = 0.0;
@@ -49,6 +57,28 @@ struct TrialResult {
   nlohmann::json flow_profile;  // simple shear: displacement by height band (flow_profile.hpp)
 
   bool censored() const { return outcome == Outcome::censored; }
+};
+
+// Writes a trial's snapshot files. The writers live in the snapshot room above this one
+// (snapshot/trial_files.hpp: io::snapshot_files(), extended XYZ + LAMMPS data), so the trial
+// says what to write through this interface. A null plate: the geometry has none.
+class SnapshotWriter {
+ public:
+  virtual ~SnapshotWriter() = default;
+  // <stem>.extxyz and <stem>.data of a stored packing (rebuilt with its plate lattice).
+  virtual void packing(const std::string& stem, const Packing& k, const Params& p) const = 0;
+  // <stem>.extxyz and <stem>.data of the system as it is.
+  virtual void state(const std::string& stem, const System<2>& sys,
+                     const dynamics::Plate<2>* plate, const Params& p,
+                     const std::string& outcome) const = 0;
+  virtual void state(const std::string& stem, const System<3>& sys,
+                     const dynamics::Plate<3>* plate, const Params& p,
+                     const std::string& outcome) const = 0;
+  // One "running" frame appended to the multi-frame extended XYZ at path.
+  virtual void frame(const std::string& path, const System<2>& sys,
+                     const dynamics::Plate<2>* plate, const Params& p) const = 0;
+  virtual void frame(const std::string& path, const System<3>& sys,
+                     const dynamics::Plate<3>* plate, const Params& p) const = 0;
 };
 
 using Progress = std::function<void(const std::string& stage, double time, double strain,
@@ -69,6 +99,7 @@ struct TrialOptions {
   bool measure = true;
   std::string snapshot_dir;
   long snapshot_every = 0;
+  const SnapshotWriter* snapshot_writer = nullptr;  // needed with snapshot_dir (io::snapshot_files())
   std::string thermo_path;
   long thermo_every = 100;
   std::function<void(const Checkpoint&)> checkpoint;
@@ -90,13 +121,19 @@ StageLimits stage_limits(const Params& p, bool shear_stage);
 // (sigma p, -p) per area): what shear() integrates; tests and measurements use it directly.
 template <int D>
 ShearSim<D> make_sim(const Params& p, const Packing& packing, double sigma);
+// What make_sim builds the sim from: the packing's system (and plate, body force) as its
+// geometry builds it; the snapshot writers of a Packing use it too. dim and L must match.
+template <int D>
+geometry::Built<D> build_packing(const Params& p, const Packing& packing, double sigma);
+extern template geometry::Built<2> build_packing<2>(const Params&, const Packing&, double);
+extern template geometry::Built<3> build_packing<3>(const Params&, const Packing&, double);
 extern template ShearSim<2> make_sim<2>(const Params&, const Packing&, double);
 extern template ShearSim<3> make_sim<3>(const Params&, const Packing&, double);
 
 // Shear strain of the plate relative to a start (x0, y0): dx / ((y0 + y)/2) (docs/protocol.md step 3).
 template <int D>
 double plate_strain(const ShearSim<D>& sim, double x0, double y0) {
-  return (sim.plate().x[0] - x0) / (0.5 * (y0 + sim.plate().x[1]));
+  return geometry::SimpleShear<D>::strain(sim.plate(), 0.0, x0, y0);
 }
 TrialResult shear(const Params& p, const Packing& packing, const TrialOptions& opt);
 TrialResult shear(const Params& p, const Packing& packing, const Progress& progress = {});
@@ -107,6 +144,9 @@ std::string snapshot_stem(const Params& p, const std::string& dir);
 
 nlohmann::json to_json(const StageResult& s);
 nlohmann::json to_json(const TrialResult& r);
-std::string version_string();
+// The strain measure of a trial's JSON: "delta_ms" (riverbed) or "gamma_ms" (simple shear, and
+// riverbed results written before the rename); null when neither is a number.
+nlohmann::json strain_ms_of(const nlohmann::json& result);
+using ys::version_string;  // core/version.hpp
 
 }  // namespace ys::protocol

@@ -1,4 +1,4 @@
-#include "yieldscale/io/snapshot_extxyz.hpp"
+#include "yieldscale/snapshot/extxyz.hpp"
 
 #include <algorithm>
 #include <cerrno>
@@ -7,7 +7,7 @@
 #include <map>
 #include <sstream>
 
-#include "yieldscale/io/snapshot_common.hpp"
+#include "yieldscale/snapshot/common.hpp"
 #include "yieldscale/measure/contacts_rattlers.hpp"
 
 namespace ys::io {
@@ -46,13 +46,15 @@ std::string params_fields(const Params& p) {
 }
 
 template <int D>
-std::string render(const System<D>& sys, const dynamics::Plate<D>& plate, const Params& p,
+std::string render(const System<D>& sys, const dynamics::Plate<D>* plate, const Params& p,
                    const std::string& outcome, const std::vector<Vec<D>>& force) {
   const double L = sys.box.L;
   // The cell holds every particle whole: along y from the lowest particle's bottom to the highest
   // particle's top (the wall disks reach below y = 0), and at least up to the plate plus one.
+  // Without a plate (riverbed) the plate fields are 0.
+  const Vec<D> px = plate ? plate->x : Vec<D>{};
   // Origin gives its lower corner; in 2D the cell spans z in [-0.5, 0.5] around z = 0.
-  double ylo = 0.0, yhi = plate.x[1] + 1.0;
+  double ylo = 0.0, yhi = px[1] + 1.0;
   for (std::size_t i = 0; i < sys.size(); ++i) {
     const double r = 0.5 * sys.diameter[i];
     ylo = std::min(ylo, sys.pos[i][1] - r);
@@ -68,7 +70,7 @@ std::string render(const System<D>& sys, const dynamics::Plate<D>& plate, const 
       "Lattice=\"{} 0 0 0 {} 0 0 0 {}\" Origin=\"0 {} {}\" Properties={} pbc=\"T F T\" dim={} "
       "L={} plate_x={} plate_y={} plate_z={} outcome={} n_grains={}",
       real(L), real(Ly), real(Lz), real(ylo), D == 3 ? "0" : "-0.5", kProperties, D, real(L),
-      real(plate.x[0]), real(plate.x[1]), real(D == 3 ? plate.x[D - 1] : 0.0), outcome,
+      real(px[0]), real(px[1]), real(D == 3 ? px[D - 1] : 0.0), outcome,
       sys.n_grains);
   out += params_fields(p);
   out += '\n';
@@ -148,15 +150,15 @@ long to_long(const std::string& tok, const std::string& path, std::size_t line,
 }  // namespace
 
 template <int D>
-void write_extxyz(const std::string& path, const System<D>& sys, const dynamics::Plate<D>& plate,
+void write_extxyz(const std::string& path, const System<D>& sys, const dynamics::Plate<D>* plate,
                   const Params& p, const std::string& outcome, bool append) {
   snapshot_detail::write_text(path, render(sys, plate, p, outcome, sys.force), append);
 }
 
 void write_extxyz(const std::string& path, const protocol::Packing& k, const Params& p) {
   auto go = [&]<int D>() {
-    dynamics::Plate<D> plate;
-    System<D> sys = snapshot_detail::assemble_packing<D>(k, p, plate);
+    const geometry::Built<D> b = protocol::build_packing<D>(p, k, 0.0);
+    const System<D>& sys = b.system;
     std::vector<Vec<D>> f(sys.size());
     const auto c = measure::find_contacts(sys, p.K());
     for (const auto* set : {&c.grain, &c.wall, &c.plate})
@@ -164,7 +166,8 @@ void write_extxyz(const std::string& path, const protocol::Packing& k, const Par
         f[q.j] += q.f;
         f[q.i] -= q.f;
       }
-    snapshot_detail::write_text(path, render(sys, plate, p, to_string(k.prep.outcome), f));
+    snapshot_detail::write_text(
+        path, render(sys, b.plate ? &*b.plate : nullptr, p, to_string(k.prep.outcome), f));
   };
   if (k.dim == 2)
     go.template operator()<2>();
@@ -272,9 +275,9 @@ protocol::Packing read_snapshot(const std::string& path, nlohmann::json* params)
   return k;
 }
 
-template void write_extxyz<2>(const std::string&, const System<2>&, const dynamics::Plate<2>&,
+template void write_extxyz<2>(const std::string&, const System<2>&, const dynamics::Plate<2>*,
                               const Params&, const std::string&, bool);
-template void write_extxyz<3>(const std::string&, const System<3>&, const dynamics::Plate<3>&,
+template void write_extxyz<3>(const std::string&, const System<3>&, const dynamics::Plate<3>*,
                               const Params&, const std::string&, bool);
 
 }  // namespace ys::io

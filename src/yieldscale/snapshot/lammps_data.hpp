@@ -21,16 +21,22 @@
 
 namespace ys::io {
 
+// plate: null for a geometry without one (riverbed).
 template <int D>
 void write_lammps_data(const std::string& path, const System<D>& sys,
-                       const dynamics::Plate<D>& plate);
+                       const dynamics::Plate<D>* plate);
+template <int D>
+void write_lammps_data(const std::string& path, const System<D>& sys,
+                       const dynamics::Plate<D>& plate) {
+  write_lammps_data<D>(path, sys, &plate);
+}
 
-// A stored Packing, assembled with geometry::assemble (velocities zero).
+// A stored Packing, assembled as its geometry builds it (protocol::build_packing; velocities zero).
 void write_lammps_data(const std::string& path, const protocol::Packing& k, const Params& p);
 
 extern template void write_lammps_data<2>(const std::string&, const System<2>&,
-                                          const dynamics::Plate<2>&);
+                                          const dynamics::Plate<2>*);
 extern template void write_lammps_data<3>(const std::string&, const System<3>&,
-                                          const dynamics::Plate<3>&);
+                                          const dynamics::Plate<3>*);
 
 }  // namespace ys::io

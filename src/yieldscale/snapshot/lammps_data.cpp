@@ -1,16 +1,16 @@
-#include "yieldscale/io/snapshot_lammps.hpp"
+#include "yieldscale/snapshot/lammps_data.hpp"
 
 #include <algorithm>
 #include <numbers>
 
-#include "yieldscale/io/snapshot_common.hpp"
+#include "yieldscale/snapshot/common.hpp"
 #include "yieldscale/measure/packing_fraction.hpp"
 
 namespace ys::io {
 
 template <int D>
 void write_lammps_data(const std::string& path, const System<D>& sys,
-                       const dynamics::Plate<D>& plate) {
+                       const dynamics::Plate<D>* plate) {
   using snapshot_detail::real;
   const double L = sys.box.L;
   double dmin = 0.0;
@@ -27,7 +27,7 @@ void write_lammps_data(const std::string& path, const System<D>& sys,
   std::string out = fmt::format(
       "LAMMPS data file (yieldscale snapshot, dim {}, L {}, plate_x {}, plate_y {}; atom_style "
       "sphere; density = m / (pi d^3 / 6) in 2D too)\n\n{} atoms\n4 atom types\n\n",
-      D, real(L), real(plate.x[0]), real(plate.x[1]), sys.size());
+      D, real(L), real(plate ? plate->x[0] : 0.0), real(plate ? plate->x[1] : 0.0), sys.size());
   out += fmt::format("0 {} xlo xhi\n{} {} ylo yhi\n", real(L), real(ylo), real(yhi));
   out += D == 3 ? fmt::format("0 {} zlo zhi\n", real(L)) : std::string("-0.5 0.5 zlo zhi\n");
   out += "\nAtoms # sphere\n\n";
@@ -43,8 +43,8 @@ void write_lammps_data(const std::string& path, const System<D>& sys,
     // Debian 12 package 20220106): the density of a disk is per sphere volume as well.
     // Plate particles carry the plate's mass shared among them (the engine integrates the plate
     // as one body of mass plate.mass; in LAMMPS a fix rigid body sums its atoms' masses).
-    const double m = sys.kind[i] == Kind::plate && sys.n_plate() > 0
-                         ? plate.mass / static_cast<double>(sys.n_plate())
+    const double m = plate && sys.kind[i] == Kind::plate && sys.n_plate() > 0
+                         ? plate->mass / static_cast<double>(sys.n_plate())
                          : sys.mass[i];
     const double density = m / measure::sphere_volume(3, d);
     out += fmt::format("{} {} {} {} {} {} {}\n", i + 1, type, real(d), real(density), real(x[0]),
@@ -60,18 +60,20 @@ void write_lammps_data(const std::string& path, const System<D>& sys,
 }
 
 void write_lammps_data(const std::string& path, const protocol::Packing& k, const Params& p) {
+  auto go = [&]<int D>() {
+    const geometry::Built<D> b = protocol::build_packing<D>(p, k, 0.0);
+    write_lammps_data<D>(path, b.system, b.plate ? &*b.plate : nullptr);
+  };
   if (k.dim == 2) {
-    dynamics::Plate<2> plate;
-    write_lammps_data<2>(path, snapshot_detail::assemble_packing<2>(k, p, plate), plate);
+    go.template operator()<2>();
   } else if (k.dim == 3) {
-    dynamics::Plate<3> plate;
-    write_lammps_data<3>(path, snapshot_detail::assemble_packing<3>(k, p, plate), plate);
+    go.template operator()<3>();
   } else {
     throw ConfigError(fmt::format("LAMMPS data '{}': dim {} is not 2 or 3", path, k.dim));
   }
 }
 
-template void write_lammps_data<2>(const std::string&, const System<2>&, const dynamics::Plate<2>&);
-template void write_lammps_data<3>(const std::string&, const System<3>&, const dynamics::Plate<3>&);
+template void write_lammps_data<2>(const std::string&, const System<2>&, const dynamics::Plate<2>*);
+template void write_lammps_data<3>(const std::string&, const System<3>&, const dynamics::Plate<3>*);
 
 }  // namespace ys::io

@@ -28,11 +28,17 @@ namespace ys::io {
 // The System as it is (velocities and forces as stored in sys). outcome: the stage outcome the
 // snapshot belongs to ("ms", "censored", "failed", "running"); read_snapshot restores it as
 // Packing::prep. append: add the frame at the end of path (a multi-frame trajectory).
+// plate: null for a geometry without one (riverbed; plate_x = plate_y = plate_z = 0 then).
+template <int D>
+void write_extxyz(const std::string& path, const System<D>& sys, const dynamics::Plate<D>* plate,
+                  const Params& p, const std::string& outcome = "ms", bool append = false);
 template <int D>
 void write_extxyz(const std::string& path, const System<D>& sys, const dynamics::Plate<D>& plate,
-                  const Params& p, const std::string& outcome = "ms", bool append = false);
+                  const Params& p, const std::string& outcome = "ms", bool append = false) {
+  write_extxyz<D>(path, sys, &plate, p, outcome, append);
+}
 
-// A stored Packing: the system is assembled with geometry::assemble (wall and plate lattices),
+// A stored Packing: the system is assembled as its geometry builds it (protocol::build_packing),
 // velocities are zero and the force column holds the contact forces of the configuration.
 void write_extxyz(const std::string& path, const protocol::Packing& k, const Params& p);
 
@@ -43,10 +49,10 @@ void write_extxyz(const std::string& path, const protocol::Packing& k, const Par
 protocol::Packing read_snapshot(const std::string& path, nlohmann::json* params = nullptr);
 
 extern template void write_extxyz<2>(const std::string&, const System<2>&,
-                                     const dynamics::Plate<2>&, const Params&, const std::string&,
+                                     const dynamics::Plate<2>*, const Params&, const std::string&,
                                      bool);
 extern template void write_extxyz<3>(const std::string&, const System<3>&,
-                                     const dynamics::Plate<3>&, const Params&, const std::string&,
+                                     const dynamics::Plate<3>*, const Params&, const std::string&,
                                      bool);
 
 }  // namespace ys::io

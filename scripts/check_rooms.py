@@ -1,0 +1,64 @@
+#!/usr/bin/env python3
+"""The rooms of src/yieldscale/ and what each may include (ARCHITECTURE.md "Rooms"): fails, naming
+file and line, when a room includes a header of a room it may not use (a higher one), or when a
+folder is not in the table. The CMake targets (src/yieldscale/CMakeLists.txt) link the same edges.
+    scripts/check_rooms.py [SRC_DIR]      (default: the src/ next to this script)
+"""
+import pathlib
+import re
+import sys
+
+# Direct dependencies; a room may include its own headers and those of every room below it
+# (the transitive closure).
+DEPENDS = {
+    "core": [],
+    "io": [],
+    "neighbor": ["core"],
+    "contact": ["neighbor"],
+    "dynamics": ["core"],
+    "measure": ["contact", "dynamics", "io"],
+    "geometry": ["dynamics", "io"],
+    "protocol": ["geometry", "measure"],
+    "snapshot": ["protocol"],
+    "analysis": ["core"],
+    "campaign": ["protocol", "analysis"],
+    "cli": ["snapshot", "campaign"],
+}
+
+
+def allowed(room):
+    seen, todo = {room}, list(DEPENDS[room])
+    while todo:
+        r = todo.pop()
+        if r not in seen:
+            seen.add(r)
+            todo.extend(DEPENDS[r])
+    return seen
+
+
+def main():
+    src = pathlib.Path(sys.argv[1]) if len(sys.argv) > 1 else pathlib.Path(__file__).resolve().parents[1] / "src"
+    root = src / "yieldscale"
+    include = re.compile(r'^\s*#\s*include\s*"yieldscale/([a-z_]+)/')
+    errors = []
+    for d in sorted(p for p in root.iterdir() if p.is_dir()):
+        if d.name not in DEPENDS:
+            errors.append(f"{d}: room '{d.name}' is not in scripts/check_rooms.py DEPENDS")
+            continue
+        ok = allowed(d.name)
+        for f in sorted(d.rglob("*")):
+            if f.suffix not in (".hpp", ".cpp", ".h", ".cc"):
+                continue
+            for n, line in enumerate(f.read_text().splitlines(), 1):
+                m = include.match(line)
+                if m and m.group(1) not in ok:
+                    errors.append(f"{f.relative_to(src.parent)}:{n}: room '{d.name}' may not include "
+                                  f"'{m.group(1)}/' (allowed: {', '.join(sorted(ok))})")
+    for e in errors:
+        print(e)
+    print(f"check_rooms: {len(errors)} problem(s)")
+    return 1 if errors else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -49,7 +49,7 @@ struct Reader {
   void doubles(std::vector<double>& v, std::size_t n) {
     need(n * sizeof(double));
     v.resize(n);
-    std::memcpy(v.data(), in.data() + at, n * sizeof(double));
+    if (n > 0) std::memcpy(v.data(), in.data() + at, n * sizeof(double));  // v.data() may be null
     at += n * sizeof(double);
   }
 };

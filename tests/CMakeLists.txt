@@ -4,11 +4,13 @@ include(GoogleTest)
 # Engine unit and physics tests (fast; label engine).
 add_executable(test_engine
   contact/test_linear_spring.cpp
+  contact/test_engine_kernel.cpp
   neighbor/test_neighbor_list.cpp
   dynamics/test_energy.cpp
   protocol/test_trial.cpp
   protocol/test_riverbed.cpp
   protocol/test_checkpoint.cpp
+  protocol/test_incremental.cpp
   geometry/test_place_sparse.cpp
 )
 target_link_libraries(test_engine PRIVATE ys_engine GTest::gtest_main)

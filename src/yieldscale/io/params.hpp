@@ -21,6 +21,7 @@ struct Params {
   double size_ratio = 0.0;              // D_large/D_small; 0 = the paper's (1.4 in 2D, 1.2 in 3D)
   double small_fraction = 2.0 / 3.0;    // number fraction of small grains
   std::string drag_scaling = "uniform"; // uniform | diameter | mass : B_i = B * (1 | D_i | m_i)
+  std::string contact_law = "linear";   // linear | hertz (contact/contact_law.hpp)
   std::string bottom_wall;              // rough: fixed small disks only | no_slip: a grain touching
                                         // them has no tangential motion (shear_sim.hpp); unset =
                                         // by geometry (bottom_wall_effective)
@@ -34,6 +35,9 @@ struct Params {
   double dt_frac = 0.05;                // dt = dt_frac * t_c, t_c = pi sqrt(m_eff/K), small pair
   double gamma_max = 10.0;              // censor the shear stage at this strain (riverbed: at
                                         // this mean grain displacement delta, units D)
+  double sigma_step = 0.0;              // 0: Sigma applied in one step (the default); > 0: the
+                                        // paper's incremental protocol, Sigma raised from 0 in
+                                        // steps of this size, each run to MS, strain summed
   double t_max = 1e6;                   // censor any stage at this simulated time
   long long max_steps = 0;              // censor any stage after this many steps (0: no limit)
   double max_wall_s = 0.0;              // censor any stage after this wall time (0: no limit;

@@ -18,13 +18,16 @@
 // (and z) are set to zero, i.e. the wall supplies whatever tangential force holds it (infinite
 // wall friction); the normal (y) balance is unchanged and is all that such a grain contributes to
 // the MS residual.
+// The contact law is the one contact_law names (contact/contact_law.hpp), chosen at
+// construction; each step resolves it once (std::visit around the force passes), so every law
+// runs its own inlined instantiation of the kernel.
 #pragma once
 #include <algorithm>
 #include <cmath>
 #include <optional>
 #include <stdexcept>
 
-#include "yieldscale/contact/linear_spring.hpp"
+#include "yieldscale/contact/contact_law.hpp"
 #include "yieldscale/contact/pair_forces.hpp"  // compute_contact_forces (energies, tests)
 #include "yieldscale/contact/pair_kernel.hpp"
 #include "yieldscale/dynamics/body_force.hpp"
@@ -44,7 +47,7 @@ class ShearSim {
       : sys_(std::move(sys)),
         plate_(plate),
         body_(body),
-        law_{p.K()},
+        law_(contact::make_law(p.contact_law, p.K())),
         no_slip_(p.no_slip_bottom()),
         verlet_(p.contact_max(), p.skin, neighbor::ListLayout::engine),
         integrator_(sys_, plate_, p.dt()) {
@@ -86,6 +89,14 @@ class ShearSim {
     prepare_kernel();
   }
   bool pass_a_batched() const { return kernel_.batched(); }
+  // The vector width of pass A's batched stage (contact/spring_law_batch.hpp; default
+  // contact::simd_default(), i.e. the CPU's widest or YS_SIMD): tests and benchmarks. Any width
+  // gives the same trajectory.
+  void set_simd(contact::SimdWidth w) {
+    kernel_.set_simd(w);
+    prepare_kernel();
+  }
+  contact::SimdWidth simd() const { return kernel_.simd(); }
 
   // MS residuals (docs/protocol.md): largest grain net force; plate net force per D^(d-1) of
   // plate area (= per plate particle of a touching lattice; docs/boundaries.md), so the
@@ -105,7 +116,7 @@ class ShearSim {
   // The rigid plate, if the geometry has one.
   std::optional<dynamics::Plate<D>>& plate() { return plate_; }
   const std::optional<dynamics::Plate<D>>& plate() const { return plate_; }
-  const contact::LinearSpring& law() const { return law_; }
+  const contact::ContactLaw& law() const { return law_; }
   const neighbor::VerletList<D>& verlet() const { return verlet_; }
   double time() const { return time_; }
   long steps() const { return steps_; }
@@ -186,6 +197,10 @@ class ShearSim {
   // per particle, either split over threads without changing any addition.
   template <bool Kick>
   void forces() {
+    std::visit([this](const auto& law) { forces<Kick>(law); }, law_);
+  }
+  template <bool Kick, class Law>
+  void forces(const Law& law) {
     const auto& nl = verlet_.list();
     const Vec<D>* pos = sys_.pos.data();
     Vec<D>* frc = sys_.force.data();
@@ -221,11 +236,11 @@ class ShearSim {
           n > static_cast<long>(contact::PairKernel<D>::in_cache_max) ? 2048 : std::max(n, 1L);
       for (long b0 = 0; b0 < n; b0 += block) {
         const long b1 = std::min(n, b0 + block);
-        min_ratio = std::min(min_ratio, kernel_.evaluate_pairs(pos, nl, law_, off[b0], off[b1]));
+        min_ratio = std::min(min_ratio, kernel_.evaluate_pairs(pos, nl, law, off[b0], off[b1]));
         fmax2 = fold(fmax2, kernel_.sum_forces(nl, b0, b1, finish));
       }
     } else {
-      min_ratio = kernel_.evaluate(pos, nl, law_, threads_);
+      min_ratio = kernel_.evaluate(pos, nl, law, threads_);
 #pragma omp parallel num_threads(threads_)
       {
 #if defined(_OPENMP)
@@ -267,7 +282,7 @@ class ShearSim {
   System<D> sys_;
   std::optional<dynamics::Plate<D>> plate_;
   dynamics::BodyForce body_;
-  contact::LinearSpring law_;
+  contact::ContactLaw law_;
   bool no_slip_ = false;
   neighbor::VerletList<D> verlet_;
   dynamics::DampedVerlet<D> integrator_;

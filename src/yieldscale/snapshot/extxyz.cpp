@@ -160,7 +160,7 @@ void write_extxyz(const std::string& path, const protocol::Packing& k, const Par
     const geometry::Built<D> b = protocol::build_packing<D>(p, k, 0.0);
     const System<D>& sys = b.system;
     std::vector<Vec<D>> f(sys.size());
-    const auto c = measure::find_contacts(sys, p.K());
+    const auto c = measure::find_contacts(sys, contact::make_law(p.contact_law, p.K()));
     for (const auto* set : {&c.grain, &c.wall, &c.plate})
       for (const auto& q : *set) {
         f[q.j] += q.f;

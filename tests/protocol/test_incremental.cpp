@@ -47,7 +47,7 @@ TEST(Incremental, StepsEndMechanicallyStableAtTheFinalSigma) {
   ASSERT_EQ(r.outcome, protocol::Outcome::ms) << r.reason;
   EXPECT_LE(r.shear.grain_residual, p.f_tol);
   EXPECT_LE(r.shear.plate_residual, p.f_tol);
-  EXPECT_GT(r.gamma_ms, 0.0);
+  EXPECT_GT(r.strain_ms, 0.0);
   // The final stress is the final Sigma's: sigma_xy / sigma_yy = -Sigma from the wall/plate
   // contacts included (measure/microstructure.cpp).
   const auto& m = r.micro_final;
@@ -74,8 +74,8 @@ TEST(Incremental, CensoringAppliesToTheSummedStrain) {
   p.seed = 2;
   const auto r = protocol::run_trial(p);
   EXPECT_EQ(r.outcome, protocol::Outcome::censored);
-  EXPECT_GE(r.gamma_ms, 0.3);
-  EXPECT_LT(r.gamma_ms, 0.31);
+  EXPECT_GE(r.strain_ms, 0.3);
+  EXPECT_LT(r.strain_ms, 0.31);
   EXPECT_NE(r.reason.find("gamma_max"), std::string::npos) << r.reason;
   EXPECT_NE(r.reason.find("step"), std::string::npos) << r.reason;  // which step stopped
 }

@@ -17,8 +17,10 @@ Tables (each row one setting; the default setting is the reference row of every 
 Every row gives n, MS / censored / failed counts, the exponential MLE mean with its standard
 error, the Kaplan-Meier median, z of the MLE mean against the default row, the two-sample
 Kolmogorov-Smirnov p against the default row (on gamma_ms, censored values as stored, so only
-where neither row is censored it is exact), the shear stage's inertial number (mean over trials
-of the time-averaged I, and the largest I seen) and the CPU seconds per trial.
+where neither row is censored it is exact), how many trials give the default's gamma_ms for the
+same trial index (within 1e-6 relative), the shear stage's inertial number (mean over trials of
+the time-averaged I, and the largest I seen), the steps per trial (preparation plus shear: the
+cost, independent of the machine's load) and the CPU seconds per trial (load-dependent).
 Writes validation/results/robustness_<dim>d_L<L>_S<sigma>.{md,json} (--out to change). Settings
 that change the preparation (dt_frac, Gamma, kappa, drag_scaling) give other packings: those rows
 compare ensembles, not trials. Results of a run are cached in the JSON: a rerun only runs rows
@@ -96,6 +98,8 @@ def ks_p(a, b):
         d = max(d, abs(i / na - j / nb))
     ne = na * nb / (na + nb)
     lam = (math.sqrt(ne) + 0.12 + 0.11 / math.sqrt(ne)) * d
+    if lam < 0.3:  # Q(0.3) = 0.99999; the alternating series does not converge at 0
+        return 1.0
     p = 2.0 * sum((-1) ** (k - 1) * math.exp(-2.0 * k * k * lam * lam) for k in range(1, 101))
     return min(1.0, max(0.0, p))
 
@@ -184,8 +188,8 @@ def main():
         key, values, dflt = TABLES[t]
         lines += [f"## {t}: {key}", "",
                   f"| {key} | MS / cens / failed | <gamma_ms> (MLE) | KM median | z vs default | "
-                  "KS p | mean I | max I | CPU s/trial |",
-                  "|---|---|---|---|---|---|---|---|---|"]
+                  "KS p | same trial | mean I | max I | steps/trial | CPU s/trial |",
+                  "|---|---|---|---|---|---|---|---|---|---|---|"]
         for v in values:
             sid = ids[(key, v)]
             s = summarize(cache[sid])
@@ -195,13 +199,18 @@ def main():
             else:
                 z = (s["mean_mle"] - ref["mean_mle"]) / math.hypot(s["sem_mle"], ref["sem_mle"])
                 p = ks_p(g, ref_g)
-            s["z"], s["ks_p"] = z, p
+            # Trials whose gamma_ms equals the default's same trial index within 1e-6 relative.
+            dflt = {r["trial"]: r["gamma_ms"] for r in cache[default_id]}
+            same = sum(1 for r in cache[sid] if r["trial"] in dflt
+                       and abs(r["gamma_ms"] - dflt[r["trial"]]) <= 1e-6 * max(abs(dflt[r["trial"]]), 1e-12))
+            s["z"], s["ks_p"], s["same_trial"] = z, p, same
             summary[sid] = s
             mark = " (default)" if sid == default_id else ""
             lines.append(f"| {v}{mark} | {s['n_ms']} / {s['n_censored']} / {s['n_failed']} | "
                          f"{fmt(s['mean_mle'])} ± {fmt(s['sem_mle'], '.2g')} | {fmt(s['km_median'])} | "
-                         f"{fmt(z, '+.2f')} | {fmt(p, '.3f')} | {fmt(s['mean_inertial'], '.2e')} | "
-                         f"{fmt(s['max_inertial'], '.2e')} | {fmt(s['cpu_s_per_trial'], '.3g')} |")
+                         f"{fmt(z, '+.2f')} | {fmt(p, '.3f')} | {same}/{s['n']} | "
+                         f"{fmt(s['mean_inertial'], '.2e')} | {fmt(s['max_inertial'], '.2e')} | "
+                         f"{s['steps_per_trial']:.3g} | {fmt(s['cpu_s_per_trial'], '.3g')} |")
         lines.append("")
     md = "\n".join(lines)
     print(md)

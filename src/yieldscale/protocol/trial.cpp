@@ -46,7 +46,7 @@ double plate_at(const std::optional<dynamics::Plate<D>>& plate, int a) {
 
 // Microstructure of the sim's packing in the geometry's measurement volume (its height).
 template <class G>
-nlohmann::json measure_state(const ShearSim<G::dim>& sim, const Params& p) {
+nlohmann::json measure_state(const ShearSim<G::dim>& sim, const Params& /*p*/) {
   const auto& s = sim.system();
   return measure::to_json(
       measure::compute_microstructure<G::dim>(s, G::height(s, sim.plate()), sim.law()));

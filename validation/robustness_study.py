@@ -137,6 +137,8 @@ def main():
     ap.add_argument("--tables", default=",".join(TABLES))
     ap.add_argument("--out", default=None)
     ap.add_argument("--fresh", action="store_true")
+    ap.add_argument("--cached-only", action="store_true",
+                    help="run nothing: print the table of the stored rows, missing rows marked")
     a = ap.parse_args()
     tables = [t.strip() for t in a.tables.split(",") if t.strip()]
     for t in tables:
@@ -161,6 +163,8 @@ def main():
         is_default = any(TABLES[t][0] == key and TABLES[t][2] == v for t in TABLES)
         ids[(key, v)] = default_id if is_default else f"{key}={v}"
     todo = sorted({ids[s] for s in settings} - set(cache), key=lambda s: s != default_id)
+    if a.cached_only:
+        todo = []
     t0 = time.time()
     total = len(todo) * a.trials
     done = 0
@@ -192,6 +196,9 @@ def main():
                   "|---|---|---|---|---|---|---|---|---|---|---|"]
         for v in values:
             sid = ids[(key, v)]
+            if sid not in cache:
+                lines.append(f"| {v} | not run | | | | | | | | | |")
+                continue
             s = summarize(cache[sid])
             g = [r["gamma_ms"] for r in cache[sid] if r["status"] != "failed"]
             if sid == default_id:

@@ -19,8 +19,9 @@ namespace {
 // affordable; the censoring-aware estimator accounts for them. The Sigma values are spaced 0.01
 // within X = |Sigma - 0.11|/0.11 <= 0.3 (issue #13): the earlier 0.06 .. 0.18 in steps of 0.02 put
 // only 4 Sigma values (20 points) in the widest window, and no window of the scan was accepted.
-// This grid does not support an interval either (docs/validation.md "The default campaign":
-// below Sigma = 0.14 <gamma_ms> hardly depends on L at L <= 14); the demo states why.
+// With the scan's fixed-point search this grid gives a headline with intervals (Sigma_c and nu;
+// beta/nu is flagged as undetermined), docs/validation.md "The default campaign"; when a run
+// gives none, the demo states why.
 constexpr const char* kDefaultCampaign = R"(# yieldscale default campaign (embedded; `yieldscale demo --print-config`)
 name = "default-2d"
 dim = 2

@@ -70,7 +70,8 @@ ys::System<3> tiled(int m) {
 }
 
 void run(long n_req, int threads) {
-  const int m = std::max(1, static_cast<int>(std::lround(std::cbrt(static_cast<double>(n_req) / 1000.0))));
+  const int m =
+      std::max(1, static_cast<int>(std::lround(std::cbrt(static_cast<double>(n_req) / 1000.0))));
   const ys::Params p = params();
   block();
   const double rss0 = resident_bytes();
@@ -84,12 +85,13 @@ void run(long n_req, int threads) {
   const auto t0 = std::chrono::steady_clock::now();
   for (long s = 0; s < steps; ++s) sim.step();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::printf("BULK N=%ld threads=%d steps=%ld ns_per_grain_step=%.2f pairs_per_grain=%.2f "
-              "builds=%ld bytes_per_grain=%.0f pass_a=%s\n",
-              n, threads, steps, 1e9 * wall / (static_cast<double>(n) * static_cast<double>(steps)),
-              static_cast<double>(sim.verlet().list().n_pairs()) / static_cast<double>(n),
-              sim.verlet().n_builds() - b0, (resident_bytes() - rss0) / static_cast<double>(n),
-              sim.pass_a_batched() ? ys::contact::simd_name(ys::contact::simd_width()) : "fused");
+  std::printf(
+      "BULK N=%ld threads=%d steps=%ld ns_per_grain_step=%.2f pairs_per_grain=%.2f "
+      "builds=%ld bytes_per_grain=%.0f pass_a=%s\n",
+      n, threads, steps, 1e9 * wall / (static_cast<double>(n) * static_cast<double>(steps)),
+      static_cast<double>(sim.verlet().list().n_pairs()) / static_cast<double>(n),
+      sim.verlet().n_builds() - b0, (resident_bytes() - rss0) / static_cast<double>(n),
+      sim.pass_a_batched() ? ys::contact::simd_name(ys::contact::simd_width()) : "fused");
   std::fflush(stdout);
 }
 

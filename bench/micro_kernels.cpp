@@ -25,7 +25,8 @@ void BM_ForceKernel(benchmark::State& state) {
   ys::neighbor::VerletList<3> vl(p.ratio(), 0.1, ys::neighbor::ListLayout::engine);
   vl.rebuild(sys);
   const ys::contact::LinearSpring law{p.K()};
-  for (auto _ : state) benchmark::DoNotOptimize(ys::contact::compute_contact_forces(sys, vl.list(), law));
+  for (auto _ : state)
+    benchmark::DoNotOptimize(ys::contact::compute_contact_forces(sys, vl.list(), law));
   state.SetItemsProcessed(state.iterations() * state.range(0));
   state.counters["pairs_per_grain"] =
       static_cast<double>(vl.list().n_pairs()) / static_cast<double>(state.range(0));

@@ -5,11 +5,11 @@
 //   shear_throughput DIM L STEPS OUT_DATA [SIGMA=0.1] [SKIN=0.1] [PREP_FTOL=1e-4]
 // With YS_PACK_CACHE=DIR the MS packing is read from (or written to) DIR/pack_DIM_L_FTOL.bin, so
 // repeated timings and A/B comparisons of two builds start from bitwise the same packing.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <algorithm>
 #include <fstream>
 #include <string>
 
@@ -27,8 +27,10 @@ bool load_packing(const std::string& path, ys::protocol::Packing& k) {
   in.read(reinterpret_cast<char*>(&n), sizeof n);
   k.diameter.resize(n);
   k.pos.resize(n * static_cast<std::size_t>(k.dim));
-  in.read(reinterpret_cast<char*>(k.diameter.data()), static_cast<std::streamsize>(n * sizeof(double)));
-  in.read(reinterpret_cast<char*>(k.pos.data()), static_cast<std::streamsize>(k.pos.size() * sizeof(double)));
+  in.read(reinterpret_cast<char*>(k.diameter.data()),
+          static_cast<std::streamsize>(n * sizeof(double)));
+  in.read(reinterpret_cast<char*>(k.pos.data()),
+          static_cast<std::streamsize>(k.pos.size() * sizeof(double)));
   in.read(reinterpret_cast<char*>(&k.plate_x), sizeof(double));
   in.read(reinterpret_cast<char*>(&k.plate_y), sizeof(double));
   in.read(reinterpret_cast<char*>(&k.plate_z), sizeof(double));
@@ -40,15 +42,18 @@ void save_packing(const std::string& path, const ys::protocol::Packing& k) {
   std::ofstream out(path, std::ios::binary);
   const std::size_t n = k.n_grains();
   out.write(reinterpret_cast<const char*>(&n), sizeof n);
-  out.write(reinterpret_cast<const char*>(k.diameter.data()), static_cast<std::streamsize>(n * sizeof(double)));
-  out.write(reinterpret_cast<const char*>(k.pos.data()), static_cast<std::streamsize>(k.pos.size() * sizeof(double)));
+  out.write(reinterpret_cast<const char*>(k.diameter.data()),
+            static_cast<std::streamsize>(n * sizeof(double)));
+  out.write(reinterpret_cast<const char*>(k.pos.data()),
+            static_cast<std::streamsize>(k.pos.size() * sizeof(double)));
   out.write(reinterpret_cast<const char*>(&k.plate_x), sizeof(double));
   out.write(reinterpret_cast<const char*>(&k.plate_y), sizeof(double));
   out.write(reinterpret_cast<const char*>(&k.plate_z), sizeof(double));
 }
 
 template <int D>
-void write_lammps_atomic(const std::string& path, const ys::protocol::ShearSim<D>& sim, double ratio) {
+void write_lammps_atomic(const std::string& path, const ys::protocol::ShearSim<D>& sim,
+                         double ratio) {
   const auto& s = sim.system();
   std::ofstream out(path);
   const double L = s.box.L;
@@ -63,10 +68,13 @@ void write_lammps_atomic(const std::string& path, const ys::protocol::ShearSim<D
   out << fmt::format("\nMasses\n\n1 1\n2 {:.17g}\n3 1\n4 {:.17g}\n\nAtoms # atomic\n\n",
                      std::pow(ratio, D), sim.plate()->mass / static_cast<double>(s.n_plate()));
   for (std::size_t i = 0; i < s.size(); ++i) {
-    int type = s.kind[i] == ys::Kind::wall ? 3 : s.kind[i] == ys::Kind::plate ? 4 : (s.diameter[i] > 1.0 ? 2 : 1);
+    int type = s.kind[i] == ys::Kind::wall    ? 3
+               : s.kind[i] == ys::Kind::plate ? 4
+                                              : (s.diameter[i] > 1.0 ? 2 : 1);
     auto x = s.pos[i];
     s.box.wrap(x);
-    out << fmt::format("{} {} {:.17g} {:.17g} {:.17g}\n", i + 1, type, x[0], x[1], D == 3 ? x[2] : 0.0);
+    out << fmt::format("{} {} {:.17g} {:.17g} {:.17g}\n", i + 1, type, x[0], x[1],
+                       D == 3 ? x[2] : 0.0);
   }
 }
 
@@ -90,7 +98,8 @@ int run(int L, long steps, const std::string& data, double sigma, double skin, d
     k = ys::protocol::prepare(p);
     if (cache && k.prep.outcome == ys::protocol::Outcome::ms) save_packing(cache_file, k);
   }
-  const double prep_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double prep_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (k.prep.outcome != ys::protocol::Outcome::ms) {
     std::fprintf(stderr, "preparation did not reach MS: %s\n", k.prep.reason.c_str());
     return 1;
@@ -112,8 +121,8 @@ int run(int L, long steps, const std::string& data, double sigma, double skin, d
   t0 = std::chrono::steady_clock::now();
   for (long r = 0; r < reps; ++r) {
     const double fg = sim.grain_residual(), fp = sim.plate_residual();
-    const bool bad = !std::isfinite(fg) || !std::isfinite(fp) || !std::isfinite(sim.plate()->x[1]) ||
-                     sim.min_gap_ratio() < 0.5;
+    const bool bad = !std::isfinite(fg) || !std::isfinite(fp) ||
+                     !std::isfinite(sim.plate()->x[1]) || sim.min_gap_ratio() < 0.5;
     const bool ms = fg <= prep_ftol && fp <= prep_ftol;
     const double g = ys::protocol::plate_strain(sim, k.plate_x, k.plate_y);
     const double inertial = std::abs(sim.plate()->v[0]) / (0.5 * (h0 + sim.plate()->x[1]));
@@ -121,13 +130,14 @@ int run(int L, long steps, const std::string& data, double sigma, double skin, d
   }
   const double check_ns =
       1e9 * std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / reps;
-  std::printf("YS_SHEAR dim=%d L=%d N=%.0f steps=%ld wall_s=%.4f grain_steps_per_s=%.4g builds=%ld "
-              "pairs=%zu gamma=%.5f prep_s=%.1f prep_steps=%ld ms_check_ns=%.1f step_ns=%.0f "
-              "pass_a=%s\n",
-              D, L, n, steps, wall, n * static_cast<double>(steps) / wall,
-              sim.verlet().n_builds() - builds0, sim.verlet().list().n_pairs(), gamma, prep_s,
-              k.prep.steps, check_ns, 1e9 * wall / static_cast<double>(steps),
-              sim.pass_a_batched() ? ys::contact::simd_name(ys::contact::simd_width()) : "fused");
+  std::printf(
+      "YS_SHEAR dim=%d L=%d N=%.0f steps=%ld wall_s=%.4f grain_steps_per_s=%.4g builds=%ld "
+      "pairs=%zu gamma=%.5f prep_s=%.1f prep_steps=%ld ms_check_ns=%.1f step_ns=%.0f "
+      "pass_a=%s\n",
+      D, L, n, steps, wall, n * static_cast<double>(steps) / wall,
+      sim.verlet().n_builds() - builds0, sim.verlet().list().n_pairs(), gamma, prep_s, k.prep.steps,
+      check_ns, 1e9 * wall / static_cast<double>(steps),
+      sim.pass_a_batched() ? ys::contact::simd_name(ys::contact::simd_width()) : "fused");
   return 0;
 }
 
@@ -135,7 +145,8 @@ int run(int L, long steps, const std::string& data, double sigma, double skin, d
 
 int main(int argc, char** argv) {
   if (argc < 5) {
-    std::fprintf(stderr, "usage: shear_throughput DIM L STEPS OUT_DATA [SIGMA] [SKIN] [PREP_FTOL]\n");
+    std::fprintf(stderr,
+                 "usage: shear_throughput DIM L STEPS OUT_DATA [SIGMA] [SKIN] [PREP_FTOL]\n");
     return 2;
   }
   const int dim = std::atoi(argv[1]), L = std::atoi(argv[2]);

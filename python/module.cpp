@@ -127,7 +127,8 @@ PYBIND11_MODULE(_yieldscale, m) {
           o.estimator = estimator;
           o.bootstrap_resamples = bootstrap;
           const auto records = ys::campaign::load_trial_records(db);
-          if (records.empty()) throw ys::io::ConfigError(db + ": the campaign database holds no trials yet");
+          if (records.empty())
+            throw ys::io::ConfigError(db + ": the campaign database holds no trials yet");
           nlohmann::json a;
           try {
             a = ys::analysis::analyze(records, o);

@@ -1,20 +1,24 @@
 #!/bin/bash
-# Checks that the C++ sources follow .clang-format (clang-format-14, Debian 12's). Off until the
-# lead has reformatted the tree once: scripts/test.sh runs it only with YS_CHECK_FORMAT=1 (turn it
-# on there, or in .ci/run, after that commit). Exit 1 lists the files that would change.
-#   scripts/check_format.sh            (exits 0 with a note while off)
+# Checks that the C++ sources follow .clang-format (clang-format-14, Debian 12's; the tree was
+# formatted once with it). scripts/test.sh runs it in CI (CI=true) and with YS_CHECK_FORMAT=1, and
+# then installs clang-format-14 if it is missing; a user's plain test run skips it (a style check,
+# not a test of the physics). Exit 1 lists the files that would change.
 #   YS_CHECK_FORMAT=1 scripts/check_format.sh
+#   clang-format-14 -i FILE...        (formats them)
 set -euo pipefail
 cd "$(dirname "$0")/.."
-if [ "${YS_CHECK_FORMAT:-0}" != 1 ]; then
-  echo "check_format: off (YS_CHECK_FORMAT=1 turns it on)"
+if [ "${YS_CHECK_FORMAT:-0}" != 1 ] && [ "${CI:-}" != true ]; then
+  echo "check_format: skipped (runs in CI, or with YS_CHECK_FORMAT=1)"
   exit 0
 fi
-cf=$(command -v clang-format-14 || command -v clang-format || true)
-if [ -z "$cf" ]; then
-  echo "check_format: clang-format-14 not found (apt-get install clang-format-14)" >&2
-  exit 1
+if ! command -v clang-format-14 >/dev/null; then
+  SUDO=""; [ "$(id -u)" -ne 0 ] && SUDO=sudo
+  echo "check_format: installing clang-format-14"
+  $SUDO apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends \
+    clang-format-14 >/dev/null
 fi
+cf=$(command -v clang-format-14)
 bad=()
 while IFS= read -r f; do
   "$cf" --dry-run --Werror "$f" >/dev/null 2>&1 || bad+=("$f")

@@ -2,8 +2,8 @@
 # The test command: set up, build, run every test except the long validations and benchmarks
 # (CTest labels slow|validation; run those with `ctest --preset all` or `ctest -L validation`).
 # In CI (CI=true) or with YS_SANITIZE=1 also the fast tests under ASan + UBSan
-# (scripts/test_sanitizers.sh); YS_CHECK_FORMAT=1 adds the clang-format check
-# (scripts/check_format.sh; off until the tree has been formatted once).
+# (scripts/test_sanitizers.sh) and the clang-format check (scripts/check_format.sh; also run by
+# YS_CHECK_FORMAT=1).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh

@@ -55,11 +55,11 @@ int main(int argc, char** argv) {
     delta_sum += sim.mean_displacement();
     for (int b = 0; b < kBands; ++b) sum[b] += f[b] / p.L;
   }
-  std::printf("{\"L\": %d, \"sigma\": %g, \"bottom_wall\": \"%s\", \"trials\": %d, \"n_ms\": %d, "
-              "\"mean_delta_ms\": %.6g, \"band_flux\": [",
-              p.L, p.sigma, p.bottom_wall_effective().c_str(), trials, n_ms, n_ms ? delta_sum / n_ms : 0.0);
-  for (int b = 0; b < kBands; ++b)
-    std::printf("%s%.5g", b ? ", " : "", n_ms ? sum[b] / n_ms : 0.0);
+  std::printf(
+      "{\"L\": %d, \"sigma\": %g, \"bottom_wall\": \"%s\", \"trials\": %d, \"n_ms\": %d, "
+      "\"mean_delta_ms\": %.6g, \"band_flux\": [",
+      p.L, p.sigma, p.bottom_wall_effective().c_str(), trials, n_ms, n_ms ? delta_sum / n_ms : 0.0);
+  for (int b = 0; b < kBands; ++b) std::printf("%s%.5g", b ? ", " : "", n_ms ? sum[b] / n_ms : 0.0);
   // Check: sum F = 5 delta (N = 5L), up to v(t+dt) here against v(t+dt/2) in delta.
   double total = 0.0;
   for (int b = 0; b < kBands; ++b) total += n_ms ? sum[b] / n_ms : 0.0;

@@ -17,8 +17,8 @@
 
 int main(int argc, char** argv) {
   if (argc < 5) {
-    std::fprintf(stderr,
-                 "usage: shear_profile dim L sigma trials [seed] [gamma_max] [8] [key=value ...]\n");
+    std::fprintf(
+        stderr, "usage: shear_profile dim L sigma trials [seed] [gamma_max] [8] [key=value ...]\n");
     return 2;
   }
   ys::Params p;

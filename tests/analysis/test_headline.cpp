@@ -24,7 +24,7 @@ TEST(Headline, CombineUncertainty) {
   std::vector<double> boot;
   for (int i = 0; i <= 100; ++i) boot.push_back(1.0 + 0.01 * (i - 50));  // uniform 0.5 .. 1.5
   const Uncertainty u = combine_uncertainty(1.0, boot, 0.3);
-  EXPECT_NEAR(u.stat, 0.34, 1e-12);   // half of the central 68 %
+  EXPECT_NEAR(u.stat, 0.34, 1e-12);  // half of the central 68 %
   EXPECT_NEAR(u.stat95, 0.475, 1e-12);
   EXPECT_NEAR(u.err, std::hypot(0.34, 0.3), 1e-12);
   EXPECT_NEAR(u.i68[1] - u.i68[0], 2 * u.err, 1e-12);
@@ -96,7 +96,8 @@ TEST(Headline, TwoSizesGiveNoHeadlineAndSayWhy) {
   const auto& f = a.at("fss")[0];
   EXPECT_TRUE(has_code(f, "too_few_sizes"));
   EXPECT_TRUE(f.at("headline").at("sigma_c").is_null());
-  EXPECT_NE(f.at("headline").at("reason").get<std::string>().find("span too few sizes"), std::string::npos);
+  EXPECT_NE(f.at("headline").at("reason").get<std::string>().find("span too few sizes"),
+            std::string::npos);
   EXPECT_TRUE(f.at("best").is_null());
   // Every fss warning is also a top-level warning.
   for (const auto& w : f.at("warnings")) {

@@ -57,9 +57,15 @@ TEST(WindowRule, RejectionReasons) {
   EXPECT_EQ(rejection(window(0.3, 8, all_of(12), 0.11, 1.8, 0.57, 0.01, 3.0), pts, range, loose),
             "chi2/n = 3 >= 2.5");
   // Runaways: Sigma_c outside the sampled range, nu = 2428 (issue #13), beta/nu = 40.
-  EXPECT_EQ(rejection(window(0.3, 8, all_of(12), 0.2, 1.8, 0.57), pts, range, loose).rfind("runaway: Sigma_c", 0), 0u);
-  EXPECT_EQ(rejection(window(0.3, 8, all_of(12), 0.11, 2428, 0.57), pts, range, loose).rfind("runaway: nu", 0), 0u);
-  EXPECT_EQ(rejection(window(0.3, 8, all_of(12), 0.11, 1.8, 40), pts, range, loose).rfind("runaway: beta/nu", 0), 0u);
+  EXPECT_EQ(rejection(window(0.3, 8, all_of(12), 0.2, 1.8, 0.57), pts, range, loose)
+                .rfind("runaway: Sigma_c", 0),
+            0u);
+  EXPECT_EQ(rejection(window(0.3, 8, all_of(12), 0.11, 2428, 0.57), pts, range, loose)
+                .rfind("runaway: nu", 0),
+            0u);
+  EXPECT_EQ(rejection(window(0.3, 8, all_of(12), 0.11, 1.8, 40), pts, range, loose)
+                .rfind("runaway: beta/nu", 0),
+            0u);
   ScanEntry nan_err = ok;
   nan_err.fit.err.nu = kNaN;
   EXPECT_EQ(rejection(nan_err, pts, range, loose), "fit errors not finite");

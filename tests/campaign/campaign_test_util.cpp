@@ -61,9 +61,10 @@ std::string read_file(const std::string& path) {
 
 std::string campaign_toml(const std::string& L, const std::string& sigma, int trials,
                           const std::string& extra) {
-  return fmt::format("dim = 2\nL = {}\nsigma = {}\ntrials = {}\nseed = 7\nf_tol = 1e-4\n"
-                     "gamma_max = 1.0\n{}",
-                     L, sigma, trials, extra);
+  return fmt::format(
+      "dim = 2\nL = {}\nsigma = {}\ntrials = {}\nseed = 7\nf_tol = 1e-4\n"
+      "gamma_max = 1.0\n{}",
+      L, sigma, trials, extra);
 }
 
 RunResult run_program(const std::string& program, const std::vector<std::string>& args,
@@ -106,10 +107,17 @@ std::vector<std::string> comparable_rows(const std::string& db_path) {
         continue;
       std::string v;
       switch (q.column_type(c)) {
-        case Stmt::Type::null: v = "NULL"; break;
-        case Stmt::Type::integer: v = std::to_string(q.column_int(c)); break;
-        case Stmt::Type::real: v = fmt::format("{}", q.column_double(c)); break;
-        default: v = q.column_text(c);
+        case Stmt::Type::null:
+          v = "NULL";
+          break;
+        case Stmt::Type::integer:
+          v = std::to_string(q.column_int(c));
+          break;
+        case Stmt::Type::real:
+          v = fmt::format("{}", q.column_double(c));
+          break;
+        default:
+          v = q.column_text(c);
       }
       if (name == "result") {
         auto j = nlohmann::json::parse(v);

@@ -36,7 +36,7 @@ pid_t spawn_yieldscale(const std::vector<std::string>& args, const std::string& 
 // Every trial row ordered by (L, sigma, trial), as text: all columns except the wall-time ones
 // (prep_wall_s, shear_wall_s, wall_s, finished_at); the result JSON without its "wall_s" keys.
 std::vector<std::string> comparable_rows(const std::string& db_path);
-long count_trials(const std::string& db_path);  // 0 if the table is not there yet
+long count_trials(const std::string& db_path);    // 0 if the table is not there yet
 long ran_trials(const std::string& stderr_text);  // from the "ran N trials" summary, -1 if none
 
 }  // namespace ys::campaign::test

@@ -53,17 +53,28 @@ TEST(CampaignSpec, DbPathIsRelativeToTheFile) {
 }
 
 TEST(CampaignSpec, BadFilesNameTheProblem) {
-  EXPECT_NE(error_of(campaign_toml("[3]", "[0.1]", 2, "f_tols = 1e-5\n")).find("unknown key 'f_tols' (did you mean 'f_tol'?)"), std::string::npos);
-  EXPECT_NE(error_of("dim = 2\nL = [3]\nsigma = [0.1]\ntrails = 2\n").find("did you mean 'trials'"), std::string::npos);
-  EXPECT_NE(error_of(campaign_toml("[3]", "[0.1]", 2, "trial = 1\n")).find("did you mean 'trials'"), std::string::npos);
-  EXPECT_NE(error_of(campaign_toml("[]", "[0.1]", 2)).find("key 'L' is an empty list"), std::string::npos);
-  EXPECT_NE(error_of(campaign_toml("[3]", "[]", 2)).find("key 'sigma' is an empty list"), std::string::npos);
-  EXPECT_NE(error_of(campaign_toml("[3]", "[0.1]", -2)).find("key 'trials' = -2 is not allowed"), std::string::npos);
-  EXPECT_NE(error_of(campaign_toml("[3]", "[0.1]", 0)).find("key 'trials' = 0 is not allowed"), std::string::npos);
-  EXPECT_NE(error_of(campaign_toml("3", "[0.1]", 2)).find("key 'L' must be a list"), std::string::npos);
-  EXPECT_NE(error_of(campaign_toml("[3, 3]", "[0.1]", 2)).find("lists the value 3 twice"), std::string::npos);
+  EXPECT_NE(error_of(campaign_toml("[3]", "[0.1]", 2, "f_tols = 1e-5\n"))
+                .find("unknown key 'f_tols' (did you mean 'f_tol'?)"),
+            std::string::npos);
+  EXPECT_NE(error_of("dim = 2\nL = [3]\nsigma = [0.1]\ntrails = 2\n").find("did you mean 'trials'"),
+            std::string::npos);
+  EXPECT_NE(error_of(campaign_toml("[3]", "[0.1]", 2, "trial = 1\n")).find("did you mean 'trials'"),
+            std::string::npos);
+  EXPECT_NE(error_of(campaign_toml("[]", "[0.1]", 2)).find("key 'L' is an empty list"),
+            std::string::npos);
+  EXPECT_NE(error_of(campaign_toml("[3]", "[]", 2)).find("key 'sigma' is an empty list"),
+            std::string::npos);
+  EXPECT_NE(error_of(campaign_toml("[3]", "[0.1]", -2)).find("key 'trials' = -2 is not allowed"),
+            std::string::npos);
+  EXPECT_NE(error_of(campaign_toml("[3]", "[0.1]", 0)).find("key 'trials' = 0 is not allowed"),
+            std::string::npos);
+  EXPECT_NE(error_of(campaign_toml("3", "[0.1]", 2)).find("key 'L' must be a list"),
+            std::string::npos);
+  EXPECT_NE(error_of(campaign_toml("[3, 3]", "[0.1]", 2)).find("lists the value 3 twice"),
+            std::string::npos);
   EXPECT_NE(error_of(campaign_toml("[1]", "[0.1]", 2)).find("key 'L'"), std::string::npos);
-  EXPECT_NE(error_of(campaign_toml("[3]", "[-0.1]", 2)).find("key 'sigma' = -0.1 is not allowed"), std::string::npos);
+  EXPECT_NE(error_of(campaign_toml("[3]", "[-0.1]", 2)).find("key 'sigma' = -0.1 is not allowed"),
+            std::string::npos);
   EXPECT_NE(error_of("L = [3\n").find("TOML syntax error"), std::string::npos);
   EXPECT_THROW(load_campaign("/nonexistent/c.toml"), io::ConfigError);
 }

@@ -79,7 +79,8 @@ TEST(CostModel, BuiltInWithoutSamplesAndEstimateCommand) {
   const auto after = test::yieldscale({"campaign", "estimate", dir / "c.toml"});
   EXPECT_NE(after.out.find("0 of 8 trials to run"), std::string::npos) << after.out;
   EXPECT_NE(after.out.find("fitted to 8 stored trials"), std::string::npos) << after.out;
-  const auto bad = test::yieldscale({"campaign", "estimate", dir / "c.toml", "--from", dir / "c.toml"});
+  const auto bad =
+      test::yieldscale({"campaign", "estimate", dir / "c.toml", "--from", dir / "c.toml"});
   EXPECT_EQ(bad.exit_code, 2) << bad.out;
 }
 

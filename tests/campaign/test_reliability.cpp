@@ -51,13 +51,15 @@ TEST(Reliability, ExportOntoItsDatabaseIsRefusedAndTheRowsStay) {
   const auto rows = comparable_rows(dir / "c.db");
   ASSERT_EQ(rows.size(), 4u);
   for (const std::string& spelling : {dir / "c.db", dir.path + "/./c.db"}) {
-    expect_refused(yieldscale({"campaign", "export", dir / "c.db", "--format", "csv", "-o", spelling}),
-                   "refusing to overwrite an input");
+    expect_refused(
+        yieldscale({"campaign", "export", dir / "c.db", "--format", "csv", "-o", spelling}),
+        "refusing to overwrite an input");
     EXPECT_EQ(read_file(dir / "c.db"), bytes);
   }
   EXPECT_EQ(comparable_rows(dir / "c.db"), rows);
   // analyze and report into the database's own path: refused too.
-  expect_refused(yieldscale({"analyze", dir / "c.db", "-o", dir / "c.db"}), "refusing to overwrite");
+  expect_refused(yieldscale({"analyze", dir / "c.db", "-o", dir / "c.db"}),
+                 "refusing to overwrite");
   expect_refused(yieldscale({"report", dir / "c.db", "-o", dir / "c.db"}), "refusing to overwrite");
   EXPECT_EQ(read_file(dir / "c.db"), bytes);
 }
@@ -72,7 +74,8 @@ TEST(Reliability, AFailedExportLeavesAnExistingOutputAlone) {
   // A good export replaces it whole, and leaves no temporary behind.
   write_file(dir / "c.toml", campaign_toml("[3]", "[0.1]", 1));
   run_ok(dir / "c.toml");
-  const RunResult r = yieldscale({"campaign", "export", dir / "c.db", "--format", "csv", "-o", dir / "keep.txt"});
+  const RunResult r =
+      yieldscale({"campaign", "export", dir / "c.db", "--format", "csv", "-o", dir / "keep.txt"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(read_file(dir / "keep.txt").rfind("L,sigma,trial", 0), 0u);
   for (const auto& f : std::filesystem::directory_iterator(dir.path))
@@ -88,7 +91,8 @@ TEST(Reliability, ADamagedDatabaseIsRefusedAndNotExtended) {
   write_file(dir / "c.toml", campaign_toml("[3]", "[0.1, 0.3]", 3));
   run_ok(dir / "c.toml");
   const long page_size = sql_long(dir / "c.db", "PRAGMA page_size");
-  const long root = sql_long(dir / "c.db", "SELECT rootpage FROM sqlite_master WHERE name = 'trials'");
+  const long root =
+      sql_long(dir / "c.db", "SELECT rootpage FROM sqlite_master WHERE name = 'trials'");
   ASSERT_GT(root, 1);
   {  // garbage over the trials table's root page (page numbers start at 1)
     std::string bytes = read_file(dir / "c.db");
@@ -98,7 +102,8 @@ TEST(Reliability, ADamagedDatabaseIsRefusedAndNotExtended) {
   }
   const std::string damaged = read_file(dir / "c.db");
   write_file(dir / "c.toml", campaign_toml("[3]", "[0.1, 0.3, 0.5]", 3));  // would add 3 rows
-  expect_refused(yieldscale({"campaign", "run", dir / "c.toml"}), "the campaign database is damaged");
+  expect_refused(yieldscale({"campaign", "run", dir / "c.toml"}),
+                 "the campaign database is damaged");
   EXPECT_EQ(read_file(dir / "c.db"), damaged);
 }
 
@@ -106,7 +111,8 @@ TEST(Reliability, ADirectoryGivenAsDatabaseIsNamedSo) {
   const TempDir dir;
   std::filesystem::create_directory(dir / "d.db");
   expect_refused(yieldscale({"campaign", "status", dir / "d.db"}), "is a directory");
-  expect_refused(yieldscale({"campaign", "export", dir / "d.db", "--format", "csv"}), "is a directory");
+  expect_refused(yieldscale({"campaign", "export", dir / "d.db", "--format", "csv"}),
+                 "is a directory");
   expect_refused(yieldscale({"analyze", dir / "d.db"}), "is a directory");
   write_file(dir / "c.toml", campaign_toml("[3]", "[0.1]", 1, "db = \"d.db\"\n"));
   expect_refused(yieldscale({"campaign", "run", dir / "c.toml"}), "is a directory");
@@ -123,9 +129,9 @@ TEST(Reliability, AReadOnlyDatabaseExitsTwo) {
   ::chmod((dir / "c.db").c_str(), 0444);
   const std::string bytes = read_file(dir / "c.db");
   write_file(dir / "c.toml", campaign_toml("[3]", "[0.1, 0.3]", 1));
-  const RunResult r = run_program("/usr/bin/setpriv", {"--reuid=65534", "--regid=65534",
-                                                       "--clear-groups", YS_EXE, "campaign", "run",
-                                                       dir / "c.toml"});
+  const RunResult r =
+      run_program("/usr/bin/setpriv", {"--reuid=65534", "--regid=65534", "--clear-groups", YS_EXE,
+                                       "campaign", "run", dir / "c.toml"});
   expect_refused(r, "the campaign database is read-only");
   EXPECT_EQ(read_file(dir / "c.db"), bytes);
 }
@@ -137,8 +143,9 @@ TEST(Reliability, ASecondRunnerIsRefusedAndAStaleLeaseTakenOver) {
   EXPECT_EQ(sql_long(dir / "c.db", "SELECT COUNT(*) FROM runners"), 0) << "the lease is given back";
   write_file(dir / "c.toml", campaign_toml("[3]", "[0.1, 0.3]", 1));
   // A live runner on another node (renewed just now): refused, nothing run.
-  sql(dir / "c.db", "INSERT INTO runners VALUES (1, 'node-17', 4242, strftime('%s','now'), "
-                    "strftime('%s','now'))");
+  sql(dir / "c.db",
+      "INSERT INTO runners VALUES (1, 'node-17', 4242, strftime('%s','now'), "
+      "strftime('%s','now'))");
   expect_refused(yieldscale({"campaign", "run", dir / "c.toml"}),
                  "another `campaign run` is writing this database (host node-17, pid 4242");
   EXPECT_EQ(count_trials(dir / "c.db"), 1);
@@ -159,11 +166,13 @@ TEST(Reliability, ASecondRunnerIsRefusedAndAStaleLeaseTakenOver) {
 TEST(Reliability, TwoRealRunnersOnOneDatabase) {
   const TempDir dir;
   write_file(dir / "c.toml", long_trial_toml(""));
-  const pid_t pid = spawn_yieldscale({"campaign", "run", dir / "c.toml", "--jobs", "1"}, dir / "err");
+  const pid_t pid =
+      spawn_yieldscale({"campaign", "run", dir / "c.toml", "--jobs", "1"}, dir / "err");
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
   while (std::chrono::steady_clock::now() < deadline) {
     if (std::filesystem::exists(dir / "c.db") &&
-        run_program("/usr/bin/sqlite3", {"-readonly", dir / "c.db", "SELECT COUNT(*) FROM runners"}).out == "1\n")
+        run_program("/usr/bin/sqlite3", {"-readonly", dir / "c.db", "SELECT COUNT(*) FROM runners"})
+                .out == "1\n")
       break;
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
@@ -185,7 +194,8 @@ TEST(Reliability, ATrialKilledMidwayResumesBitwiseFromItsCheckpoint) {
   write_file(dir / "k.toml", long_trial_toml("checkpoint_every_s = 0.2\n"));
   long killed_at = -1;
   for (int attempt = 0; attempt < 3 && killed_at < 0; ++attempt) {
-    const pid_t pid = spawn_yieldscale({"campaign", "run", dir / "k.toml", "--jobs", "1"}, dir / "err");
+    const pid_t pid =
+        spawn_yieldscale({"campaign", "run", dir / "k.toml", "--jobs", "1"}, dir / "err");
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
     long steps = -1;
     while (std::chrono::steady_clock::now() < deadline) {
@@ -193,8 +203,8 @@ TEST(Reliability, ATrialKilledMidwayResumesBitwiseFromItsCheckpoint) {
         std::this_thread::sleep_for(std::chrono::milliseconds(20));
         continue;
       }
-      const RunResult q = run_program("/usr/bin/sqlite3", {"-readonly", dir / "k.db",
-                                                           "SELECT MAX(steps) FROM checkpoints"});
+      const RunResult q = run_program(
+          "/usr/bin/sqlite3", {"-readonly", dir / "k.db", "SELECT MAX(steps) FROM checkpoints"});
       if (q.exit_code == 0 && !q.out.empty() && q.out != "\n" && std::stol(q.out) > 0) {
         steps = std::stol(q.out);
         break;
@@ -224,7 +234,8 @@ TEST(Reliability, TheWorkPlanIsLazy) {
   spec.sizes = {3, 5};
   spec.sigmas = {0.1, 0.2};
   spec.trials = 1000000000;
-  const std::set<TrialKey> done{{5, 0.1, 0}, {5, 0.2, 0}, {3, 0.1, 7}, {4, 0.1, 0}};  // (4: not in the grid)
+  const std::set<TrialKey> done{
+      {5, 0.1, 0}, {5, 0.2, 0}, {3, 0.1, 7}, {4, 0.1, 0}};  // (4: not in the grid)
   const WorkPlan plan(spec, done, {{5, 0}});
   EXPECT_EQ(plan.slots(), 2000000000u);
   EXPECT_EQ(plan.pending(), 4000000000L - 3);

@@ -5,10 +5,10 @@
 
 #include <gtest/gtest.h>
 
-#include <sstream>
-#include <nlohmann/json.hpp>
 #include <signal.h>
 #include <sys/wait.h>
+#include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "campaign_test_util.hpp"
 
@@ -47,7 +47,8 @@ TEST(CampaignRun, KillNineThenRerunLosesAndDuplicatesNothing) {
   const long total = count_trials(dir / "ref.db");
   ASSERT_EQ(total, 18);
 
-  const pid_t pid = spawn_yieldscale({"campaign", "run", dir / "k.toml", "--jobs", "2"}, dir / "err");
+  const pid_t pid =
+      spawn_yieldscale({"campaign", "run", dir / "k.toml", "--jobs", "2"}, dir / "err");
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
   while (count_trials(dir / "k.db") < 4 && std::chrono::steady_clock::now() < deadline)
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
@@ -92,7 +93,8 @@ TEST(CampaignRun, ChangedPhysicsIsRefusedAndTheDbUntouched) {
   const RunResult r = yieldscale({"campaign", "run", dir / "c.toml"});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("key 'kappa': the database has 1000.0, the campaign file has 2000.0"),
-            std::string::npos) << r.err;
+            std::string::npos)
+      << r.err;
   EXPECT_EQ(read_file(dir / "c.db"), bytes);
 }
 
@@ -102,7 +104,8 @@ TEST(CampaignRun, BadFilesExitTwoAndLeaveTheDbUnchanged) {
   run_ok(dir / "c.toml");
   const std::string bytes = read_file(dir / "c.db");
   const std::pair<std::string, std::string> cases[] = {
-      {campaign_toml("[3]", "[0.1]", 1, "gamma_maxx = 2\n"), "unknown key 'gamma_maxx' (did you mean 'gamma_max'?)"},
+      {campaign_toml("[3]", "[0.1]", 1, "gamma_maxx = 2\n"),
+       "unknown key 'gamma_maxx' (did you mean 'gamma_max'?)"},
       {campaign_toml("[3]", "[]", 1), "key 'sigma' is an empty list"},
       {campaign_toml("[3]", "[0.1]", -1), "key 'trials' = -1 is not allowed"}};
   for (const auto& [text, message] : cases) {
@@ -118,11 +121,14 @@ TEST(CampaignRun, BadFilesExitTwoAndLeaveTheDbUnchanged) {
 
   // A database of another schema version: refused by run, status and export, never modified.
   write_file(dir / "c.toml", campaign_toml("[3]", "[0.1]", 1));
-  ASSERT_EQ(run_program("/usr/bin/sqlite3", {dir / "c.db",
-                        "UPDATE meta SET value = '7' WHERE key = 'schema_version'"}).exit_code, 0);
+  ASSERT_EQ(run_program("/usr/bin/sqlite3",
+                        {dir / "c.db", "UPDATE meta SET value = '7' WHERE key = 'schema_version'"})
+                .exit_code,
+            0);
   const std::string v7 = read_file(dir / "c.db");
   for (const auto& args : std::vector<std::vector<std::string>>{
-           {"campaign", "run", dir / "c.toml"}, {"campaign", "status", dir / "c.db"},
+           {"campaign", "run", dir / "c.toml"},
+           {"campaign", "status", dir / "c.db"},
            {"campaign", "export", dir / "c.db", "--format", "csv"}}) {
     const RunResult r = yieldscale(args);
     EXPECT_EQ(r.exit_code, 2);
@@ -153,16 +159,17 @@ TEST(CampaignRun, StatusAndExport) {
   std::istringstream lines(csv.out);
   std::string header, line;
   std::getline(lines, header);
-  for (const char* col : {",geometry,", ",seed,", ",kappa,", ",initial_phi_ms,", ",initial_Z,",
-                          ",initial_lambda_x,", ",initial_sigma_xy,", ",initial_R_xy,",
-                          ",final_phi_ms,", ",final_rho_x,"})
+  for (const char* col :
+       {",geometry,", ",seed,", ",kappa,", ",initial_phi_ms,", ",initial_Z,", ",initial_lambda_x,",
+        ",initial_sigma_xy,", ",initial_R_xy,", ",final_phi_ms,", ",final_rho_x,"})
     EXPECT_NE(header.find(col), std::string::npos) << col << " in " << header;
   EXPECT_EQ(header.find("result"), std::string::npos);
   EXPECT_EQ(header.find("tensors"), std::string::npos);
   const auto fields = std::count(header.begin(), header.end(), ',');
-  while (std::getline(lines, line)) EXPECT_EQ(std::count(line.begin(), line.end(), ','), fields) << line;
-  const RunResult js = yieldscale({"campaign", "export", dir / "c.db", "--format", "json", "-o",
-                                   dir / "out.json"});
+  while (std::getline(lines, line))
+    EXPECT_EQ(std::count(line.begin(), line.end(), ','), fields) << line;
+  const RunResult js =
+      yieldscale({"campaign", "export", dir / "c.db", "--format", "json", "-o", dir / "out.json"});
   EXPECT_EQ(js.exit_code, 0) << js.err;
   const auto rows = nlohmann::json::parse(read_file(dir / "out.json"));
   ASSERT_EQ(rows.size(), 4u);

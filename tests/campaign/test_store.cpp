@@ -84,10 +84,10 @@ TEST(TrialRecords, FillsGeometryStatusGammaAndMicroFields) {
   EXPECT_EQ(recs[0].sigma, 0.2);
   EXPECT_EQ(recs[0].trial, 0);
   EXPECT_EQ(recs[0].gamma, r["gamma_ms"].get<double>());
-  EXPECT_EQ(recs[0].status, r["status"] == "ms" ? analysis::TrialStatus::ms
-                                                : analysis::TrialStatus::censored);
-  EXPECT_EQ(recs[0].fields, (std::map<std::string, double>{
-                                {"phi_ms", 0.8}, {"Z", 4.0}, {"phi_ms_initial", 0.75}}));
+  EXPECT_EQ(recs[0].status,
+            r["status"] == "ms" ? analysis::TrialStatus::ms : analysis::TrialStatus::censored);
+  EXPECT_EQ(recs[0].fields,
+            (std::map<std::string, double>{{"phi_ms", 0.8}, {"Z", 4.0}, {"phi_ms_initial", 0.75}}));
 }
 
 std::string open_error(const std::string& path) {
@@ -103,13 +103,15 @@ TEST(TrialRecords, RefusesMissingForeignAndOtherSchemaWithoutTouchingThem) {
   const TempDir dir;
   EXPECT_NE(open_error(dir / "none.db").find("no such campaign database"), std::string::npos);
   test::write_file(dir / "text.db", "hello, not sqlite\n");
-  EXPECT_NE(open_error(dir / "text.db").find("not a yieldscale campaign database"), std::string::npos);
+  EXPECT_NE(open_error(dir / "text.db").find("not a yieldscale campaign database"),
+            std::string::npos);
   EXPECT_EQ(test::read_file(dir / "text.db"), "hello, not sqlite\n");
   {
     Db other(dir / "other.db", Db::Mode::create);
     other.exec("CREATE TABLE t(x); INSERT INTO t VALUES (1);");
   }
-  EXPECT_NE(open_error(dir / "other.db").find("not a yieldscale campaign database"), std::string::npos);
+  EXPECT_NE(open_error(dir / "other.db").find("not a yieldscale campaign database"),
+            std::string::npos);
   Store::create(dir / "v2.db", {}, "v2")->set_meta("schema_version", "2");
   const std::string bytes = test::read_file(dir / "v2.db");
   EXPECT_NE(open_error(dir / "v2.db").find("schema version 2"), std::string::npos);

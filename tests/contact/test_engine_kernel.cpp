@@ -33,8 +33,8 @@ using contact::SimdWidth;
 template <int D>
 System<D> random_bulk(long n, unsigned long seed) {
   System<D> s;
-  const double v_mean = D == 2 ? 0.5 * M_PI / 4.0 * (1.0 + 1.4 * 1.4)
-                               : 0.5 * M_PI / 6.0 * (1.0 + 1.4 * 1.4 * 1.4);
+  const double v_mean =
+      D == 2 ? 0.5 * M_PI / 4.0 * (1.0 + 1.4 * 1.4) : 0.5 * M_PI / 6.0 * (1.0 + 1.4 * 1.4 * 1.4);
   s.box.L = std::pow(static_cast<double>(n) * v_mean / 0.9, 1.0 / D);
   s.box.bulk = true;
   Rng rng(seed);
@@ -69,9 +69,9 @@ void kernel_equals_reference(const Law& law, long n, unsigned long seed) {
   for (SimdWidth w : widths())
     for (PassA path : {PassA::fused, PassA::batched})
       for (int threads : {1, 2}) {
-        SCOPED_TRACE(::testing::Message() << Law::name << " " << D << "D " << contact::simd_name(w)
-                                          << (path == PassA::fused ? " fused" : " batched")
-                                          << " threads " << threads);
+        SCOPED_TRACE(::testing::Message()
+                     << Law::name << " " << D << "D " << contact::simd_name(w)
+                     << (path == PassA::fused ? " fused" : " batched") << " threads " << threads);
         contact::PairKernel<D> k;
         k.set_simd(w);
         k.set_pass_a(path);
@@ -177,7 +177,9 @@ TEST(LawBatch, EveryWidthGivesTheScalarBits) {
 // -dU/dr; zero beyond contact.
 TEST(HertzSpring, AnalyticValues) {
   const contact::HertzSpring law{1000.0};
-  struct Case { double r, dij, f, u; };
+  struct Case {
+    double r, dij, f, u;
+  };
   // s = 0.01, 0.25, 0.25: s^(3/2) = 1e-3, 1/8, 1/8 and s^(5/2) = 1e-5, 1/32, 1/32.
   const Case cases[] = {{0.99, 1.0, 1.0, 0.4 * 1000.0 * 1e-5},
                         {0.75, 1.0, 125.0, 0.4 * 1000.0 / 32.0},

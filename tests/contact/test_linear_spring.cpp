@@ -9,8 +9,8 @@
 #include <vector>
 
 #include "yieldscale/contact/linear_spring.hpp"
-#include "yieldscale/contact/pair_kernel.hpp"
 #include "yieldscale/contact/pair_forces.hpp"
+#include "yieldscale/contact/pair_kernel.hpp"
 #include "yieldscale/contact/spring_law_batch.hpp"
 #include "yieldscale/neighbor/brute_force.hpp"
 
@@ -19,9 +19,12 @@ namespace {
 
 TEST(LinearSpring, AnalyticValues) {
   const contact::LinearSpring law{1000.0};
-  struct Case { double r, dij, f, u; };
+  struct Case {
+    double r, dij, f, u;
+  };
   // f = K (1 - r/dij), u = K dij/2 (1 - r/dij)^2, worked by hand.
-  const Case cases[] = {{0.99, 1.0, 10.0, 0.05},      {0.9, 1.0, 100.0, 5.0},
+  const Case cases[] = {{0.99, 1.0, 10.0, 0.05},
+                        {0.9, 1.0, 100.0, 5.0},
                         {1.1, 1.2, 1000.0 / 12.0, 1000.0 * 1.2 / 2.0 / 144.0},
                         {0.7, 1.4, 500.0, 0.5 * 1000.0 * 1.4 * 0.25}};
   for (const auto& c : cases) {
@@ -56,10 +59,17 @@ TYPED_TEST(PairLoopTest, NewtonThirdLawAcrossBoundary) {
   System<D> s;
   s.box.L = 5.0;
   Vec<D> a{}, b{}, c{};
-  a[0] = 0.2; a[1] = 2.0;
-  b[0] = 4.3; b[1] = 2.5;  // image at x = -0.7: separation (-0.9, 0.5[, 0.3])
-  c[0] = 2.5; c[1] = 2.0;
-  if constexpr (D == 3) { a[2] = 1.0; b[2] = 1.3; c[2] = 1.0; }
+  a[0] = 0.2;
+  a[1] = 2.0;
+  b[0] = 4.3;
+  b[1] = 2.5;  // image at x = -0.7: separation (-0.9, 0.5[, 0.3])
+  c[0] = 2.5;
+  c[1] = 2.0;
+  if constexpr (D == 3) {
+    a[2] = 1.0;
+    b[2] = 1.3;
+    c[2] = 1.0;
+  }
   s.add(a, 1.0, 1, 1, Kind::grain);
   s.add(b, 1.4, 1, 1, Kind::grain);
   s.add(c, 1.0, 1, 1, Kind::grain);
@@ -70,7 +80,8 @@ TYPED_TEST(PairLoopTest, NewtonThirdLawAcrossBoundary) {
   const contact::LinearSpring law{1000.0};
   const auto st = contact::compute_contact_forces<true>(s, nl, law);
   Vec<D> d{};
-  d[0] = -0.9; d[1] = 0.5;
+  d[0] = -0.9;
+  d[1] = 0.5;
   if constexpr (D == 3) d[2] = 0.3;
   const double r = norm(d), dij = 1.2, f = 1000.0 * (1.0 - r / dij);
   ASSERT_LT(r, dij);

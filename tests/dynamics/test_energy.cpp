@@ -55,7 +55,9 @@ void kick_randomly(protocol::ShearSim<D>& sim, double amp) {
     for (int a = 0; a < D; ++a) sim.system().vel[i][a] = rng.uniform(-amp, amp);
 }
 
-struct Drift { double max_dev, drift; };
+struct Drift {
+  double max_dev, drift;
+};
 
 template <int D>
 Drift undamped_run(Params p, const protocol::Packing& k, double dt_frac, double t_total) {

@@ -34,9 +34,9 @@
 #include "prepared_sim.hpp"
 #include "yieldscale/contact/pair_forces.hpp"
 #include "yieldscale/contact/spring_law_batch.hpp"
-#include "yieldscale/snapshot/lammps_data.hpp"
 #include "yieldscale/measure/microstructure.hpp"
 #include "yieldscale/protocol/shear_sim.hpp"
+#include "yieldscale/snapshot/lammps_data.hpp"
 
 namespace ys {
 namespace {
@@ -58,7 +58,10 @@ template <int D>
 int lammps_type(const System<D>& sys, std::size_t i) {
   double dmin = 1e300;
   for (std::size_t k = 0; k < sys.n_grains; ++k) dmin = std::min(dmin, sys.diameter[k]);
-  return sys.kind[i] == Kind::wall ? 3 : sys.kind[i] == Kind::plate ? 4 : sys.diameter[i] > dmin ? 2 : 1;
+  return sys.kind[i] == Kind::wall    ? 3
+         : sys.kind[i] == Kind::plate ? 4
+         : sys.diameter[i] > dmin     ? 2
+                                      : 1;
 }
 
 // Per type: the diameter of its particles, read from the System (asserted unique per type).
@@ -142,8 +145,8 @@ LmpResult run_lammps(const System<D>& sys, const dynamics::Plate<D>& plate, doub
      << "print \"VIRIAL $(v_wxx:%.17g) $(v_wyy:%.17g) $(v_wzz:%.17g) $(v_wxy:%.17g) "
         "$(v_wxz:%.17g) $(v_wyz:%.17g)\"\n";
   in.close();
-  const std::string cmd = fmt::format("cd '{}' && lmp -echo none -screen none -log log.lammps -in in.check",
-                                      dir.string());
+  const std::string cmd = fmt::format(
+      "cd '{}' && lmp -echo none -screen none -log log.lammps -in in.check", dir.string());
   EXPECT_EQ(std::system(cmd.c_str()), 0) << "lmp failed; see " << (dir / "log.lammps");
   LmpResult r;
   std::ifstream log(dir / "log.lammps");
@@ -247,10 +250,10 @@ void compare(const Params& p, const System<D>& sys0, const dynamics::Plate<D>& p
     dvir = std::max(dvir, std::abs(r.virial[k] - ours));
     wscale = std::max(wscale, std::abs(ours));
   }
-  std::printf("[ %s ] contacts %zu  max|dF_pair|/Fmax %.3e  max|dF_atom|/Fmax %.3e (max atom "
-              "force %.3e; engine kernel at %d widths/paths)  max|dW|/Wmax %.3e\n",
-              tag.c_str(), n_c, dpair / fscale, datom / fscale, fatom, engine_runs,
-              dvir / wscale);
+  std::printf(
+      "[ %s ] contacts %zu  max|dF_pair|/Fmax %.3e  max|dF_atom|/Fmax %.3e (max atom "
+      "force %.3e; engine kernel at %d widths/paths)  max|dW|/Wmax %.3e\n",
+      tag.c_str(), n_c, dpair / fscale, datom / fscale, fatom, engine_runs, dvir / wscale);
   EXPECT_LT(dpair / fscale, tol);
   EXPECT_LT(datom / fscale, tol);
   EXPECT_LT(dvir / wscale, tol);
@@ -272,7 +275,6 @@ void crosscheck(int L, bool table, double tol) {
   plate.x[1] *= 0.98;
   compare<D>(p, s, plate, table, fmt::format("{}d_L{}_compressed_{}", D, L, kind), tol);
 }
-
 
 constexpr long kTrajSteps = 400;
 // Explicit (LAMMPS) vs implicit (ours) drag: measured 5.7e-3 (2D L = 6) and 5.4e-3 (3D L = 4) of
@@ -320,12 +322,11 @@ void trajectory(int L) {
   in << "units lj\ndimension " << D << "\nboundary p f p\natom_style sphere\n"
      << "atom_modify map array\ncomm_modify vel yes\n"
      << "read_data " << (dir / "pk.data").string() << "\n"
-     << type_diameters_input(start, p.K(), false, dir)
-     << "neighbor " << p.skin << " bin\nneigh_modify delay 0 every 1 check yes "
+     << type_diameters_input(start, p.K(), false, dir) << "neighbor " << p.skin
+     << " bin\nneigh_modify delay 0 every 1 check yes "
      << "exclude type 3 3 exclude type 4 4 exclude type 3 4\n"
      << "group grains type 1 2\ngroup plate type 4\n"
-     << fmt::format("timestep {:.17g}\n", p.dt())
-     << "fix integrate grains nve\n"
+     << fmt::format("timestep {:.17g}\n", p.dt()) << "fix integrate grains nve\n"
      << fmt::format("fix drag grains viscous {:.17g} scale 2 {:.17g}\n", drag[1], drag[2] / drag[1])
      << fmt::format("fix pdrag plate viscous {:.17g}\n", sim.plate()->drag / np)
      << fmt::format("fix pload plate addforce {:.17g} {:.17g} {:.17g}\n", fext[0] / np,
@@ -389,9 +390,10 @@ void trajectory(int L) {
     perr = std::max(perr, std::abs(ours - theirs));
     pmoved = std::max(pmoved, std::abs(ours));
   }
-  std::printf("[ %s ] %ld steps, dt %.4g: largest grain displacement %.3e, max |x_lammps - x_ours| "
-              "%.3e (%.3e of it); plate moved %.3e, |dx_plate| %.3e (%.3e of it)\n",
-              tag.c_str(), kTrajSteps, p.dt(), moved, err, err / moved, pmoved, perr, perr / pmoved);
+  std::printf(
+      "[ %s ] %ld steps, dt %.4g: largest grain displacement %.3e, max |x_lammps - x_ours| "
+      "%.3e (%.3e of it); plate moved %.3e, |dx_plate| %.3e (%.3e of it)\n",
+      tag.c_str(), kTrajSteps, p.dt(), moved, err, err / moved, pmoved, perr, perr / pmoved);
   EXPECT_GT(moved, 0.01) << "the run must move the grains for the check to mean anything";
   EXPECT_LT(err, kTrajTol * moved);
   EXPECT_LT(perr, kTrajTol * pmoved);

@@ -4,9 +4,9 @@
 
 #include <filesystem>
 
+#include "yieldscale/protocol/trial.hpp"
 #include "yieldscale/snapshot/extxyz.hpp"
 #include "yieldscale/snapshot/trial_files.hpp"
-#include "yieldscale/protocol/trial.hpp"
 
 namespace ys {
 namespace {

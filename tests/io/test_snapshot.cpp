@@ -96,9 +96,11 @@ void round_trip(int dim, int L) {
   std::getline(in, first);
   const long nw = p.lattice_count(p.wall_spacing_effective()),
              np = p.lattice_count(p.plate_spacing_effective());
-  EXPECT_EQ(std::stol(l1), static_cast<long>(k.n_grains()) + (dim == 2 ? nw + np : nw * nw + np * np));
-  EXPECT_NE(l2.find("Properties=species:S:1:radius:R:1:pos:R:3:velo:R:3:force:R:3:kind:I:1:class:S:1"),
-            std::string::npos);
+  EXPECT_EQ(std::stol(l1),
+            static_cast<long>(k.n_grains()) + (dim == 2 ? nw + np : nw * nw + np * np));
+  EXPECT_NE(
+      l2.find("Properties=species:S:1:radius:R:1:pos:R:3:velo:R:3:force:R:3:kind:I:1:class:S:1"),
+      std::string::npos);
   EXPECT_NE(l2.find("pbc=\"T F T\""), std::string::npos);
   // The cell at Origin holds every particle whole (the wall disks reach below y = 0).
   auto triple = [&](const std::string& key, int n) {
@@ -133,7 +135,7 @@ void round_trip(int dim, int L) {
   EXPECT_LE(org[1], ymin);
   EXPECT_GE(org[1] + lat[4], ymax);
   EXPECT_LT(org[1], 0.0);  // the wall disks reach below y = 0
-  if (dim == 2) {  // z column is 0
+  if (dim == 2) {          // z column is 0
     std::istringstream ls(first);
     std::string w[13];
     for (auto& x : w) ls >> x;
@@ -295,9 +297,15 @@ TEST(Snapshot, LammpsDataLayout) {
     EXPECT_LT(ylo, y - 0.5 * d);
     EXPECT_GT(yhi, y + 0.5 * d);
     EXPECT_EQ(z, 0.0);
-    if (type == 2) { EXPECT_EQ(d, 1.4); }
-    if (type == 3) { EXPECT_EQ(y, 0.0); }
-    if (type == 4) { EXPECT_EQ(y, k.plate_y); }
+    if (type == 2) {
+      EXPECT_EQ(d, 1.4);
+    }
+    if (type == 3) {
+      EXPECT_EQ(y, 0.0);
+    }
+    if (type == 4) {
+      EXPECT_EQ(y, k.plate_y);
+    }
   }
   EXPECT_EQ(counts[3], 4);
   EXPECT_EQ(counts[4], 4);

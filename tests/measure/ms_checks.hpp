@@ -23,10 +23,10 @@
 namespace ys::testing_ms {
 
 struct MsBounds {
-  double flux = 0.0;        // bound on sigma_all y-row deviations and plate traction deviations
-  double boundary_yy = 0.0; // (1/V) sum_boundary r_y f_y  (>= 0)
-  double boundary_xy = 0.0; // (1/V) sum_boundary |r_y f_x|
-  double boundary_yz = 0.0; // (1/V) sum_boundary |r_y f_z| (3D)
+  double flux = 0.0;         // bound on sigma_all y-row deviations and plate traction deviations
+  double boundary_yy = 0.0;  // (1/V) sum_boundary r_y f_y  (>= 0)
+  double boundary_xy = 0.0;  // (1/V) sum_boundary |r_y f_x|
+  double boundary_yz = 0.0;  // (1/V) sum_boundary |r_y f_z| (3D)
 };
 
 template <int D>
@@ -35,8 +35,9 @@ MsBounds ms_bounds(const System<D>& sys, const measure::Microstructure<D>& m, do
   MsBounds b;
   const double area = m.V / m.H;
   const double rounding = 1e-12;  // summation-order rounding, units p
-  b.flux = (plate_residual + static_cast<double>(sys.n_grains) * grain_residual / area) *
-               (1.0 + 1e-9) + rounding;
+  b.flux =
+      (plate_residual + static_cast<double>(sys.n_grains) * grain_residual / area) * (1.0 + 1e-9) +
+      rounding;
   const auto c = measure::find_contacts(sys, K);
   for (const auto* set : {&c.wall, &c.plate})
     for (const auto& q : *set) {
@@ -77,8 +78,7 @@ template <int D>
     err += fmt::format("  sigma_yy = {} not in (0, sigma_all_yy = {}]\n", m.sigma[1][1],
                        m.sigma_all[1][1]);
   near("sigma_xy (grain-only)", m.sigma[0][1], -tau, b.flux + b.boundary_xy);
-  if (!err.empty())
-    return ::testing::AssertionFailure() << "MS packing checks failed:\n" << err;
+  if (!err.empty()) return ::testing::AssertionFailure() << "MS packing checks failed:\n" << err;
   return ::testing::AssertionSuccess();
 }
 

@@ -26,7 +26,8 @@ System<2> square(int n) {
   System<2> s;
   s.box.L = n * a;
   for (int i = 0; i < n; ++i)
-    for (int j = 0; j < n; ++j) s.add(Vec<2>{{(i + 0.5) * a, (j + 0.5) * a}}, 1.0, 1, 1, Kind::grain);
+    for (int j = 0; j < n; ++j)
+      s.add(Vec<2>{{(i + 0.5) * a, (j + 0.5) * a}}, 1.0, 1, 1, Kind::grain);
   finish(s);
   return s;
 }
@@ -117,7 +118,8 @@ TEST(Lattice, RectangularOnlyXBonds) {
   System<2> s;
   s.box.L = n * a;
   for (int i = 0; i < n; ++i)
-    for (int j = 0; j < n; ++j) s.add(Vec<2>{{(i + 0.5) * a, (j + 0.5) * ay}}, 1.0, 1, 1, Kind::grain);
+    for (int j = 0; j < n; ++j)
+      s.add(Vec<2>{{(i + 0.5) * a, (j + 0.5) * ay}}, 1.0, 1, 1, Kind::grain);
   finish(s);
   const auto m = measure::compute_microstructure(s, n * ay, K, n * ay);
   EXPECT_NEAR(m.sigma[0][0], F / ay, 1e-11);

@@ -8,8 +8,8 @@
 
 #include "ms_checks.hpp"
 #include "prepared_sim.hpp"
-#include "yieldscale/geometry/simple_shear.hpp"
 #include "yieldscale/core/rng.hpp"
+#include "yieldscale/geometry/simple_shear.hpp"
 #include "yieldscale/protocol/shear_sim.hpp"
 #include "yieldscale/protocol/stage.hpp"
 #include "yieldscale/protocol/trial.hpp"
@@ -33,18 +33,19 @@ void check_prepared(int L) {
   ASSERT_EQ(k.prep.grain_residual, pr.st.grain_residual);
   const auto m = measure::compute_microstructure(sys, plate.x[1], p.K());
   EXPECT_TRUE(testing_ms::check_ms_packing<D>(sys, m, p.K(), 0.0, 1.0, pr.st.grain_residual,
-                                               pr.st.plate_residual));
-  const auto b = testing_ms::ms_bounds<D>(sys, m, p.K(), pr.st.grain_residual,
-                                          pr.st.plate_residual);
+                                              pr.st.plate_residual));
+  const auto b =
+      testing_ms::ms_bounds<D>(sys, m, p.K(), pr.st.grain_residual, pr.st.plate_residual);
   const nlohmann::json j = measure::measure_packing(sys, plate, p);
-  std::printf("[ dim %d L %d ] phi %.6f Z %.4f rattlers %d sigma_yy %.6f sigma_all_yy %.12f "
-              "sigma_xy/yy %.3e (bound %.3e) lambda_x %.4f rho_x %.4f contacts g/w/p %d/%d/%d "
-              "flux bound %.2e\n",
-              D, L, j["phi_ms"].get<double>(), j["Z"].get<double>(), j["n_rattlers"].get<int>(),
-              m.sigma[1][1], m.sigma_all[1][1], j["sigma_xy_over_yy"].get<double>(),
-              (b.flux + b.boundary_xy) / m.sigma[1][1], j["lambda_x"].get<double>(),
-              j["rho_x"].get<double>(), j["n_contacts_grain"].get<int>(),
-              j["n_contacts_wall"].get<int>(), j["n_contacts_plate"].get<int>(), b.flux);
+  std::printf(
+      "[ dim %d L %d ] phi %.6f Z %.4f rattlers %d sigma_yy %.6f sigma_all_yy %.12f "
+      "sigma_xy/yy %.3e (bound %.3e) lambda_x %.4f rho_x %.4f contacts g/w/p %d/%d/%d "
+      "flux bound %.2e\n",
+      D, L, j["phi_ms"].get<double>(), j["Z"].get<double>(), j["n_rattlers"].get<int>(),
+      m.sigma[1][1], m.sigma_all[1][1], j["sigma_xy_over_yy"].get<double>(),
+      (b.flux + b.boundary_xy) / m.sigma[1][1], j["lambda_x"].get<double>(),
+      j["rho_x"].get<double>(), j["n_contacts_grain"].get<int>(), j["n_contacts_wall"].get<int>(),
+      j["n_contacts_plate"].get<int>(), b.flux);
   // Plausibility of an MS packing near jamming (frictionless, isostatic-ish).
   EXPECT_GT(j["phi_ms"].get<double>(), D == 2 ? 0.70 : 0.50);
   EXPECT_LT(j["phi_ms"].get<double>(), D == 2 ? 0.90 : 0.70);
@@ -79,10 +80,12 @@ void check_rebuilt(int L) {
   dynamics::Plate<D> plate;
   const System<D> sys =
       geometry::assemble<D>(p, x, k.diameter, k.plate_x, k.plate_y, plate, k.plate_z);
-  const auto m_live = measure::compute_microstructure(pr.sim->system(), pr.sim->plate()->x[1], p.K());
+  const auto m_live =
+      measure::compute_microstructure(pr.sim->system(), pr.sim->plate()->x[1], p.K());
   const auto m_rebuilt = measure::compute_microstructure(sys, plate.x[1], p.K());
   EXPECT_EQ(m_rebuilt.n_contacts_grain, m_live.n_contacts_grain);
-  EXPECT_NEAR(m_rebuilt.sigma_all[1][1], m_live.sigma_all[1][1], 1e-10);  // plate particles carry rounding drift
+  EXPECT_NEAR(m_rebuilt.sigma_all[1][1], m_live.sigma_all[1][1],
+              1e-10);  // plate particles carry rounding drift
   EXPECT_NEAR(m_rebuilt.sigma[0][1], m_live.sigma[0][1], 1e-10);
 }
 

@@ -21,14 +21,17 @@ void check_sheared(int L, double sigma) {
   const auto k = protocol::prepare(p);
   ASSERT_EQ(k.prep.outcome, protocol::Outcome::ms);
   auto sim = protocol::make_sim<D>(p, k, sigma);
-  auto strain = [&](const protocol::ShearSim<D>& s) { return protocol::plate_strain(s, k.plate_x, k.plate_y); };
+  auto strain = [&](const protocol::ShearSim<D>& s) {
+    return protocol::plate_strain(s, k.plate_x, k.plate_y);
+  };
   const auto st = protocol::run_to_ms<D>(sim, {p.f_tol, p.t_max, p.gamma_max}, strain);
   ASSERT_EQ(st.outcome, protocol::Outcome::ms) << st.reason;
   const auto m = measure::compute_microstructure(sim.system(), sim.plate()->x[1], p.K());
-  EXPECT_TRUE(testing_ms::check_ms_packing<D>(sim.system(), m, p.K(), sigma, 1.0,
-                                              st.grain_residual, st.plate_residual));
+  EXPECT_TRUE(testing_ms::check_ms_packing<D>(sim.system(), m, p.K(), sigma, 1.0, st.grain_residual,
+                                              st.plate_residual));
   // sigma_xy + Sigma sigma_yy = e1 - Sigma b_yy + Sigma e2 with |e1| <= flux + b_xy, |e2| <= flux.
-  const auto b = testing_ms::ms_bounds(sim.system(), m, p.K(), st.grain_residual, st.plate_residual);
+  const auto b =
+      testing_ms::ms_bounds(sim.system(), m, p.K(), st.grain_residual, st.plate_residual);
   const double ratio = m.sigma[0][1] / m.sigma[1][1];
   const double bound = (b.flux + b.boundary_xy + sigma * (b.boundary_yy + b.flux)) / m.sigma[1][1];
   EXPECT_NEAR(ratio, -sigma, bound);

@@ -26,7 +26,8 @@ System<D> random_system(double L, double height, int n_grains, int n_wall, std::
     if constexpr (D == 3) x[2] = rng.uniform(0, L);
     return x;
   };
-  for (int i = 0; i < n_grains; ++i) s.add(rnd(), rng.uniform() < 0.5 ? 1.0 : 1.4, 1, 1, Kind::grain);
+  for (int i = 0; i < n_grains; ++i)
+    s.add(rnd(), rng.uniform() < 0.5 ? 1.0 : 1.4, 1, 1, Kind::grain);
   s.n_grains = n_grains;
   s.wall_begin = s.size();
   for (int i = 0; i < n_wall; ++i) s.add(rnd(), 1.0, 1, 1, Kind::wall);
@@ -36,7 +37,8 @@ System<D> random_system(double L, double height, int n_grains, int n_wall, std::
 }
 
 template <int D>
-std::vector<std::tuple<std::uint32_t, std::uint32_t, int>> pairs(const neighbor::NeighborList<D>& nl) {
+std::vector<std::tuple<std::uint32_t, std::uint32_t, int>> pairs(
+    const neighbor::NeighborList<D>& nl) {
   std::vector<std::tuple<std::uint32_t, std::uint32_t, int>> v;
   for (std::uint32_t i = 0; i + 1 < nl.offset.size(); ++i)
     for (auto k = nl.offset[i]; k < nl.offset[i + 1]; ++k) v.emplace_back(i, nl.j[k], nl.image[k]);

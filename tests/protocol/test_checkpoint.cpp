@@ -36,7 +36,8 @@ protocol::TrialResult interrupted_then_resumed(const Params& p, const std::strin
     saved = protocol::decode_checkpoint(protocol::encode_checkpoint(c));
     if (++seen == n) throw Interrupted{};
   };
-  EXPECT_THROW(protocol::run_trial(p, opt), Interrupted) << "the trial ended before checkpoint " << n;
+  EXPECT_THROW(protocol::run_trial(p, opt), Interrupted)
+      << "the trial ended before checkpoint " << n;
   EXPECT_TRUE(saved.has_value());
   *steps_at_interrupt = saved ? saved->steps : -1;
   protocol::TrialOptions resume;

@@ -74,7 +74,7 @@ TEST(Riverbed, SettledBedCarriesItsWeightOnTheWall) {
   double weight = 0.0;
   for (std::size_t i = 0; i < s.n_grains; ++i) {
     EXPECT_DOUBLE_EQ(s.mass[i], s.diameter[i] * s.diameter[i]);
-    weight += s.mass[i];  // g' = 1
+    weight += s.mass[i];                                      // g' = 1
     EXPECT_LE(s.pos[i][1] + 0.5 * s.diameter[i], k.plate_y);  // bed height = highest grain top
   }
   EXPECT_NEAR(weight, 25.0 * (1.0 + 1.96), 1e-12);
@@ -245,8 +245,8 @@ TEST(Riverbed, NoSlipWallHoldsAGrainThatSlidesOnTheRoughWall) {
     Params p = riverbed(10, 0.5);
     io::set_param(p, "bottom_wall", wall, "test");
     const double y_pocket = std::sqrt(0.75);
-    const double y0 = 0.866;                         // just touching both disks
-    const double grad = 1.0 / (p.B() * y_pocket);    // B grad y = 1 = the weight, in the pocket
+    const double y0 = 0.866;                       // just touching both disks
+    const double grad = 1.0 / (p.B() * y_pocket);  // B grad y = 1 = the weight, in the pocket
     System<2> sys = geometry::assemble_riverbed(p, {Vec<2>{1.0, y0}}, {1.0});
     protocol::ShearSim<2> sim(p, std::move(sys), std::nullopt,
                               dynamics::BodyForce{true, 1.0, grad});

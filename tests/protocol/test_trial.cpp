@@ -14,7 +14,9 @@ void check_ms_balance(const Params& p) {
   ASSERT_EQ(k.prep.outcome, protocol::Outcome::ms) << k.prep.reason;
   auto sim = protocol::make_sim<D>(p, k, p.sigma);
   protocol::StageLimits lim{p.f_tol, p.t_max, p.gamma_max};
-  auto strain = [&](const protocol::ShearSim<D>& s) { return protocol::plate_strain(s, k.plate_x, k.plate_y); };
+  auto strain = [&](const protocol::ShearSim<D>& s) {
+    return protocol::plate_strain(s, k.plate_x, k.plate_y);
+  };
   const auto st = protocol::run_to_ms<D>(sim, lim, strain);
   ASSERT_EQ(st.outcome, protocol::Outcome::ms) << st.reason;
   const auto& s = sim.system();
@@ -22,7 +24,8 @@ void check_ms_balance(const Params& p) {
   // The plate: round up L/spacing particles per periodic direction; its load is per unit area.
   const double area = p.boundary_area();
   EXPECT_EQ(area, std::pow(p.L, D - 1));
-  EXPECT_EQ(static_cast<double>(s.n_plate()), std::pow(p.lattice_count(p.plate_spacing_effective()), D - 1));
+  EXPECT_EQ(static_cast<double>(s.n_plate()),
+            std::pow(p.lattice_count(p.plate_spacing_effective()), D - 1));
   EXPECT_LT(s.n_plate(), area);  // the default plate has gaps (docs/boundaries.md)
   // Force of the grains on the plate = -(tau, -p) L^(d-1) up to f_tol per D^(d-1) of area.
   const auto& pl = *sim.plate();

@@ -145,7 +145,8 @@ ProcedureBootstrap bootstrap_procedure(const ProcedureInputs& in, int n_resample
     }
     for (std::size_t c = 0; c < r.diffs.size(); ++c) {
       for (std::size_t k = 0; k < 3; ++k) {
-        if (std::isfinite(r.diffs[c][k])) res.window_diffs[work.candidate_index[c]][k].push_back(r.diffs[c][k]);
+        if (std::isfinite(r.diffs[c][k]))
+          res.window_diffs[work.candidate_index[c]][k].push_back(r.diffs[c][k]);
       }
     }
   }

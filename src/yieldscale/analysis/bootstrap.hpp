@@ -31,19 +31,19 @@ struct ProcedureInputs {
   Estimator est = Estimator::mean_mle;
   ScanOptions scan_options;
   WindowRule rule;
-  std::vector<ScanEntry> scan;  // the data's scan (starting values of every window)
-  std::vector<ScanEntry> candidates;  // filled by bootstrap_procedure: the windows refitted
+  std::vector<ScanEntry> scan;               // the data's scan (starting values of every window)
+  std::vector<ScanEntry> candidates;         // filled by bootstrap_procedure: the windows refitted
   std::vector<std::size_t> candidate_index;  // ... and their indices in `scan`
-  double centre = kNaN;         // the data's scan centre (scan_centre)
-  std::optional<std::size_t> headline;  // the data's headline window (index into scan)
-  ScalingParams hh_start;       // used when a resample has no headline
+  double centre = kNaN;                      // the data's scan centre (scan_centre)
+  std::optional<std::size_t> headline;       // the data's headline window (index into scan)
+  ScalingParams hh_start;                    // used when a resample has no headline
   HHBounds hh_bounds;
 };
 
 struct ProcedureBootstrap {
   int n_resamples = 0;
-  int n_ok = 0;           // resamples in which the procedure gave a headline
-  int n_same_window = 0;  // ... in the data's headline window
+  int n_ok = 0;                               // resamples in which the procedure gave a headline
+  int n_same_window = 0;                      // ... in the data's headline window
   std::array<std::vector<double>, 3> values;  // headline (Sigma_c, nu, beta/nu) per ok resample
   std::array<std::vector<double>, 3> hh;      // HH minimum per resample where it converged
   // Per scan window w (index into the data's scan): v_w - v_h of each resample in which both w

@@ -29,7 +29,8 @@ std::vector<std::string> split(const std::string& line) {
   std::size_t start = 0;
   for (;;) {
     const auto comma = line.find(',', start);
-    out.push_back(trim(line.substr(start, comma == std::string::npos ? std::string::npos : comma - start)));
+    out.push_back(
+        trim(line.substr(start, comma == std::string::npos ? std::string::npos : comma - start)));
     if (comma == std::string::npos) return out;
     start = comma + 1;
   }
@@ -86,7 +87,8 @@ std::vector<TrialRecord> read_trials_csv(const std::string& path) {
           throw CsvError(fmt::format("{}: unknown column '{}' (columns: {}; optional: {})", where,
                                      name, join(kRequired), join(kOptional)));
         }
-        if (col.count(name)) throw CsvError(fmt::format("{}: column '{}' appears twice", where, name));
+        if (col.count(name))
+          throw CsvError(fmt::format("{}: column '{}' appears twice", where, name));
         col[name] = k;
       }
       for (const auto& name : kRequired) {
@@ -99,11 +101,12 @@ std::vector<TrialRecord> read_trials_csv(const std::string& path) {
       continue;
     }
     if (fields.size() != n_cols) {
-      throw CsvError(fmt::format("{}: {} fields, the header has {} columns", where, fields.size(), n_cols));
+      throw CsvError(
+          fmt::format("{}: {} fields, the header has {} columns", where, fields.size(), n_cols));
     }
     auto bad = [&](const std::string& name, const std::string& what) {
-      return CsvError(fmt::format("{}: column '{}' = '{}' is not allowed (allowed: {})", where, name,
-                                  fields[col.at(name)], what));
+      return CsvError(fmt::format("{}: column '{}' = '{}' is not allowed (allowed: {})", where,
+                                  name, fields[col.at(name)], what));
     };
     TrialRecord r;
     const auto dim = to_int(fields[col.at("dim")]);
@@ -131,7 +134,8 @@ std::vector<TrialRecord> read_trials_csv(const std::string& path) {
     }
     if (col.count("geometry")) {
       r.geometry = fields[col.at("geometry")];
-      if (r.geometry != "shear" && r.geometry != "riverbed") throw bad("geometry", "shear or riverbed");
+      if (r.geometry != "shear" && r.geometry != "riverbed")
+        throw bad("geometry", "shear or riverbed");
     }
     int& next = next_trial[{r.geometry, r.dim, r.L, r.sigma}];
     if (col.count("trial")) {
@@ -144,7 +148,8 @@ std::vector<TrialRecord> read_trials_csv(const std::string& path) {
     ++next;
     out.push_back(std::move(r));
   }
-  if (col.empty()) throw CsvError(path + ": no header row (required columns: " + join(kRequired) + ")");
+  if (col.empty())
+    throw CsvError(path + ": no header row (required columns: " + join(kRequired) + ")");
   if (out.empty()) throw CsvError(path + ": the CSV file holds no trials (only a header)");
   return out;
 }

@@ -54,7 +54,8 @@ nlohmann::json to_json(const PooledProfile& p) {
 bool read_flow_sample(const nlohmann::json& j, FlowSample& out) {
   if (!j.is_object() || !j.contains("disp") || !j["disp"].is_array()) return false;
   out.disp.clear();
-  for (const auto& v : j["disp"]) out.disp.push_back(v.is_number() ? v.get<double>() : std::nan(""));
+  for (const auto& v : j["disp"])
+    out.disp.push_back(v.is_number() ? v.get<double>() : std::nan(""));
   out.plate_dx = j.value("plate_dx", 0.0);
   return true;
 }

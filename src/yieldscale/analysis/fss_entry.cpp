@@ -22,10 +22,14 @@ const char* kRule =
     "mean one-standard-deviation error; runaway fits left out. Not the headline estimate";
 
 nlohmann::json null_summary(const AnalysisOptions& opt) {
-  return {{"sigma_c", nullptr},      {"sigma_c_err", nullptr},
-          {"nu", nullptr},           {"nu_err", nullptr},
-          {"beta_over_nu", nullptr}, {"beta_over_nu_err", nullptr},
-          {"n_good_fits", 0},        {"n_runaway_excluded", 0},
+  return {{"sigma_c", nullptr},
+          {"sigma_c_err", nullptr},
+          {"nu", nullptr},
+          {"nu_err", nullptr},
+          {"beta_over_nu", nullptr},
+          {"beta_over_nu_err", nullptr},
+          {"n_good_fits", 0},
+          {"n_runaway_excluded", 0},
           {"rule", fmt::format(fmt::runtime(kRule), opt.good_chi2_max)}};
 }
 
@@ -97,8 +101,9 @@ nlohmann::json fss_entry(const std::string& geometry, int dim,
     trials.push_back(p->trials);
     PointFlags f;
     const auto& c = p->trials.censored;
-    f.censored_fraction = c.empty() ? 0.0 : static_cast<double>(std::count(c.begin(), c.end(), true)) /
-                                                static_cast<double>(c.size());
+    f.censored_fraction = c.empty() ? 0.0
+                                    : static_cast<double>(std::count(c.begin(), c.end(), true)) /
+                                          static_cast<double>(c.size());
     const auto it = gof_p.find(p);
     if (it != gof_p.end()) f.gof_p = it->second;
     flags.push_back(f);
@@ -121,9 +126,15 @@ nlohmann::json fss_entry(const std::string& geometry, int dim,
                       {"nu", nullptr},
                       {"beta_over_nu", nullptr},
                       {"level", 0.68}};
-  out["hh_quality"] = {{"sigma_c", nullptr},     {"nu", nullptr},          {"beta_over_nu", nullptr},
-                       {"S", nullptr},           {"sigma_c_err", nullptr}, {"nu_err", nullptr},
-                       {"beta_over_nu_err", nullptr}, {"at_bound", false}, {"window", nullptr}};
+  out["hh_quality"] = {{"sigma_c", nullptr},
+                       {"nu", nullptr},
+                       {"beta_over_nu", nullptr},
+                       {"S", nullptr},
+                       {"sigma_c_err", nullptr},
+                       {"nu_err", nullptr},
+                       {"beta_over_nu_err", nullptr},
+                       {"at_bound", false},
+                       {"window", nullptr}};
   std::vector<Warning> ws;
   auto finish = [&]() {
     for (const Warning& w : ws) {
@@ -134,7 +145,8 @@ nlohmann::json fss_entry(const std::string& geometry, int dim,
   };
   if (sizes.size() < 2 || pts.size() < static_cast<std::size_t>(kScalingParams) + 1) {
     const std::string why = fmt::format(
-        "needs at least 2 sizes and {} usable points (dof >= 1), has {} sizes and {} points: no fit",
+        "needs at least 2 sizes and {} usable points (dof >= 1), has {} sizes and {} points: no "
+        "fit",
         kScalingParams + 1, sizes.size(), pts.size());
     ws.push_back({"too_few_sizes", label + ": " + why, true});
     out["headline"] = {{"reason", "no headline estimate: the data " + why}};
@@ -151,7 +163,8 @@ nlohmann::json fss_entry(const std::string& geometry, int dim,
   // The paper's critical values held fixed: does our data collapse with them? (widest window)
   const auto ref = reference_critical_values(geometry, dim);
   if (ref) {
-    const double xm = opt.x_max.empty() ? 0.3 : *std::max_element(opt.x_max.begin(), opt.x_max.end());
+    const double xm =
+        opt.x_max.empty() ? 0.3 : *std::max_element(opt.x_max.begin(), opt.x_max.end());
     out["reference_fit"] = to_json(reference_check(pts, *ref, xm));
   }
 
@@ -170,7 +183,8 @@ nlohmann::json fss_entry(const std::string& geometry, int dim,
   for (std::size_t i = 0; i < scan.size(); ++i) {
     nlohmann::json j = scan_entry_json(scan[i]);
     j["acceptable"] = choice.reasons[i].empty();
-    j["rejected"] = choice.reasons[i].empty() ? nlohmann::json(nullptr) : nlohmann::json(choice.reasons[i]);
+    j["rejected"] =
+        choice.reasons[i].empty() ? nlohmann::json(nullptr) : nlohmann::json(choice.reasons[i]);
     j["headline"] = choice.headline && *choice.headline == i;
     out["scan"].push_back(j);
   }
@@ -242,8 +256,8 @@ nlohmann::json fss_entry(const std::string& geometry, int dim,
                                  {"nu", {bounds.lo[1], bounds.hi[1]}},
                                  {"beta_over_nu", {bounds.lo[2], bounds.hi[2]}}};
   if (!hh.converged) {
-    ws.push_back({"hh_not_converged",
-                  label + ": Houdayer-Hartmann minimisation did not converge", false});
+    ws.push_back(
+        {"hh_not_converged", label + ": Houdayer-Hartmann minimisation did not converge", false});
     return finish();
   }
   out["hh_quality"]["sigma_c"] = num(hh.sigma_c);
@@ -258,14 +272,15 @@ nlohmann::json fss_entry(const std::string& geometry, int dim,
   out["hh_quality"]["beta_over_nu_err_curvature"] = num(hh.beta_over_nu_err);
   out["hh_quality"]["at_bound"] = hh.at_bound;
   if (hh.at_bound) {
-    ws.push_back({"hh_at_bound",
-                  fmt::format("{}: the Houdayer-Hartmann minimum (Sigma_c = {:.4g}, nu = {:.3g}, "
-                              "beta/nu = {:.3g}) lies at the edge of the search box (Sigma_c in the "
-                              "sampled [{:.4g}, {:.4g}], nu in [{}, {}], beta/nu in [{}, {}]): it is "
-                              "not a minimum inside the data",
-                              label, hh.sigma_c, hh.nu, hh.beta_over_nu, bounds.lo[0], bounds.hi[0],
-                              bounds.lo[1], bounds.hi[1], bounds.lo[2], bounds.hi[2]),
-                  true});
+    ws.push_back(
+        {"hh_at_bound",
+         fmt::format("{}: the Houdayer-Hartmann minimum (Sigma_c = {:.4g}, nu = {:.3g}, "
+                     "beta/nu = {:.3g}) lies at the edge of the search box (Sigma_c in the "
+                     "sampled [{:.4g}, {:.4g}], nu in [{}, {}], beta/nu in [{}, {}]): it is "
+                     "not a minimum inside the data",
+                     label, hh.sigma_c, hh.nu, hh.beta_over_nu, bounds.lo[0], bounds.hi[0],
+                     bounds.lo[1], bounds.hi[1], bounds.lo[2], bounds.hi[2]),
+         true});
   }
   return finish();
 }

@@ -42,9 +42,8 @@ ValueErr combine(const std::vector<ScanEntry>& entries, const std::vector<bool>&
 // has dof >= 1 and its Sigma_c lies inside the sampled Sigma range.
 bool self_consistent(const ScanEntry& e, const std::vector<ScalingPoint>& pts) {
   if (!e.fit.converged || !e.stable || e.fit.dof < 1) return false;
-  const auto [lo, hi] = std::minmax_element(pts.begin(), pts.end(), [](const auto& a, const auto& b) {
-    return a.sigma < b.sigma;
-  });
+  const auto [lo, hi] = std::minmax_element(
+      pts.begin(), pts.end(), [](const auto& a, const auto& b) { return a.sigma < b.sigma; });
   return e.fit.p.sigma_c >= lo->sigma && e.fit.p.sigma_c <= hi->sigma;
 }
 
@@ -61,9 +60,8 @@ std::vector<double> centre_candidates(const std::vector<ScalingPoint>& pts, doub
   std::set<double> s;
   for (const auto& q : pts) s.insert(q.sigma);
   std::vector<double> c(s.begin(), s.end());
-  std::stable_sort(c.begin(), c.end(), [sc0](double a, double b) {
-    return std::abs(a - sc0) < std::abs(b - sc0);
-  });
+  std::stable_sort(c.begin(), c.end(),
+                   [sc0](double a, double b) { return std::abs(a - sc0) < std::abs(b - sc0); });
   return c;
 }
 
@@ -148,10 +146,10 @@ double scan_centre(const std::vector<ScalingPoint>& pts, const ScanOptions& opt)
   // The windows are centred on the global fit's Sigma_c; one outside the sampled Sigma range
   // (an unconstrained fit of weak data) would leave the windows empty, so the grid start's is
   // used then.
-  const auto [lo, hi] = std::minmax_element(pts.begin(), pts.end(), [](const auto& a, const auto& b) {
-    return a.sigma < b.sigma;
-  });
-  const bool inside = global.converged && global.p.sigma_c >= lo->sigma && global.p.sigma_c <= hi->sigma;
+  const auto [lo, hi] = std::minmax_element(
+      pts.begin(), pts.end(), [](const auto& a, const auto& b) { return a.sigma < b.sigma; });
+  const bool inside =
+      global.converged && global.p.sigma_c >= lo->sigma && global.p.sigma_c <= hi->sigma;
   return inside ? global.p.sigma_c : g.sigma_c;
 }
 

@@ -21,9 +21,9 @@ struct ScanEntry {
   int L_min = 0;
   ScalingFit fit;
   bool good = false;
-  bool stable = false;                // the selected set stopped changing within max_iterations
+  bool stable = false;                   // the selected set stopped changing within max_iterations
   bool settled_by_intersection = false;  // it oscillated; the common points settled (below)
-  std::vector<std::size_t> selected;  // indices into the points given to the scan
+  std::vector<std::size_t> selected;     // indices into the points given to the scan
   // The Sigma_c the selection started from when it was not the scan's centre (fss_scan's
   // fixed-point search); NaN when it was.
   double started_at = kNaN;

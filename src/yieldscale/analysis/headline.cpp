@@ -10,8 +10,8 @@
 #include <cmath>
 #include <map>
 
-#include "yieldscale/analysis/gsl_errors.hpp"
 #include "yieldscale/analysis/fss_entry.hpp"
+#include "yieldscale/analysis/gsl_errors.hpp"
 #include "yieldscale/analysis/json_util.hpp"
 #include "yieldscale/analysis/reference_check.hpp"
 
@@ -28,9 +28,12 @@ nlohmann::json pair_json(const std::array<double, 2>& v) {
 }
 
 nlohmann::json uncertainty_json(const Uncertainty& u) {
-  return {{"value", num(u.value)},         {"stat", num(u.stat)},
-          {"sys", num(u.sys)},             {"err", num(u.err)},
-          {"interval_68", pair_json(u.i68)}, {"interval_95", pair_json(u.i95)}};
+  return {{"value", num(u.value)},
+          {"stat", num(u.stat)},
+          {"sys", num(u.sys)},
+          {"err", num(u.err)},
+          {"interval_68", pair_json(u.i68)},
+          {"interval_95", pair_json(u.i95)}};
 }
 
 // "3 did not converge, 2 ran away, ..." from the rejection reasons.
@@ -151,27 +154,31 @@ nlohmann::json headline_json(const HeadlineInputs& in, std::vector<Warning>& war
   }
   const auto sys = systematic_spread(scan, c, diff_spread);
   std::array<Uncertainty, 3> u;
-  const bool have_boot = in.boot && in.boot->n_resamples > 0 && 2 * in.boot->n_ok >= in.boot->n_resamples;
+  const bool have_boot =
+      in.boot && in.boot->n_resamples > 0 && 2 * in.boot->n_ok >= in.boot->n_resamples;
   for (std::size_t k = 0; k < 3; ++k) {
-    u[k] = combine_uncertainty(v[k], have_boot ? in.boot->values[k] : std::vector<double>{}, sys[k]);
+    u[k] =
+        combine_uncertainty(v[k], have_boot ? in.boot->values[k] : std::vector<double>{}, sys[k]);
     out[kKeys[k]] = uncertainty_json(u[k]);
     out[kKeys[k]]["fit_err"] = num(fit_err[k]);
   }
   if (in.boot) {
-    out["bootstrap"] = {{"n_resamples", in.boot->n_resamples},
-                        {"n_ok", in.boot->n_ok},
-                        {"same_window_fraction",
-                         in.boot->n_ok > 0 ? num(static_cast<double>(in.boot->n_same_window) /
-                                                 in.boot->n_ok)
-                                           : nlohmann::json(nullptr)}};
+    out["bootstrap"] = {
+        {"n_resamples", in.boot->n_resamples},
+        {"n_ok", in.boot->n_ok},
+        {"same_window_fraction",
+         in.boot->n_ok > 0 ? num(static_cast<double>(in.boot->n_same_window) / in.boot->n_ok)
+                           : nlohmann::json(nullptr)}};
   }
   if (!have_boot) {
-    out["reason"] =
-        in.boot && in.boot->n_resamples > 0
-            ? fmt::format("the whole procedure gave a headline in only {} of {} bootstrap "
-                          "resamples: no statistical uncertainty, no interval",
-                          in.boot->n_ok, in.boot->n_resamples)
-            : std::string("bootstrap switched off (--bootstrap 0): no statistical uncertainty, no interval");
+    out["reason"] = in.boot && in.boot->n_resamples > 0
+                        ? fmt::format(
+                              "the whole procedure gave a headline in only {} of {} bootstrap "
+                              "resamples: no statistical uncertainty, no interval",
+                              in.boot->n_ok, in.boot->n_resamples)
+                        : std::string(
+                              "bootstrap switched off (--bootstrap 0): no statistical uncertainty, "
+                              "no interval");
     warn(warnings, "bootstrap_failed", true, label + ": " + out["reason"].get<std::string>());
   }
 
@@ -213,8 +220,8 @@ nlohmann::json headline_json(const HeadlineInputs& in, std::vector<Warning>& war
     std::string which;
     for (std::size_t k = 0; k < 3; ++k) {
       if (u[k].sys > 2.0 * u[k].stat) {
-        which += fmt::format("{}{} (sys {:.2g} > stat {:.2g})", which.empty() ? "" : ", ", kNames[k],
-                             u[k].sys, u[k].stat);
+        which += fmt::format("{}{} (sys {:.2g} > stat {:.2g})", which.empty() ? "" : ", ",
+                             kNames[k], u[k].sys, u[k].stat);
       }
     }
     if (!which.empty()) {
@@ -234,7 +241,8 @@ nlohmann::json headline_json(const HeadlineInputs& in, std::vector<Warning>& war
     std::optional<std::size_t> far;
     for (std::size_t w = 0; w < scan.size(); ++w) {
       const ScanEntry& e = scan[w];
-      if (e.x_max != h.x_max || e.L_min <= h.L_min || !e.fit.converged || !e.stable || e.fit.dof < 1)
+      if (e.x_max != h.x_max || e.L_min <= h.L_min || !e.fit.converged || !e.stable ||
+          e.fit.dof < 1)
         continue;
       std::set<int> sizes;
       for (std::size_t i : e.selected) sizes.insert(pts[i].L);
@@ -267,15 +275,17 @@ nlohmann::json headline_json(const HeadlineInputs& in, std::vector<Warning>& war
     for (std::size_t k = 0; k < 2; ++k) {
       const double e = std::hypot(std::isfinite(u[k].err) ? u[k].err : fit_err[k], in.hh_err[k]);
       if (std::isfinite(e) && std::abs(hv[k] - v[k]) > 2.0 * e) {
-        which += fmt::format("{}{} {:.4g} vs {:.4g}", which.empty() ? "" : ", ", kNames[k], hv[k], v[k]);
+        which +=
+            fmt::format("{}{} {:.4g} vs {:.4g}", which.empty() ? "" : ", ", kNames[k], hv[k], v[k]);
       }
     }
     if (!which.empty()) {
       warn(warnings, "hh_disagrees", true,
-           fmt::format("{}: the Houdayer-Hartmann collapse (no polynomial assumed) disagrees with the "
-                       "headline by more than 2 combined errors ({}): the cubic g may be the wrong "
-                       "shape",
-                       label, which));
+           fmt::format(
+               "{}: the Houdayer-Hartmann collapse (no polynomial assumed) disagrees with the "
+               "headline by more than 2 combined errors ({}): the cubic g may be the wrong "
+               "shape",
+               label, which));
     }
   }
   // The paper's values on the same points.
@@ -286,18 +296,23 @@ nlohmann::json headline_json(const HeadlineInputs& in, std::vector<Warning>& war
       const double scale = std::max(1.0, h.fit.chi2 / h.fit.dof);
       const double d = (ref->chi2 - h.fit.chi2) / scale;
       const double p = gsl_cdf_chisq_Q(std::max(d, 0.0), 3.0);
-      out["reference_comparison"] = {{"chi2_fixed", num(ref->chi2)}, {"chi2_fit", num(h.fit.chi2)},
-                                     {"scale", scale},  {"delta_chi2", num(d)},
-                                     {"dof", 3},        {"p_value", num(p)},
-                                     {"sigma_c", (*in.reference)[0]}, {"nu", (*in.reference)[1]},
+      out["reference_comparison"] = {{"chi2_fixed", num(ref->chi2)},
+                                     {"chi2_fit", num(h.fit.chi2)},
+                                     {"scale", scale},
+                                     {"delta_chi2", num(d)},
+                                     {"dof", 3},
+                                     {"p_value", num(p)},
+                                     {"sigma_c", (*in.reference)[0]},
+                                     {"nu", (*in.reference)[1]},
                                      {"beta_over_nu", (*in.reference)[2]}};
       if (p > 0.05) {
         warn(warnings, "paper_values_indistinguishable", false,
-             fmt::format("{}: the data do not distinguish the paper's values (Sigma_c = {}, nu = {}, "
-                         "beta/nu = {}) from the headline fit: on the same {} points delta chi2 = "
-                         "{:.2f} for 3 parameters (p = {:.2g})",
-                         label, (*in.reference)[0], (*in.reference)[1], (*in.reference)[2],
-                         sel.size(), d, p));
+             fmt::format(
+                 "{}: the data do not distinguish the paper's values (Sigma_c = {}, nu = {}, "
+                 "beta/nu = {}) from the headline fit: on the same {} points delta chi2 = "
+                 "{:.2f} for 3 parameters (p = {:.2g})",
+                 label, (*in.reference)[0], (*in.reference)[1], (*in.reference)[2], sel.size(), d,
+                 p));
       }
     }
   }

@@ -15,7 +15,7 @@ nlohmann::json reference_table() {
 }
 
 std::optional<std::array<double, 3>> reference_critical_values(const std::string& geometry,
-                                                                int dim) {
+                                                               int dim) {
   const nlohmann::json t = reference_table();
   const std::string key = geometry + std::to_string(dim);
   if (!t.contains(key)) return std::nullopt;
@@ -75,9 +75,15 @@ std::optional<ReferenceCheck> fixed_values_fit(const std::vector<ScalingPoint>& 
 
 nlohmann::json to_json(const std::optional<ReferenceCheck>& c) {
   if (!c) return nullptr;
-  return {{"sigma_c", c->p.sigma_c}, {"nu", c->p.nu},          {"beta_over_nu", c->p.beta_over_nu},
-          {"x_max", c->x_max},       {"L_min", nullptr},       {"n_points", c->n_points},
-          {"dof", c->dof},           {"chi2", c->chi2},        {"chi2_per_n", c->chi2 / c->dof},
+  return {{"sigma_c", c->p.sigma_c},
+          {"nu", c->p.nu},
+          {"beta_over_nu", c->p.beta_over_nu},
+          {"x_max", c->x_max},
+          {"L_min", nullptr},
+          {"n_points", c->n_points},
+          {"dof", c->dof},
+          {"chi2", c->chi2},
+          {"chi2_per_n", c->chi2 / c->dof},
           {"poly", {c->p.poly[0], c->p.poly[1], c->p.poly[2], c->p.poly[3]}},
           {"fixed", true}};
 }

@@ -26,7 +26,8 @@ struct ReferenceCheck {
 nlohmann::json reference_table();
 
 // The reference (Sigma_c, nu, beta/nu) values for a geometry ("shear", "riverbed") and dim.
-std::optional<std::array<double, 3>> reference_critical_values(const std::string& geometry, int dim);
+std::optional<std::array<double, 3>> reference_critical_values(const std::string& geometry,
+                                                               int dim);
 
 // Empty when fewer than 5 points lie in the window (dof < 1).
 std::optional<ReferenceCheck> reference_check(const std::vector<ScalingPoint>& pts,

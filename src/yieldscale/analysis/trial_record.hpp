@@ -14,8 +14,8 @@ struct TrialRecord {
   std::string geometry = "shear";  // "shear" | "riverbed"
   int dim = 2;
   int L = 10;
-  double sigma = 0.1;              // Sigma = tau/p (riverbed: Sigma')
-  int trial = 0;                   // trial index within the point
+  double sigma = 0.1;  // Sigma = tau/p (riverbed: Sigma')
+  int trial = 0;       // trial index within the point
   TrialStatus status = TrialStatus::ms;
   // gamma_ms at MS; for a censored trial the strain reached when it was stopped (a lower bound).
   // Riverbed: delta_ms. Failed trials carry no usable value and are only counted.

@@ -64,8 +64,8 @@ std::string rejection(const ScanEntry& e, const std::vector<ScalingPoint>& pts,
   const double r = reduced_chi2(f.chi2, f.n_points, kScalingParams);
   if (!(r < rule.good_chi2_max)) return fmt::format("chi2/n = {:.3g} >= {}", r, rule.good_chi2_max);
   if (!(f.p.sigma_c >= range.lo && f.p.sigma_c <= range.hi)) {
-    return fmt::format("runaway: Sigma_c = {:.4g} outside the sampled [{:.4g}, {:.4g}]", f.p.sigma_c,
-                       range.lo, range.hi);
+    return fmt::format("runaway: Sigma_c = {:.4g} outside the sampled [{:.4g}, {:.4g}]",
+                       f.p.sigma_c, range.lo, range.hi);
   }
   if (!(f.p.nu >= rule.nu_min && f.p.nu <= rule.nu_max)) {
     return fmt::format("runaway: nu = {:.4g} outside [{}, {}]", f.p.nu, rule.nu_min, rule.nu_max);

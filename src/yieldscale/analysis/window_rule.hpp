@@ -27,8 +27,8 @@ struct WindowRule {
   int min_sizes = 3;
   int min_dof = kScalingParams;
   double good_chi2_max = 2.5;
-  double nu_min = 0.2, nu_max = 10.0;        // outside: nu ran away
-  double bn_min = -5.0, bn_max = 10.0;       // outside: beta/nu ran away
+  double nu_min = 0.2, nu_max = 10.0;   // outside: nu ran away
+  double bn_min = -5.0, bn_max = 10.0;  // outside: beta/nu ran away
   double agree_sigmas = 2.0;
 };
 
@@ -48,7 +48,8 @@ struct WindowChoice {
   std::vector<std::string> reasons;   // per scan entry; "" = acceptable
   std::vector<std::size_t> accepted;  // indices of the acceptable entries
   std::optional<std::size_t> headline;
-  bool consistent = false;  // the headline agrees with at least one acceptable neighbour, all of them
+  bool consistent =
+      false;  // the headline agrees with at least one acceptable neighbour, all of them
 };
 
 WindowChoice choose_window(const std::vector<ScanEntry>& scan, const std::vector<ScalingPoint>& pts,

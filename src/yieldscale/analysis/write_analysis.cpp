@@ -63,9 +63,9 @@ void write_analysis(const nlohmann::json& analysis, const std::string& out_dir) 
   write_rows(pf, header, rows);
 
   const std::vector<std::string> sh{
-      "x_max", "L_min",  "n_points",     "n_params",         "dof",  "sigma_c",    "sigma_c_err",
-      "nu",    "nu_err", "beta_over_nu", "beta_over_nu_err", "chi2", "chi2_per_n", "converged",
-      "good",  "settled", "acceptable", "headline"};
+      "x_max", "L_min",   "n_points",     "n_params",         "dof",  "sigma_c",    "sigma_c_err",
+      "nu",    "nu_err",  "beta_over_nu", "beta_over_nu_err", "chi2", "chi2_per_n", "converged",
+      "good",  "settled", "acceptable",   "headline"};
   rows.clear();
   for (const auto& fss : analysis.at("fss")) {
     for (const auto& e : fss.at("scan")) {

@@ -16,8 +16,8 @@ namespace {
 using io::ConfigError;
 namespace fs = std::filesystem;
 
-const std::vector<std::string> kGridKeys{"L", "sigma", "trials", "name", "db",
-                                         "checkpoint_every_s"};
+const std::vector<std::string> kGridKeys{"L",    "sigma", "trials",
+                                         "name", "db",    "checkpoint_every_s"};
 const std::vector<std::string> kDerived{"L", "sigma", "trial", "N"};
 
 // Valid top-level keys: the key table minus what the grid sets, plus the grid keys.
@@ -33,7 +33,8 @@ const toml::array& list(const toml::table& t, const std::string& key, const std:
   const toml::node* n = t.get(key);
   if (!n) throw ConfigError(fmt::format("{}: missing key '{}' (a list)", where, key));
   const toml::array* a = n->as_array();
-  if (!a) throw ConfigError(fmt::format("{}: key '{}' must be a list, e.g. {} = [...]", where, key, key));
+  if (!a)
+    throw ConfigError(fmt::format("{}: key '{}' must be a list, e.g. {} = [...]", where, key, key));
   if (a->empty()) throw ConfigError(fmt::format("{}: key '{}' is an empty list", where, key));
   return *a;
 }
@@ -77,8 +78,8 @@ CampaignSpec load_campaign(const std::string& path) {
   try {
     t = toml::parse(in, path);
   } catch (const toml::parse_error& e) {
-    throw ConfigError(fmt::format("{}:{}: TOML syntax error: {}", path, e.source().begin.line,
-                                  e.description()));
+    throw ConfigError(
+        fmt::format("{}:{}: TOML syntax error: {}", path, e.source().begin.line, e.description()));
   }
   const auto valid = valid_keys();
   for (const auto& [k, node] : t) {
@@ -113,18 +114,20 @@ CampaignSpec load_campaign(const std::string& path) {
   if (!tr) throw ConfigError(fmt::format("{}: missing key 'trials' (trials per point)", path));
   const auto n = tr->value_exact<long long>();
   if (!n || *n < 1 || *n > 1000000000)
-    throw ConfigError(fmt::format("{}: key 'trials' = {} is not allowed (allowed: integer, "
-                                  "1 <= trials <= 1000000000)",
-                                  path, n ? std::to_string(*n) : "(not an integer)"));
+    throw ConfigError(
+        fmt::format("{}: key 'trials' = {} is not allowed (allowed: integer, "
+                    "1 <= trials <= 1000000000)",
+                    path, n ? std::to_string(*n) : "(not an integer)"));
   s.trials = static_cast<int>(*n);
 
   if (const toml::node* c = t.get("checkpoint_every_s")) {
     const auto v = c->value<double>();
     if (!v || !(*v >= 0.0 && *v <= 1e6))
-      throw ConfigError(fmt::format("{}: key 'checkpoint_every_s' is not allowed (allowed: real, "
-                                    "0 <= checkpoint_every_s <= 1e6 wall seconds; 0 = no "
-                                    "checkpoints)",
-                                    path));
+      throw ConfigError(
+          fmt::format("{}: key 'checkpoint_every_s' is not allowed (allowed: real, "
+                      "0 <= checkpoint_every_s <= 1e6 wall seconds; 0 = no "
+                      "checkpoints)",
+                      path));
     s.checkpoint_every_s = *v;
   }
 
@@ -164,10 +167,10 @@ std::string config_difference(const nlohmann::json& stored, const nlohmann::json
                              io::find_param_key(k) && defaults.contains(k);
     if (added_later && b == defaults[k]) continue;
     if (added_later)
-      return fmt::format("key '{}': the database predates the key (it ran with {}{}), "
-                         "the campaign file has {}",
-                         k, io::find_param_key(k)->legacy ? "" : "the default ", show(defaults[k]),
-                         show(b));
+      return fmt::format(
+          "key '{}': the database predates the key (it ran with {}{}), "
+          "the campaign file has {}",
+          k, io::find_param_key(k)->legacy ? "" : "the default ", show(defaults[k]), show(b));
     const nlohmann::json a = stored.contains(k) ? stored[k] : nlohmann::json();
     if (a != b)
       return fmt::format("key '{}': the database has {}, the campaign file has {}", k, show(a),

@@ -12,21 +12,19 @@
 namespace ys::campaign {
 
 struct CampaignSpec {
-  std::string source;  // the campaign file
-  std::string name;    // default: the file name without extension
-  std::string db_path; // default: the campaign file with extension .db; relative to the file
-  Params base;         // every key but L, sigma, trial (the grid sets those per trial)
+  std::string source;   // the campaign file
+  std::string name;     // default: the file name without extension
+  std::string db_path;  // default: the campaign file with extension .db; relative to the file
+  Params base;          // every key but L, sigma, trial (the grid sets those per trial)
   std::vector<int> sizes;
   std::vector<double> sigmas;
-  int trials = 0;      // per (L, sigma) point
+  int trials = 0;  // per (L, sigma) point
   // Wall seconds between checkpoints of a running trial (0: none). Not physics: a checkpointed
   // trial resumes bitwise, so it may change between runs.
   double checkpoint_every_s = 300.0;
 
   Params trial_params(int L, double sigma, int trial) const;
-  long total_trials() const {
-    return static_cast<long>(sizes.size() * sigmas.size()) * trials;
-  }
+  long total_trials() const { return static_cast<long>(sizes.size() * sigmas.size()) * trials; }
   // What may not change between runs of one campaign: params_to_json of the base parameters
   // without the grid keys (L, sigma, trial, N). Everything else there changes the results.
   nlohmann::json config() const;

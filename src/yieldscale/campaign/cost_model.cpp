@@ -5,8 +5,8 @@
 #include <filesystem>
 
 #include <fmt/format.h>
-#include <nlohmann/json.hpp>
 #include <zlib.h>
+#include <nlohmann/json.hpp>
 
 #include "yieldscale/campaign/sqlite_db.hpp"
 #include "yieldscale/campaign/store.hpp"
@@ -22,7 +22,8 @@ PowerLaw fit(const std::map<int, std::pair<double, long>>& by_L) {
   double sx = 0, sy = 0, sxx = 0, sxy = 0, n = 0;
   for (const auto& [L, v] : by_L) {
     if (v.second == 0 || !(v.first > 0.0)) continue;
-    const double x = std::log(static_cast<double>(L)), y = std::log(v.first / static_cast<double>(v.second));
+    const double x = std::log(static_cast<double>(L)),
+                 y = std::log(v.first / static_cast<double>(v.second));
     sx += x, sy += y, sxx += x * x, sxy += x * y, n += 1;
   }
   PowerLaw p;
@@ -116,7 +117,9 @@ double CostModel::shear_seconds(const Params& p) const {
   return d.sec_per_particle_step * particles(p) * interpolate(d.shear, p.sigma, p.L);
 }
 
-double CostModel::trial_seconds(const Params& p) const { return prep_seconds(p) + shear_seconds(p); }
+double CostModel::trial_seconds(const Params& p) const {
+  return prep_seconds(p) + shear_seconds(p);
+}
 
 long CostModel::samples(int dim) const {
   const auto it = dims_.find(dim);
@@ -125,10 +128,10 @@ long CostModel::samples(int dim) const {
 
 std::string CostModel::describe(int dim) const {
   const PerDim& d = at(dim);
-  std::string s = fmt::format("{}D: {:.3g} us per particle-step; preparation {:.3g} L^{:.2f} steps; "
-                              "shear steps",
-                              dim, 1e6 * d.sec_per_particle_step, std::exp(d.prep.log_a),
-                              d.prep.exponent);
+  std::string s = fmt::format(
+      "{}D: {:.3g} us per particle-step; preparation {:.3g} L^{:.2f} steps; "
+      "shear steps",
+      dim, 1e6 * d.sec_per_particle_step, std::exp(d.prep.log_a), d.prep.exponent);
   for (const auto& [sigma, law] : d.shear)
     s += fmt::format(" {}{:.3g} L^{:.2f}", d.n ? fmt::format("[Sigma {:g}] ", sigma) : "",
                      std::exp(law.log_a), law.exponent);
@@ -219,8 +222,10 @@ std::vector<CostSample> load_cost_samples(const std::string& path) {
     try {
       const auto r = nlohmann::json::parse(line);
       if (++n == 1 && r.value("format", "") != "yieldscale-dump")
-        throw io::ConfigError(fmt::format("{}: neither a campaign database nor a dump "
-                                          "(yieldscale campaign dump)", path));
+        throw io::ConfigError(
+            fmt::format("{}: neither a campaign database nor a dump "
+                        "(yieldscale campaign dump)",
+                        path));
       if (n > 1 && r.value("status", "") != "failed") add(r);
     } catch (const nlohmann::json::exception& e) {
       gzclose(f);

@@ -36,7 +36,8 @@ Bytes pack(const nlohmann::json& header, const Bytes& blob = {}) {
 std::pair<nlohmann::json, Bytes> unpack(const Bytes& m) {
   std::uint32_t n = 0;
   std::memcpy(&n, m.data(), 4);
-  return {nlohmann::json::parse(m.begin() + 4, m.begin() + 4 + n), Bytes(m.begin() + 4 + n, m.end())};
+  return {nlohmann::json::parse(m.begin() + 4, m.begin() + 4 + n),
+          Bytes(m.begin() + 4 + n, m.end())};
 }
 
 void send(const Bytes& m, int dest, int tag) {
@@ -69,7 +70,9 @@ struct MpiSession {  // MPI_Finalize on every exit path, exceptions included
 // Checkpoints travel as header {L, sigma (null: the preparation), trial} + the blob; a task
 // carries the stored ones of its stages after the packing blob ("packing_bytes", then
 // "checkpoints": [{sigma, bytes}]).
-nlohmann::json sigma_json(double sigma) { return std::isnan(sigma) ? nlohmann::json() : nlohmann::json(sigma); }
+nlohmann::json sigma_json(double sigma) {
+  return std::isnan(sigma) ? nlohmann::json() : nlohmann::json(sigma);
+}
 double sigma_of(const nlohmann::json& j) { return j.is_null() ? std::nan("") : j.get<double>(); }
 
 void worker(const CampaignSpec& spec) {
@@ -103,15 +106,17 @@ void worker(const CampaignSpec& spec) {
     std::size_t at = packing_bytes;
     for (const auto& c : h.value("checkpoints", nlohmann::json::array())) {
       const auto n = c.at("bytes").get<std::size_t>();
-      resumable.emplace_back(sigma_of(c.at("sigma")),
-                             protocol::decode_checkpoint(Bytes(blob.begin() + static_cast<std::ptrdiff_t>(at),
-                                                               blob.begin() + static_cast<std::ptrdiff_t>(at + n))));
+      resumable.emplace_back(
+          sigma_of(c.at("sigma")),
+          protocol::decode_checkpoint(Bytes(blob.begin() + static_cast<std::ptrdiff_t>(at),
+                                            blob.begin() + static_cast<std::ptrdiff_t>(at + n))));
       at += n;
     }
     std::optional<protocol::Packing> stored;
     if (task.stored)
-      stored = decode_packing(Bytes(blob.begin(), blob.begin() + static_cast<std::ptrdiff_t>(packing_bytes)),
-                              h.at("prep"));
+      stored = decode_packing(
+          Bytes(blob.begin(), blob.begin() + static_cast<std::ptrdiff_t>(packing_bytes)),
+          h.at("prep"));
     execute_task(spec, task, stored ? &*stored : nullptr, sinks);
   }
 }

@@ -88,7 +88,7 @@ protocol::Packing decode_packing(const std::vector<std::uint8_t>& blob,
 protocol::StageResult stage_from_json(const nlohmann::json& j) {
   protocol::StageResult s;
   const std::string o = j.at("outcome").get<std::string>();
-  s.outcome = o == "ms" ? protocol::Outcome::ms
+  s.outcome = o == "ms"         ? protocol::Outcome::ms
               : o == "censored" ? protocol::Outcome::censored
                                 : protocol::Outcome::failed;
   s.reason = j.at("reason").get<std::string>();

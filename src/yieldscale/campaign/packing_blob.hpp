@@ -14,8 +14,7 @@ namespace ys::campaign {
 
 std::vector<std::uint8_t> encode_packing(const protocol::Packing& k);
 // Throws std::runtime_error on a truncated or foreign blob.
-protocol::Packing decode_packing(const std::vector<std::uint8_t>& blob,
-                                 const nlohmann::json& prep);
+protocol::Packing decode_packing(const std::vector<std::uint8_t>& blob, const nlohmann::json& prep);
 
 // The inverse of protocol::to_json(StageResult); null (a non-finite residual) reads as NaN.
 protocol::StageResult stage_from_json(const nlohmann::json& j);

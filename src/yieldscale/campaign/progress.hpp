@@ -22,7 +22,7 @@ class ProgressMeter {
   void add(const nlohmann::json& result);
   // cost(L, sigma): predicted seconds of one trial; pending: the predicted seconds of the run.
   void set_cost(std::function<double(int, double)> cost, double pending);
-  void finish();                        // final line
+  void finish();  // final line
 
   long ran() const { return ran_; }
   double elapsed_s() const;

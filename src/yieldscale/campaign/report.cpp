@@ -30,9 +30,12 @@ bool is_sqlite_file(const std::string& path) {
 
 std::string csv_field(const Stmt& q, int c) {
   switch (q.column_type(c)) {
-    case Stmt::Type::null: return "";
-    case Stmt::Type::integer: return std::to_string(q.column_int(c));
-    case Stmt::Type::real: return fmt::format("{}", q.column_double(c));  // shortest exact
+    case Stmt::Type::null:
+      return "";
+    case Stmt::Type::integer:
+      return std::to_string(q.column_int(c));
+    case Stmt::Type::real:
+      return fmt::format("{}", q.column_double(c));  // shortest exact
     default: {
       const std::string t = q.column_text(c);
       if (t.find_first_of(",\"\n") == std::string::npos) return t;
@@ -69,8 +72,8 @@ std::string csv_json(const nlohmann::json& v) {
 // The flat columns a trial's result adds to the CSV export: every parameter (geometry, seed, the
 // physics keys and derived values; not those that are table columns already) and every scalar of
 // the microstructure of the two MS packings, prefixed initial_ and final_.
-std::vector<std::pair<std::string, nlohmann::json>> flat_result(const nlohmann::json& r,
-                                                                const std::vector<std::string>& taken) {
+std::vector<std::pair<std::string, nlohmann::json>> flat_result(
+    const nlohmann::json& r, const std::vector<std::string>& taken) {
   std::vector<std::pair<std::string, nlohmann::json>> out;
   if (const auto it = r.find("params"); it != r.end() && it->is_object())
     for (const auto& [k, v] : it->items())
@@ -87,10 +90,14 @@ std::vector<std::pair<std::string, nlohmann::json>> flat_result(const nlohmann::
 
 nlohmann::json json_field(const Stmt& q, int c) {
   switch (q.column_type(c)) {
-    case Stmt::Type::null: return nullptr;
-    case Stmt::Type::integer: return q.column_int(c);
-    case Stmt::Type::real: return q.column_double(c);
-    default: return q.column_text(c);
+    case Stmt::Type::null:
+      return nullptr;
+    case Stmt::Type::integer:
+      return q.column_int(c);
+    case Stmt::Type::real:
+      return q.column_double(c);
+    default:
+      return q.column_text(c);
   }
 }
 
@@ -107,14 +114,16 @@ void print_status(const std::string& target, std::ostream& out) {
       long total = 0;
       for (std::size_t i = 0; i < grid.at("L").size(); ++i)
         total += static_cast<long>(grid.at("sigma").size()) * grid.at("trials").get<long>();
-      out << fmt::format("campaign '{}' ({}): its database {} does not exist yet, so no trial has "
-                         "run (0/{} done); start it with: yieldscale campaign run {}\n",
-                         spec.name, target, db_path, total, target);
+      out << fmt::format(
+          "campaign '{}' ({}): its database {} does not exist yet, so no trial has "
+          "run (0/{} done); start it with: yieldscale campaign run {}\n",
+          spec.name, target, db_path, total, target);
       return;
     }
   }
   const auto store = Store::open(db_path, true);
-  if (grid.is_null() && !store->meta("grid").empty()) grid = nlohmann::json::parse(store->meta("grid"));
+  if (grid.is_null() && !store->meta("grid").empty())
+    grid = nlohmann::json::parse(store->meta("grid"));
   std::map<std::pair<int, double>, PointCount> points;
   if (!grid.is_null())
     for (int L : grid.at("L"))
@@ -181,7 +190,8 @@ void export_trials(const std::string& db_path, const std::string& format, std::o
       rows.push_back(std::move(row));
       std::map<std::string, std::string> e;
       if (result_col >= 0 && q.column_type(result_col) == Stmt::Type::text)
-        for (const auto& [k, v] : flat_result(nlohmann::json::parse(q.column_text(result_col)), taken)) {
+        for (const auto& [k, v] :
+             flat_result(nlohmann::json::parse(q.column_text(result_col)), taken)) {
           if (std::find(extra_names.begin(), extra_names.end(), k) == extra_names.end())
             extra_names.push_back(k);
           e[k] = csv_json(v);
@@ -205,9 +215,8 @@ void export_trials(const std::string& db_path, const std::string& format, std::o
   while (q.step()) {
     nlohmann::json row;
     for (int c = 0; c < n; ++c)
-      row[q.column_name(c)] = q.column_name(c) == "result"
-                                  ? nlohmann::json::parse(q.column_text(c))
-                                  : json_field(q, c);
+      row[q.column_name(c)] =
+          q.column_name(c) == "result" ? nlohmann::json::parse(q.column_text(c)) : json_field(q, c);
     rows.push_back(std::move(row));
   }
   out << rows.dump(1) << "\n";

@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <chrono>
-#include <thread>
 #include <filesystem>
 #include <iostream>
+#include <thread>
 
 #include <fmt/format.h>
 
@@ -38,9 +38,10 @@ std::unique_ptr<Store> open_for_run(const CampaignSpec& spec) {
           spec.source, spec.db_path, diff));
     const std::string version = ro->meta("code_version");
     if (version != protocol::version_string())
-      std::cerr << fmt::format("warning: {} was started by {}, this is {}; results are bitwise "
-                               "reproducible only within one build\n",
-                               spec.db_path, version, protocol::version_string());
+      std::cerr << fmt::format(
+          "warning: {} was started by {}, this is {}; results are bitwise "
+          "reproducible only within one build\n",
+          spec.db_path, version, protocol::version_string());
   }
   auto store = Store::open(spec.db_path, false);  // quick_check, read-only refused
   store->claim_runner_lease();
@@ -51,10 +52,10 @@ std::unique_ptr<Store> open_for_run(const CampaignSpec& spec) {
 std::string summary_line(const RunSummary& s) {
   const double per_hour = s.wall_s > 0.0 ? 3600.0 * static_cast<double>(s.ran) / s.wall_s : 0.0;
   const double store_ms = s.ran > 0 ? 1e3 * s.store_s / static_cast<double>(s.ran) : 0.0;
-  std::string line = fmt::format("campaign: ran {} trials ({} packings prepared, {} reused) in {:.2f} s, "
-                     "{:.0f} trials/hour, store {:.3f} ms/trial; {}/{} trials stored",
-                     s.ran, s.prepared, s.reused, s.wall_s, per_hour, store_ms,
-                     s.stored_before + s.ran, s.total);
+  std::string line = fmt::format(
+      "campaign: ran {} trials ({} packings prepared, {} reused) in {:.2f} s, "
+      "{:.0f} trials/hour, store {:.3f} ms/trial; {}/{} trials stored",
+      s.ran, s.prepared, s.reused, s.wall_s, per_hour, store_ms, s.stored_before + s.ran, s.total);
   if (s.checkpoints > 0 || s.resumed > 0)
     line += fmt::format("; {} checkpoints written ({:.3f} s), {} stages resumed", s.checkpoints,
                         s.checkpoint_s, s.resumed);
@@ -70,7 +71,8 @@ void set_predicted_cost(ProgressMeter& progress, const CampaignSpec& spec, const
     for (double sigma : spec.sigmas) {
       long missing = spec.trials;
       for (int t = 0; t < spec.trials; ++t) missing -= done.count({L, sigma, t}) ? 1 : 0;
-      pending += static_cast<double>(missing) * model->trial_seconds(spec.trial_params(L, sigma, 0));
+      pending +=
+          static_cast<double>(missing) * model->trial_seconds(spec.trial_params(L, sigma, 0));
     }
   progress.set_cost(
       [model, spec](int L, double sigma) {
@@ -86,8 +88,9 @@ RunSummary run_campaign(const std::string& campaign_file, const RunOptions& opts
 #endif
   const auto t0 = std::chrono::steady_clock::now();
   {  // every thread holds one trial: the largest L times the threads must fit
-    const int jobs = opts.jobs > 0 ? opts.jobs
-                                   : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    const int jobs = opts.jobs > 0
+                         ? opts.jobs
+                         : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     const int L_max = *std::max_element(spec.sizes.begin(), spec.sizes.end());
     const long slots = static_cast<long>(spec.sizes.size()) * spec.trials;
     io::check_memory(spec.trial_params(L_max, spec.sigmas.front(), 0), spec.source,

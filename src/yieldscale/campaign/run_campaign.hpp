@@ -11,19 +11,19 @@
 namespace ys::campaign {
 
 struct RunOptions {
-  int jobs = 0;         // threads; <= 0: all cores. MPI: one trial per worker rank.
-  bool progress = true; // the progress line on stderr
+  int jobs = 0;          // threads; <= 0: all cores. MPI: one trial per worker rank.
+  bool progress = true;  // the progress line on stderr
 };
 
 struct RunSummary {
-  long total = 0;         // trials of the grid
-  long stored_before = 0; // of them already in the database
-  long ran = 0;           // trials run now
+  long total = 0;                 // trials of the grid
+  long stored_before = 0;         // of them already in the database
+  long ran = 0;                   // trials run now
   long prepared = 0, reused = 0;  // packings prepared now / read back from the database
   double wall_s = 0.0;
-  double store_s = 0.0;   // time spent in database writes
-  long checkpoints = 0;   // checkpoints written
-  long resumed = 0;       // stages continued from a stored checkpoint
+  double store_s = 0.0;       // time spent in database writes
+  long checkpoints = 0;       // checkpoints written
+  long resumed = 0;           // stages continued from a stored checkpoint
   double checkpoint_s = 0.0;  // time spent writing checkpoints
 };
 

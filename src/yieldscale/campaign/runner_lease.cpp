@@ -48,11 +48,14 @@ RunnerLease::RunnerLease(const std::string& db_path)
             "{}: another `campaign run` is writing this database (host {}, pid {}, lease renewed "
             "{:.0f} s ago); one runner per database: wait for it, or stop it{}",
             db_path, host, pid, age,
-            here ? "" : fmt::format(" (its lease expires {:.0f} s after its last renewal if it "
-                                    "was killed)", kExpireS)));
+            here ? ""
+                 : fmt::format(" (its lease expires {:.0f} s after its last renewal if it "
+                               "was killed)",
+                               kExpireS)));
     }
-    Stmt(*db_, "INSERT OR REPLACE INTO runners(id, host, pid, started_at, renewed_at) "
-               "VALUES (1, ?, ?, ?, ?)")
+    Stmt(*db_,
+         "INSERT OR REPLACE INTO runners(id, host, pid, started_at, renewed_at) "
+         "VALUES (1, ?, ?, ?, ?)")
         .bind(1, host_)
         .bind(2, pid_)
         .bind(3, unix_now())
@@ -86,7 +89,10 @@ RunnerLease::~RunnerLease() {
   cv_.notify_all();
   if (renewer_.joinable()) renewer_.join();
   try {
-    Stmt(*db_, "DELETE FROM runners WHERE id = 1 AND host = ? AND pid = ?").bind(1, host_).bind(2, pid_).run();
+    Stmt(*db_, "DELETE FROM runners WHERE id = 1 AND host = ? AND pid = ?")
+        .bind(1, host_)
+        .bind(2, pid_)
+        .run();
   } catch (const std::exception&) {
     // The row then expires like a killed runner's.
   }

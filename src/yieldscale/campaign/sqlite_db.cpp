@@ -8,7 +8,7 @@
 namespace ys::campaign {
 
 Db::Db(const std::string& path, Mode mode) : path_(path) {
-  const int flags = mode == Mode::read_only   ? SQLITE_OPEN_READONLY
+  const int flags = mode == Mode::read_only    ? SQLITE_OPEN_READONLY
                     : mode == Mode::read_write ? SQLITE_OPEN_READWRITE
                                                : SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE;
   if (sqlite3_open_v2(path.c_str(), &db_, flags | SQLITE_OPEN_FULLMUTEX, nullptr) != SQLITE_OK) {
@@ -80,11 +80,16 @@ void Stmt::reset() {
 int Stmt::column_count() const { return sqlite3_column_count(st_); }
 Stmt::Type Stmt::column_type(int c) const {
   switch (sqlite3_column_type(st_, c)) {
-    case SQLITE_INTEGER: return Type::integer;
-    case SQLITE_FLOAT: return Type::real;
-    case SQLITE_TEXT: return Type::text;
-    case SQLITE_BLOB: return Type::blob;
-    default: return Type::null;
+    case SQLITE_INTEGER:
+      return Type::integer;
+    case SQLITE_FLOAT:
+      return Type::real;
+    case SQLITE_TEXT:
+      return Type::text;
+    case SQLITE_BLOB:
+      return Type::blob;
+    default:
+      return Type::null;
   }
 }
 long long Stmt::column_int(int c) const { return sqlite3_column_int64(st_, c); }

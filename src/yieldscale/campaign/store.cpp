@@ -129,15 +129,17 @@ std::unique_ptr<Store> Store::open(const std::string& path, bool read_only) {
   if (format != kFormatName) {
     // A WAL database in a directory this user cannot write cannot be opened (no -shm file).
     if (sqlite_error.find("unable to open") != std::string::npos)
-      throw ConfigError(fmt::format("{}: cannot open the campaign database ({}; a database in WAL "
-                                    "mode needs a writable directory for its -shm file)",
-                                    path, sqlite_error));
+      throw ConfigError(
+          fmt::format("{}: cannot open the campaign database ({}; a database in WAL "
+                      "mode needs a writable directory for its -shm file)",
+                      path, sqlite_error));
     throw ConfigError(fmt::format("{}: not a yieldscale campaign database", path));
   }
   if (schema != std::to_string(kSchemaVersion))
-    throw ConfigError(fmt::format("{}: campaign database schema version {}, this yieldscale "
-                                  "reads version {} only",
-                                  path, schema, kSchemaVersion));
+    throw ConfigError(
+        fmt::format("{}: campaign database schema version {}, this yieldscale "
+                    "reads version {} only",
+                    path, schema, kSchemaVersion));
   if (!read_only) {
     const std::string damage = quick_check(*db, path);
     if (!damage.empty())
@@ -186,8 +188,10 @@ std::unique_ptr<Store> Store::create(const std::string& path, const nlohmann::js
   const bool linked = ::link(tmp.c_str(), path.c_str()) == 0;
   std::filesystem::remove(tmp);
   if (!linked)
-    throw ConfigError(fmt::format("{}: cannot create the campaign database (created by another "
-                                  "run meanwhile? run again)", path));
+    throw ConfigError(
+        fmt::format("{}: cannot create the campaign database (created by another "
+                    "run meanwhile? run again)",
+                    path));
   return open(path, false);
 }
 
@@ -199,7 +203,10 @@ std::string Store::meta(const std::string& key) const {
 
 void Store::set_meta(const std::string& key, const std::string& value) {
   Transaction tx(*db_);
-  Stmt(*db_, "INSERT OR REPLACE INTO meta(key, value) VALUES (?, ?)").bind(1, key).bind(2, value).run();
+  Stmt(*db_, "INSERT OR REPLACE INTO meta(key, value) VALUES (?, ?)")
+      .bind(1, key)
+      .bind(2, value)
+      .run();
   tx.commit();
 }
 
@@ -207,8 +214,8 @@ std::set<TrialKey> Store::done_trials() const {
   std::set<TrialKey> done;
   Stmt q(*db_, "SELECT L, sigma, trial FROM trials");
   while (q.step())
-    done.insert({static_cast<int>(q.column_int(0)), q.column_double(1),
-                 static_cast<int>(q.column_int(2))});
+    done.insert(
+        {static_cast<int>(q.column_int(0)), q.column_double(1), static_cast<int>(q.column_int(2))});
   return done;
 }
 
@@ -231,8 +238,9 @@ void Store::put_packing(int L, int trial, const std::vector<std::uint8_t>& blob,
   WriteTimer timer{write_s_};
   const protocol::Packing k = decode_packing(blob, prep);  // refuse to store a bad blob
   Transaction tx(*db_);
-  Stmt(*db_, "INSERT OR IGNORE INTO packings(L, trial, dim, n_grains, data, prep, created_at) "
-             "VALUES (?, ?, ?, ?, ?, ?, ?)")
+  Stmt(*db_,
+       "INSERT OR IGNORE INTO packings(L, trial, dim, n_grains, data, prep, created_at) "
+       "VALUES (?, ?, ?, ?, ?, ?, ?)")
       .bind(1, static_cast<long long>(L))
       .bind(2, static_cast<long long>(trial))
       .bind(3, static_cast<long long>(k.dim))
@@ -297,8 +305,9 @@ void Store::put_checkpoint(int L, double sigma, int trial, const protocol::Check
   const auto [stage, s] = checkpoint_key(sigma);
   const auto blob = protocol::encode_checkpoint(c);
   Transaction tx(*db_);
-  Stmt(*db_, "INSERT OR REPLACE INTO checkpoints(L, trial, stage, sigma, steps, data, saved_at) "
-             "VALUES (?, ?, ?, ?, ?, ?, ?)")
+  Stmt(*db_,
+       "INSERT OR REPLACE INTO checkpoints(L, trial, stage, sigma, steps, data, saved_at) "
+       "VALUES (?, ?, ?, ?, ?, ?, ?)")
       .bind(1, static_cast<long long>(L))
       .bind(2, static_cast<long long>(trial))
       .bind(3, stage)
@@ -314,13 +323,18 @@ std::optional<protocol::Checkpoint> Store::load_checkpoint(int L, double sigma, 
   const auto [stage, s] = checkpoint_key(sigma);
   std::optional<protocol::Checkpoint> c;
   try {
-    Stmt q(*db_, "SELECT data FROM checkpoints WHERE L = ? AND trial = ? AND stage = ? AND sigma = ?");
-    q.bind(1, static_cast<long long>(L)).bind(2, static_cast<long long>(trial)).bind(3, stage).bind(4, s);
+    Stmt q(*db_,
+           "SELECT data FROM checkpoints WHERE L = ? AND trial = ? AND stage = ? AND sigma = ?");
+    q.bind(1, static_cast<long long>(L))
+        .bind(2, static_cast<long long>(trial))
+        .bind(3, stage)
+        .bind(4, s);
     if (q.step()) c = protocol::decode_checkpoint(q.column_blob(0));
   } catch (const std::runtime_error&) {
     return std::nullopt;  // no table (read-only store of an earlier build) or a foreign blob
   }
-  if (c && (c->stage != stage || c->code_version != protocol::version_string())) return std::nullopt;
+  if (c && (c->stage != stage || c->code_version != protocol::version_string()))
+    return std::nullopt;
   return c;
 }
 

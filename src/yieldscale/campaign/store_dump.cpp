@@ -8,8 +8,8 @@
 #include <memory>
 
 #include <fmt/format.h>
-#include <nlohmann/json.hpp>
 #include <unistd.h>
+#include <nlohmann/json.hpp>
 
 #include "yieldscale/campaign/campaign_spec.hpp"
 #include "yieldscale/campaign/store.hpp"
@@ -72,8 +72,8 @@ Dump read_dump(const std::string& path) {
     }
     if (n == 1) {
       if (!j.is_object() || j.value("format", "") != kDumpFormat)
-        throw ConfigError(fmt::format("{}:1: not a yieldscale dump (format '{}' expected)", path,
-                                      kDumpFormat));
+        throw ConfigError(
+            fmt::format("{}:1: not a yieldscale dump (format '{}' expected)", path, kDumpFormat));
       if (j.value("dump_version", 0) != kDumpVersion)
         throw ConfigError(fmt::format("{}:1: dump version {}, this yieldscale reads version {}",
                                       path, j.value("dump_version", 0), kDumpVersion));
@@ -83,12 +83,15 @@ Dump read_dump(const std::string& path) {
     if (!j.is_object() || !j.contains("params") || !j.contains("status") ||
         !(j.contains("gamma_ms") || j.contains("delta_ms")) || !j.contains("prepare") ||
         !j.contains("shear"))
-      throw ConfigError(fmt::format("{}:{}: not a trial result (needs params, status, gamma_ms "
-                                    "or delta_ms, prepare, shear)", path, n));
+      throw ConfigError(
+          fmt::format("{}:{}: not a trial result (needs params, status, gamma_ms "
+                      "or delta_ms, prepare, shear)",
+                      path, n));
     d.trials.push_back(std::move(j));
   }
   if (d.head.is_null()) throw ConfigError(fmt::format("{}: empty dump", path));
-  if (d.head.contains("trials") && d.head["trials"].get<long>() != static_cast<long>(d.trials.size()))
+  if (d.head.contains("trials") &&
+      d.head["trials"].get<long>() != static_cast<long>(d.trials.size()))
     throw ConfigError(fmt::format("{}: truncated dump ({} trials of {})", path, d.trials.size(),
                                   d.head["trials"].get<long>()));
   return d;
@@ -117,7 +120,8 @@ long dump_store(const std::string& db_path, const std::string& out_path) {
                          {"config", store->config()},
                          {"code_version", store->meta("code_version")},
                          {"trials", static_cast<long>(rows.size())}};
-  if (const std::string g = store->meta("grid"); !g.empty()) head["grid"] = nlohmann::json::parse(g);
+  if (const std::string g = store->meta("grid"); !g.empty())
+    head["grid"] = nlohmann::json::parse(g);
   const std::string tmp = fmt::format("{}.writing-{}", out_path, getpid());
   const bool gz = ends_with(out_path, ".gz");
   {
@@ -153,7 +157,8 @@ ImportSummary import_dumps(const std::string& db_path, const std::vector<std::st
       throw ConfigError(fmt::format("{}: refusing to merge a dump of another physics into '{}': {}",
                                     inputs[0], db_path, diff));
   } else {
-    store = Store::create(db_path, dumps[0].head["config"], dumps[0].head.value("name", "imported"));
+    store =
+        Store::create(db_path, dumps[0].head["config"], dumps[0].head.value("name", "imported"));
     if (dumps[0].head.contains("grid")) store->set_meta("grid", dumps[0].head["grid"].dump());
     s.created = true;
   }

@@ -13,9 +13,9 @@
 namespace ys::campaign {
 
 struct ImportSummary {
-  long read = 0;      // trial lines read
-  long added = 0;     // rows new to the database
-  long same = 0;      // rows the database had, with the same result
+  long read = 0;   // trial lines read
+  long added = 0;  // rows new to the database
+  long same = 0;   // rows the database had, with the same result
   bool created = false;
 };
 

@@ -15,7 +15,7 @@ void add_scalars(const nlohmann::json& obj, const std::string& suffix,
 }
 
 analysis::TrialStatus status_of(const std::string& s) {
-  return s == "ms" ? analysis::TrialStatus::ms
+  return s == "ms"         ? analysis::TrialStatus::ms
          : s == "censored" ? analysis::TrialStatus::censored
                            : analysis::TrialStatus::failed;
 }
@@ -43,8 +43,10 @@ std::vector<analysis::TrialRecord> load_trial_records(const std::string& db_path
     try {
       result = nlohmann::json::parse(q.column_text(6));
     } catch (const nlohmann::json::exception& e) {
-      throw io::ConfigError(fmt::format("{}: trial (L {}, sigma {}, trial {}) has a corrupt "
-                                        "result: {}", db_path, r.L, r.sigma, r.trial, e.what()));
+      throw io::ConfigError(
+          fmt::format("{}: trial (L {}, sigma {}, trial {}) has a corrupt "
+                      "result: {}",
+                      db_path, r.L, r.sigma, r.trial, e.what()));
     }
     // The geometry each trial ran (its result's params), the campaign config's as fallback.
     if (const auto it = result.find("params"); it != result.end() && it->is_object())

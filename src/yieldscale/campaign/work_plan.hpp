@@ -52,7 +52,7 @@ class WorkPlan {
 struct TaskSinks {
   std::function<void(int L, int trial, const std::vector<std::uint8_t>& blob,
                      const nlohmann::json& prep)>
-      packing;                                            // called once if the task prepared it
+      packing;                                               // called once if the task prepared it
   std::function<void(const nlohmann::json& result)> result;  // once per Sigma, to_json(TrialResult)
   // Optional: the running stage's state every checkpoint_every_s, and the stored one to resume.
   std::function<void(int L, double sigma, int trial, const protocol::Checkpoint&)> checkpoint;

@@ -24,7 +24,8 @@ int run_report(const std::string& analysis_dir, const std::string& report_dir);
 // interval, or why there is none (analysis.json "fss[].headline").
 std::vector<std::string> headline_sentences(const nlohmann::json& analysis);
 
-analysis::AnalysisOptions analysis_options(const std::vector<std::pair<std::string, std::string>>& opts);
+analysis::AnalysisOptions analysis_options(
+    const std::vector<std::pair<std::string, std::string>>& opts);
 std::pair<std::string, std::vector<std::pair<std::string, std::string>>> parse_db_args(
     const std::vector<std::string>& args, const std::string& usage);
 std::string option_or(const std::vector<std::pair<std::string, std::string>>& opts,

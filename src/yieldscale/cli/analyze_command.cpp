@@ -65,12 +65,14 @@ std::vector<std::string> headline_sentences(const nlohmann::json& analysis) {
       const auto& u = h.at(keys[k]);
       char buf[240];
       if (u.at("err").is_number() && u.at("interval_95").is_array()) {
-        std::snprintf(buf, sizeof buf, " %s = %.4g +- %.2g (stat %.2g, sys %.2g; 95 %% [%.4g, %.4g])",
-                      names[k], u.at("value").get<double>(), u.at("err").get<double>(),
+        std::snprintf(buf, sizeof buf,
+                      " %s = %.4g +- %.2g (stat %.2g, sys %.2g; 95 %% [%.4g, %.4g])", names[k],
+                      u.at("value").get<double>(), u.at("err").get<double>(),
                       u.at("stat").get<double>(), u.at("sys").get<double>(),
                       u.at("interval_95")[0].get<double>(), u.at("interval_95")[1].get<double>());
       } else {
-        std::snprintf(buf, sizeof buf, " %s = %.4g (no interval)", names[k], u.at("value").get<double>());
+        std::snprintf(buf, sizeof buf, " %s = %.4g (no interval)", names[k],
+                      u.at("value").get<double>());
       }
       line += buf;
       line += k < 2 ? ";" : "";
@@ -78,16 +80,18 @@ std::vector<std::string> headline_sentences(const nlohmann::json& analysis) {
     if (h.at("reason").is_string()) line += "; " + h.at("reason").get<std::string>();
     int n_model = 0;
     for (const auto& w : f.at("warnings")) n_model += w.value("model", false) ? 1 : 0;
-    if (n_model > 0) line += "; " + std::to_string(n_model) + " warning(s) that the model may not describe the data";
+    if (n_model > 0)
+      line +=
+          "; " + std::to_string(n_model) + " warning(s) that the model may not describe the data";
     out.push_back(line);
   }
   return out;
 }
 
-
 bool is_csv(const std::string& path) {
   std::string ext = std::filesystem::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
   return ext == ".csv";
 }
 
@@ -116,8 +120,7 @@ std::string run_analysis(const std::string& db, const std::string& out_dir,
       throw io::ConfigError(e.what());
     }
   } else {
-    if (!std::filesystem::exists(db))
-      throw io::ConfigError(db + ": no such campaign database");
+    if (!std::filesystem::exists(db)) throw io::ConfigError(db + ": no such campaign database");
     refuse_outputs_onto_db(db, out_dir);
     records = campaign::load_trial_records(db);
     if (records.empty()) throw io::ConfigError(db + ": the campaign database holds no trials yet");
@@ -131,17 +134,20 @@ std::string run_analysis(const std::string& db, const std::string& out_dir,
     throw io::ConfigError(std::string("analyze: ") + e.what());
   }
   write_analysis_atomic(result, out_dir);
-  for (const auto& w : result.at("warnings")) std::cerr << "warning: " << w.get<std::string>() << '\n';
+  for (const auto& w : result.at("warnings"))
+    std::cerr << "warning: " << w.get<std::string>() << '\n';
   for (const auto& line : headline_sentences(result)) std::cerr << line << '\n';
   return out_dir;
 }
 
-analysis::AnalysisOptions analysis_options(const std::vector<std::pair<std::string, std::string>>& opts) {
+analysis::AnalysisOptions analysis_options(
+    const std::vector<std::pair<std::string, std::string>>& opts) {
   analysis::AnalysisOptions o;
   for (const auto& [k, v] : opts) {
     if (k == "estimator") {
       if (v != "mean_mle" && v != "mean" && v != "rmean_km")
-        throw io::ConfigError("--estimator '" + v + "' is not allowed (allowed: mean_mle, mean, rmean_km)");
+        throw io::ConfigError("--estimator '" + v +
+                              "' is not allowed (allowed: mean_mle, mean, rmean_km)");
       o.estimator = v;
     } else if (k == "bootstrap") {
       try {
@@ -150,7 +156,8 @@ analysis::AnalysisOptions analysis_options(const std::vector<std::pair<std::stri
         o.bootstrap_resamples = -1;
       }
       if (o.bootstrap_resamples < 0 || o.bootstrap_resamples > 100000)
-        throw io::ConfigError("--bootstrap '" + v + "' is not allowed (allowed: integer 0..100000)");
+        throw io::ConfigError("--bootstrap '" + v +
+                              "' is not allowed (allowed: integer 0..100000)");
     } else if (k == "seed") {
       try {
         std::size_t used = 0;
@@ -186,7 +193,8 @@ std::pair<std::string, std::vector<std::pair<std::string, std::string>>> parse_d
       throw io::ConfigError("more than one input given ('" + db + "', '" + a + "')");
     }
   }
-  if (db.empty()) throw io::ConfigError("no campaign database given (nor a CSV file; usage: " + usage + ")");
+  if (db.empty())
+    throw io::ConfigError("no campaign database given (nor a CSV file; usage: " + usage + ")");
   return {db, opts};
 }
 
@@ -204,13 +212,15 @@ int analyze_command(const std::vector<std::string>& args) {
       "yieldscale analyze campaign.db|data.csv [-o DIR] [--estimator mean_mle|mean|rmean_km] "
       "[--bootstrap N] [--seed N]";
   const auto [db, opts] = parse_db_args(args, usage);
-  const std::string out = option_or(opts, "output", std::filesystem::path(db).replace_extension("").string() + "_analysis");
+  const std::string out = option_or(
+      opts, "output", std::filesystem::path(db).replace_extension("").string() + "_analysis");
   run_analysis(db, out, analysis_options(opts));
   std::cerr << "analysis written to " << out << "/analysis.json (points.csv, fss_scan.csv)\n";
   return 0;
 }
 
-const RegisterCommand reg("analyze", "campaign.db|data.csv [-o DIR]  ensemble statistics and scaling fits",
+const RegisterCommand reg("analyze",
+                          "campaign.db|data.csv [-o DIR]  ensemble statistics and scaling fits",
                           analyze_command);
 
 }  // namespace

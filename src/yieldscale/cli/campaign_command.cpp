@@ -26,8 +26,10 @@ KeyArgs parse(const std::vector<std::string>& args, const std::vector<std::strin
   for (const auto& s : args) a.push_back(s == "-o" ? "--output" : s);
   KeyArgs ka = parse_key_args(a, flags, bools);
   if (!ka.keys.empty())
-    throw io::ConfigError(fmt::format("command line: '--{}' is a key of the campaign file, not an "
-                                      "option of 'campaign {}'", ka.keys.front().first, what));
+    throw io::ConfigError(
+        fmt::format("command line: '--{}' is a key of the campaign file, not an "
+                    "option of 'campaign {}'",
+                    ka.keys.front().first, what));
   if (ka.config_file.empty())
     throw io::ConfigError(fmt::format("command line: 'campaign {}' needs a file\n{}", what,
                                       usage_text(*find_command_help("campaign"))));
@@ -49,17 +51,22 @@ int run(const std::vector<std::string>& args) {
       try {
         jobs = std::stoll(v, &used);
       } catch (const std::out_of_range&) {
-        throw io::ConfigError(fmt::format("command line: --jobs '{}' is far too many threads "
-                                          "(beyond the 64-bit integer range; {})", v, allowed));
+        throw io::ConfigError(
+            fmt::format("command line: --jobs '{}' is far too many threads "
+                        "(beyond the 64-bit integer range; {})",
+                        v, allowed));
       } catch (const std::exception&) {
         used = 0;
       }
       if (used == 0 || used != v.size())
-        throw io::ConfigError(fmt::format("command line: --jobs '{}' is not an integer ({})", v, allowed));
+        throw io::ConfigError(
+            fmt::format("command line: --jobs '{}' is not an integer ({})", v, allowed));
       if (jobs > kMaxJobs)
-        throw io::ConfigError(fmt::format("command line: --jobs {} is too many threads ({})", v, allowed));
+        throw io::ConfigError(
+            fmt::format("command line: --jobs {} is too many threads ({})", v, allowed));
       if (jobs < 1)
-        throw io::ConfigError(fmt::format("command line: --jobs {} is not allowed ({})", v, allowed));
+        throw io::ConfigError(
+            fmt::format("command line: --jobs {} is not allowed ({})", v, allowed));
       opts.jobs = static_cast<int>(jobs);
     }
   }
@@ -76,7 +83,8 @@ int export_(const std::vector<std::string>& args) {
   const KeyArgs ka = parse(args, {"format", "output"}, {}, "export");
   std::string format, output;
   for (const auto& [k, v] : ka.options) (k == "format" ? format : output) = v;
-  if (format.empty()) throw io::ConfigError("command line: 'campaign export' needs --format csv|json");
+  if (format.empty())
+    throw io::ConfigError("command line: 'campaign export' needs --format csv|json");
   if (output.empty()) {
     campaign::export_trials(ka.config_file, format, std::cout);
     return 0;
@@ -104,17 +112,19 @@ int dump(const std::vector<std::string>& args) {
 // Rebuilds (or extends) a store from dumps; `campaign run` then prepares missing packings.
 int import(const std::vector<std::string>& args) {
   if (args.size() < 2)
-    throw io::ConfigError(fmt::format("command line: 'campaign import' needs a database and at "
-                                      "least one dump\n{}",
-                                      usage_text(*find_command_help("campaign"))));
+    throw io::ConfigError(
+        fmt::format("command line: 'campaign import' needs a database and at "
+                    "least one dump\n{}",
+                    usage_text(*find_command_help("campaign"))));
   const std::vector<std::string> inputs(args.begin() + 1, args.end());
   for (const auto& a : args)
     if (a.rfind("--", 0) == 0)
       throw io::ConfigError(fmt::format("command line: 'campaign import' has no option '{}'", a));
   const auto s = campaign::import_dumps(args[0], inputs);
-  std::cerr << fmt::format("campaign import: {} trials read, {} added, {} already stored (same "
-                           "results){}\n",
-                           s.read, s.added, s.same, s.created ? "; database created" : "");
+  std::cerr << fmt::format(
+      "campaign import: {} trials read, {} added, {} already stored (same "
+      "results){}\n",
+      s.read, s.added, s.same, s.created ? "; database created" : "");
   return 0;
 }
 
@@ -130,13 +140,14 @@ int campaign_command(const std::vector<std::string>& args) {
   if (args[0] == "dump") return dump(rest);
   if (args[0] == "import") return import(rest);
   if (args[0] == "estimate") return estimate_command(rest);
-  throw io::ConfigError(fmt::format(
-      "unknown campaign command '{}' (did you mean '{}'?)", args[0],
-      io::closest(args[0], {"run", "status", "export", "dump", "import", "estimate"})));
+  throw io::ConfigError(
+      fmt::format("unknown campaign command '{}' (did you mean '{}'?)", args[0],
+                  io::closest(args[0], {"run", "status", "export", "dump", "import", "estimate"})));
 }
 
-const RegisterCommand reg("campaign", "run|status|export|dump|import|estimate ...  a grid of trials in one database",
-                          campaign_command);
+const RegisterCommand reg(
+    "campaign", "run|status|export|dump|import|estimate ...  a grid of trials in one database",
+    campaign_command);
 
 }  // namespace
 }  // namespace ys::cli

@@ -1,9 +1,9 @@
 // yieldscale campaign estimate campaign.toml [--jobs N] [--from DB_OR_DUMP ...]: the predicted
 // CPU time of the trials a `campaign run` would still run, per size and in all, and the wall time
 // on N workers (campaign/cost_model.hpp). Nothing is run or written.
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
-#include <algorithm>
 #include <map>
 
 #include <fmt/format.h>
@@ -38,17 +38,21 @@ int estimate_command(const std::vector<std::string>& args) {
       }
       if (used == 0 || used != v.size() || jobs < 1 || jobs > 1000000)
         throw io::ConfigError(fmt::format(
-            "command line: --jobs '{}' is not allowed (allowed: integer, 1 <= jobs <= 1000000)", v));
+            "command line: --jobs '{}' is not allowed (allowed: integer, 1 <= jobs <= 1000000)",
+            v));
     } else if (a.rfind("--", 0) == 0) {
-      throw io::ConfigError(fmt::format("command line: 'campaign estimate' has no option '{}' "
-                                        "(allowed: --jobs N, --from DB_OR_DUMP)", a));
+      throw io::ConfigError(
+          fmt::format("command line: 'campaign estimate' has no option '{}' "
+                      "(allowed: --jobs N, --from DB_OR_DUMP)",
+                      a));
     } else if (file.empty()) {
       file = a;
     } else {
       throw io::ConfigError(fmt::format("command line: unexpected argument '{}'", a));
     }
   }
-  if (file.empty()) throw io::ConfigError("command line: 'campaign estimate' needs a campaign file");
+  if (file.empty())
+    throw io::ConfigError("command line: 'campaign estimate' needs a campaign file");
   const campaign::CampaignSpec spec = campaign::load_campaign(file);
   // Calibration: the given stores or dumps, and this campaign's own database when it exists.
   std::vector<campaign::CostSample> samples;
@@ -81,7 +85,8 @@ int estimate_command(const std::vector<std::string>& args) {
     for (const auto& [l, t] : packings) stored += l == L ? 1 : 0;
     const Params p0 = spec.trial_params(L, spec.sigmas.front(), 0);
     const long preps = std::max(0L, spec.trials - complete - stored);
-    double seconds = static_cast<double>(preps) * model.prep_seconds(p0), task = model.prep_seconds(p0);
+    double seconds = static_cast<double>(preps) * model.prep_seconds(p0),
+           task = model.prep_seconds(p0);
     long pending = 0;
     for (double sigma : spec.sigmas) {
       const long n = spec.trials - done_at_sigma[sigma];
@@ -105,10 +110,10 @@ int estimate_command(const std::vector<std::string>& args) {
     std::cout << fmt::format("  L = {:>3}: {:>9} trials  {:>10.4g} CPU-hours\n", L, v.first,
                              v.second / 3600.0);
   const double wall = std::max(total / jobs, longest);
-  std::cout << fmt::format("total: {:.4g} CPU-hours; wall time on {} worker{}: {:.3g} hours "
-                           "(the longest single packing task: {:.3g} hours)\n",
-                           total / 3600.0, jobs, jobs == 1 ? "" : "s", wall / 3600.0,
-                           longest / 3600.0);
+  std::cout << fmt::format(
+      "total: {:.4g} CPU-hours; wall time on {} worker{}: {:.3g} hours "
+      "(the longest single packing task: {:.3g} hours)\n",
+      total / 3600.0, jobs, jobs == 1 ? "" : "s", wall / 3600.0, longest / 3600.0);
   return 0;
 }
 

@@ -22,7 +22,8 @@ namespace {
 // With the scan's fixed-point search this grid gives a headline with intervals (Sigma_c and nu;
 // beta/nu is flagged as undetermined), docs/validation.md "The default campaign"; when a run
 // gives none, the demo states why.
-constexpr const char* kDefaultCampaign = R"(# yieldscale default campaign (embedded; `yieldscale demo --print-config`)
+constexpr const char* kDefaultCampaign =
+    R"(# yieldscale default campaign (embedded; `yieldscale demo --print-config`)
 name = "default-2d"
 dim = 2
 L = [6, 8, 10, 12, 14]
@@ -83,7 +84,8 @@ int demo_command(const std::vector<std::string>& args) {
   return rc;
 }
 
-const RegisterCommand reg("demo", "[-o DIR] [--jobs N]  the default 2D campaign, analysis and report",
+const RegisterCommand reg("demo",
+                          "[-o DIR] [--jobs N]  the default 2D campaign, analysis and report",
                           demo_command);
 
 }  // namespace

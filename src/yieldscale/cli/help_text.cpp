@@ -33,8 +33,8 @@ const std::vector<CommandHelp>& command_help() {
         {"--from-snapshot FILE", "start the shear stage from a stored MS packing (extended XYZ)"},
         {"--help", "print this help"}}},
       {"campaign",
-       {"campaign run campaign.toml [--jobs N] [--quiet]",
-        "campaign status campaign.toml|file.db", "campaign export file.db --format csv|json [-o FILE]",
+       {"campaign run campaign.toml [--jobs N] [--quiet]", "campaign status campaign.toml|file.db",
+        "campaign export file.db --format csv|json [-o FILE]",
         "campaign dump file.db -o FILE.jsonl.gz", "campaign import file.db DUMP [DUMP ...]",
         "campaign estimate campaign.toml [--jobs N] [--from DB_OR_DUMP ...]"},
        "Runs a grid of trials (sizes L x stresses Sigma x trials) into one SQLite database, "
@@ -45,7 +45,8 @@ const std::vector<CommandHelp>& command_help() {
        {{"--jobs N", "run: threads (default: all cores)"},
         {"--quiet", "run: no progress lines"},
         {"--format csv|json", "export: the output format"},
-        {"-o, --output FILE", "export: write to FILE instead of stdout; dump: the file (.gz: gzip)"},
+        {"-o, --output FILE",
+         "export: write to FILE instead of stdout; dump: the file (.gz: gzip)"},
         {"--from DB_OR_DUMP", "estimate: stored trials to calibrate the cost model with"},
         {"--help", "print this help"}}},
       {"analyze",
@@ -169,7 +170,8 @@ std::string man_page() {
     s += ".SS " + h.name + "\n";
     for (const auto& line : h.synopsis) s += ".B yieldscale " + roff(line) + "\n.br\n";
     s += ".PP\n" + roff(h.description) + "\n";
-    for (const auto& [opt, what] : h.options) s += ".TP\n.B " + roff(opt) + "\n" + roff(what) + "\n";
+    for (const auto& [opt, what] : h.options)
+      s += ".TP\n.B " + roff(opt) + "\n" + roff(what) + "\n";
   }
   s += ".SH CONFIGURATION KEYS\nGiven in a TOML file or as \\fB\\-\\-key value\\fR; "
        "`yieldscale keys` prints the same table.\n";

@@ -10,8 +10,8 @@ namespace ys::cli {
 
 struct CommandHelp {
   std::string name;
-  std::vector<std::string> synopsis;  // lines after "yieldscale "
-  std::string description;            // a paragraph
+  std::vector<std::string> synopsis;                         // lines after "yieldscale "
+  std::string description;                                   // a paragraph
   std::vector<std::pair<std::string, std::string>> options;  // option, what it does
 };
 

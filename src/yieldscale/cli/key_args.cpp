@@ -10,7 +10,8 @@ KeyArgs parse_key_args(const std::vector<std::string>& args,
                        const std::vector<std::string>& flag_options,
                        const std::vector<std::string>& bool_options) {
   KeyArgs out;
-  std::vector<std::pair<std::string, std::string>> seen;  // key, value: a key given twice is refused
+  std::vector<std::pair<std::string, std::string>>
+      seen;  // key, value: a key given twice is refused
   auto is_in = [](const std::vector<std::string>& v, const std::string& s) {
     return std::find(v.begin(), v.end(), s) != v.end();
   };

@@ -59,10 +59,10 @@ int main(int argc, char** argv) {
       if (!h || args.size() > 1) {
         std::vector<std::string> names;
         for (const auto& c : ys::cli::command_help()) names.push_back(c.name);
-        throw ys::io::ConfigError(
-            args.size() > 1 ? "command line: 'help' takes one command name"
-                            : "help: unknown command '" + args[0] + "' (did you mean '" +
-                                  ys::io::closest(args[0], names) + "'?)");
+        throw ys::io::ConfigError(args.size() > 1
+                                      ? "command line: 'help' takes one command name"
+                                      : "help: unknown command '" + args[0] + "' (did you mean '" +
+                                            ys::io::closest(args[0], names) + "'?)");
       }
       std::cout << ys::cli::usage_text(*h);
       return 0;

@@ -24,9 +24,12 @@ int run_report(const std::string& analysis_dir, const std::string& report_dir) {
   const std::string plots = env ? env : YS_PLOTS_DIR;
   const std::string script = plots + "/make_report.py";
   if (!std::filesystem::exists(script))
-    throw io::ConfigError("report: cannot find " + script + " (set YS_PLOTS_DIR to the plots/ folder)");
-  const std::string python = std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
-  const std::string cmd = python + " " + quote(script) + " " + quote(analysis_dir) + " -o " + quote(report_dir);
+    throw io::ConfigError("report: cannot find " + script +
+                          " (set YS_PLOTS_DIR to the plots/ folder)");
+  const std::string python =
+      std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
+  const std::string cmd =
+      python + " " + quote(script) + " " + quote(analysis_dir) + " -o " + quote(report_dir);
   const int rc = std::system(cmd.c_str());
   return rc == 0 ? 0 : 1;
 }
@@ -36,13 +39,15 @@ namespace {
 int report_command(const std::vector<std::string>& args) {
   const std::string usage = "yieldscale report campaign.db -o DIR [--estimator E] [--bootstrap N]";
   const auto [db, opts] = parse_db_args(args, usage);
-  const std::string out = option_or(opts, "output", std::filesystem::path(db).replace_extension("").string() + "_report");
+  const std::string out = option_or(
+      opts, "output", std::filesystem::path(db).replace_extension("").string() + "_report");
   const std::string ana = out + "/analysis";
   refuse_outputs_onto_db(db, out);
   run_analysis(db, ana, analysis_options(opts));
   std::cerr << "analysis written to " << ana << "/analysis.json\n";
   const int rc = run_report(ana, out);
-  if (rc == 0) std::cerr << "report written to " << out << "/index.html (figures in " << out << "/figures)\n";
+  if (rc == 0)
+    std::cerr << "report written to " << out << "/index.html (figures in " << out << "/figures)\n";
   else std::cerr << "error: the report could not be completed (see the messages above)\n";
   return rc;
 }

@@ -2,9 +2,9 @@
 // progress on stderr (its --help: cli/help_text.cpp).
 #include <cstdio>
 #include <filesystem>
-#include <optional>
 #include <fstream>
 #include <iostream>
+#include <optional>
 
 #include <fmt/format.h>
 
@@ -12,9 +12,9 @@
 #include "yieldscale/cli/commands.hpp"
 #include "yieldscale/io/atomic_file.hpp"
 #include "yieldscale/io/key_table.hpp"
+#include "yieldscale/protocol/trial.hpp"
 #include "yieldscale/snapshot/extxyz.hpp"
 #include "yieldscale/snapshot/trial_files.hpp"
-#include "yieldscale/protocol/trial.hpp"
 
 namespace ys::cli {
 namespace {
@@ -35,9 +35,10 @@ int trial_command(const std::vector<std::string>& args) {
       used = 0;
     }
     if (used == 0 || used != v.size() || n < min)
-      throw io::ConfigError(fmt::format("command line: option '--{}' = '{}' is not allowed "
-                                        "(allowed: integer >= {}, steps between {})",
-                                        k, v, min, k == "thermo-every" ? "rows" : "snapshots"));
+      throw io::ConfigError(
+          fmt::format("command line: option '--{}' = '{}' is not allowed "
+                      "(allowed: integer >= {}, steps between {})",
+                      k, v, min, k == "thermo-every" ? "rows" : "snapshots"));
     return n;
   };
   for (const auto& [k, v] : ka.options) {
@@ -86,9 +87,10 @@ int trial_command(const std::vector<std::string>& args) {
   if (snapshot) {
     const protocol::Packing& k = *snapshot;
     if (k.dim != p.dim || k.L != p.L)
-      throw io::ConfigError(fmt::format("{}: the snapshot is dim {} L {} but the parameters say dim "
-                                        "{} L {} (give --dim {} --L {})", from_snapshot, k.dim, k.L,
-                                        p.dim, p.L, k.dim, k.L));
+      throw io::ConfigError(
+          fmt::format("{}: the snapshot is dim {} L {} but the parameters say dim "
+                      "{} L {} (give --dim {} --L {})",
+                      from_snapshot, k.dim, k.L, p.dim, p.L, k.dim, k.L));
     r = protocol::shear(p, k, opt);
   } else {
     r = protocol::run_trial(p, opt);
@@ -105,7 +107,8 @@ int trial_command(const std::vector<std::string>& args) {
   return r.outcome == protocol::Outcome::failed ? 1 : 0;
 }
 
-const RegisterCommand reg("trial", "[config.toml] [--key value ...]  one trial, JSON result on stdout",
+const RegisterCommand reg("trial",
+                          "[config.toml] [--key value ...]  one trial, JSON result on stdout",
                           trial_command);
 
 }  // namespace

@@ -29,7 +29,8 @@ inline ContactLaw make_law(const std::string& name, double K) {
   };
   [&]<std::size_t... I>(std::index_sequence<I...>) {
     (try_one(std::variant_alternative_t<I, ContactLaw>{K}), ...);
-  }(std::make_index_sequence<std::variant_size_v<ContactLaw>>{});
+  }
+  (std::make_index_sequence<std::variant_size_v<ContactLaw>>{});
   if (!found) throw std::invalid_argument("unknown contact law '" + name + "'");
   return out;
 }

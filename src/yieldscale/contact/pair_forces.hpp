@@ -84,8 +84,8 @@ ContactStats compute_contact_forces(System<D>& sys, const neighbor::NeighborList
 template <bool WithEnergy = false, int D>
 ContactStats compute_contact_forces(System<D>& sys, const neighbor::NeighborList<D>& nl,
                                     const ContactLaw& law) {
-  return std::visit(
-      [&](const auto& l) { return compute_contact_forces<WithEnergy>(sys, nl, l); }, law);
+  return std::visit([&](const auto& l) { return compute_contact_forces<WithEnergy>(sys, nl, l); },
+                    law);
 }
 
 }  // namespace ys::contact

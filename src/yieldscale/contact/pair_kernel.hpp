@@ -57,8 +57,7 @@ class PairKernel {
   static constexpr std::size_t in_cache_max = 32768;
 
   // After every rebuild. dia: diameters of all particles.
-  void prepare(const neighbor::NeighborList<D>& nl, const double* dia, std::size_t n,
-               int threads) {
+  void prepare(const neighbor::NeighborList<D>& nl, const double* dia, std::size_t n, int threads) {
     const std::size_t m = nl.n_pairs();
     prefetch_ = n > in_cache_max;
     batched_ = path_ == PassA::automatic ? n <= in_cache_max && simd_ != SimdWidth::sse2
@@ -228,8 +227,8 @@ class PairKernel {
       const __m128d r2c = _mm_or_pd(_mm_and_pd(contact, r2), _mm_andnot_pd(contact, one));
       const __m128d r = _mm_sqrt_pd(r2c);
       const __m128d f = _mm_and_pd(contact, law.f_over_r(simd::D2(r), simd::D2(id)).v);
-      mr = _mm_min_pd(mr, _mm_or_pd(_mm_and_pd(contact, _mm_mul_pd(r, id)),
-                                    _mm_andnot_pd(contact, one)));
+      mr = _mm_min_pd(
+          mr, _mm_or_pd(_mm_and_pd(contact, _mm_mul_pd(r, id)), _mm_andnot_pd(contact, one)));
       const __m128d fx = _mm_mul_pd(d[0], f), fy = _mm_mul_pd(d[1], f);
       _mm_storeu_pd(&fv[k][0], _mm_unpacklo_pd(fx, fy));
       _mm_storeu_pd(&fv[k + 1][0], _mm_unpackhi_pd(fx, fy));
@@ -260,8 +259,8 @@ class PairKernel {
   // stack buffers (SSE2, two pairs at a time), (2) f/r for the whole batch at the kernel's
   // vector width (simd_) (spring_law_batch.hpp: the divider stage, contiguous), (3) the pair forces d f.
   template <class Law>
-  double run_batched(const Vec<D>* pos, const neighbor::NeighborList<D>& nl, const Law& law,
-                     long b, long e) {
+  double run_batched(const Vec<D>* pos, const neighbor::NeighborList<D>& nl, const Law& law, long b,
+                     long e) {
     const std::uint32_t* jj = nl.j.data();
     const std::uint8_t* img = nl.image.data();
     const Vec<D>* shift = nl.shift;
@@ -295,9 +294,9 @@ class PairKernel {
         for (int a = 0; a < D; ++a) dbuf[a][q] = d[a];
         r2buf[q] = norm2(d);
       }
-      min_ratio = std::min(min_ratio, law_f_over_r(simd_, law, r2buf, dij2_.data() + c0,
-                                                   inv_dij_.data() + c0, fbuf,
-                                                   static_cast<std::size_t>(n)));
+      min_ratio = std::min(
+          min_ratio, law_f_over_r(simd_, law, r2buf, dij2_.data() + c0, inv_dij_.data() + c0, fbuf,
+                                  static_cast<std::size_t>(n)));
       for (long t = 0; t < n; ++t)
         for (int a = 0; a < D; ++a) fv[c0 + t][a] = dbuf[a][t] * fbuf[t];
     }

@@ -47,7 +47,7 @@ struct D2 {
   static constexpr int lanes = 2;
   __m128d v;
   D2() = default;
-  D2(__m128d x) : v(x) {}  // NOLINT: implicit by design
+  D2(__m128d x) : v(x) {}              // NOLINT: implicit by design
   D2(double x) : v(_mm_set1_pd(x)) {}  // NOLINT
   static D2 load(const double* p) { return _mm_loadu_pd(p); }
   void store(double* p) const { _mm_storeu_pd(p, v); }
@@ -76,7 +76,7 @@ struct D4 {
   static constexpr int lanes = 4;
   __m256d v;
   D4() = default;
-  YS_AVX2 D4(__m256d x) : v(x) {}  // NOLINT
+  YS_AVX2 D4(__m256d x) : v(x) {}                 // NOLINT
   YS_AVX2 D4(double x) : v(_mm256_set1_pd(x)) {}  // NOLINT
   YS_AVX2 static D4 load(const double* p) { return _mm256_loadu_pd(p); }
   YS_AVX2 void store(double* p) const { _mm256_storeu_pd(p, v); }
@@ -105,7 +105,7 @@ struct D8 {
   static constexpr int lanes = 8;
   __m512d v;
   D8() = default;
-  YS_AVX512 D8(__m512d x) : v(x) {}  // NOLINT
+  YS_AVX512 D8(__m512d x) : v(x) {}                 // NOLINT
   YS_AVX512 D8(double x) : v(_mm512_set1_pd(x)) {}  // NOLINT
   YS_AVX512 static D8 load(const double* p) { return _mm512_loadu_pd(p); }
   YS_AVX512 void store(double* p) const { _mm512_storeu_pd(p, v); }

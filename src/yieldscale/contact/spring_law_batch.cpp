@@ -21,8 +21,8 @@ namespace {
 // The stage at vector type V (double: one pair at a time, also every tail). The law by value: a
 // local copy, so its constants are not reloaded after every store to f (which could alias them).
 template <class V, class Law>
-inline double run(const Law law, const double* r2, const double* d2, const double* inv_d,
-                  double* f, std::size_t& q, std::size_t n, double min_ratio) {
+inline double run(const Law law, const double* r2, const double* d2, const double* inv_d, double* f,
+                  std::size_t& q, std::size_t n, double min_ratio) {
   using simd::min;
   using simd::select;
   using simd::sqrt;
@@ -72,9 +72,10 @@ template <class Law>
 }
 
 template <class Law>
-[[gnu::flatten]] __attribute__((target("avx2"))) double batch_avx2(
-    const Law& law, const double* r2, const double* d2, const double* inv_d, double* f,
-    std::size_t n) {
+[[gnu::flatten]] __attribute__((target("avx2"))) double batch_avx2(const Law& law, const double* r2,
+                                                                   const double* d2,
+                                                                   const double* inv_d, double* f,
+                                                                   std::size_t n) {
   std::size_t q = 0;
   const double m = run<simd::D4>(law, r2, d2, inv_d, f, q, n, 1.0);
   return run<double>(law, r2, d2, inv_d, f, q, n, m);
@@ -83,9 +84,11 @@ template <class Law>
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"  // GCC bug 105593 (simd.hpp)
 template <class Law>
-[[gnu::flatten]] __attribute__((target("avx512f"))) double batch_avx512(
-    const Law& law, const double* r2, const double* d2, const double* inv_d, double* f,
-    std::size_t n) {
+[[gnu::flatten]] __attribute__((target("avx512f"))) double batch_avx512(const Law& law,
+                                                                        const double* r2,
+                                                                        const double* d2,
+                                                                        const double* inv_d,
+                                                                        double* f, std::size_t n) {
   std::size_t q = 0;
   const double m = run<simd::D8>(law, r2, d2, inv_d, f, q, n, 1.0);
   return run<double>(law, r2, d2, inv_d, f, q, n, m);
@@ -115,9 +118,12 @@ bool simd_supported(SimdWidth w) {
 #if defined(YS_SIMD_X86)
   __builtin_cpu_init();
   switch (w) {
-    case SimdWidth::avx512: return __builtin_cpu_supports("avx512f");
-    case SimdWidth::avx2: return __builtin_cpu_supports("avx2");
-    case SimdWidth::sse2: return true;
+    case SimdWidth::avx512:
+      return __builtin_cpu_supports("avx512f");
+    case SimdWidth::avx2:
+      return __builtin_cpu_supports("avx2");
+    case SimdWidth::sse2:
+      return true;
   }
 #endif
   return w == SimdWidth::sse2;
@@ -138,9 +144,12 @@ SimdWidth simd_width() { return simd_default(); }
 
 const char* simd_name(SimdWidth w) {
   switch (w) {
-    case SimdWidth::avx512: return "avx512";
-    case SimdWidth::avx2: return "avx2";
-    case SimdWidth::sse2: return "sse2";
+    case SimdWidth::avx512:
+      return "avx512";
+    case SimdWidth::avx2:
+      return "avx2";
+    case SimdWidth::sse2:
+      return "sse2";
   }
   return "?";
 }
@@ -150,9 +159,12 @@ double law_f_over_r(SimdWidth w, const Law& law, const double* r2, const double*
                     const double* inv_d, double* f, std::size_t n) {
 #if defined(YS_SIMD_X86)
   switch (w) {
-    case SimdWidth::avx512: return batch_avx512(law, r2, d2, inv_d, f, n);
-    case SimdWidth::avx2: return batch_avx2(law, r2, d2, inv_d, f, n);
-    case SimdWidth::sse2: return batch_sse2(law, r2, d2, inv_d, f, n);
+    case SimdWidth::avx512:
+      return batch_avx512(law, r2, d2, inv_d, f, n);
+    case SimdWidth::avx2:
+      return batch_avx2(law, r2, d2, inv_d, f, n);
+    case SimdWidth::sse2:
+      return batch_sse2(law, r2, d2, inv_d, f, n);
   }
 #endif
   (void)w;
@@ -170,8 +182,8 @@ double spring_f_over_r_at(SimdWidth w, const double* r2, const double* d2, const
   return law_f_over_r(w, LinearSpring{K}, r2, d2, inv_d, f, n);
 }
 
-double spring_f_over_r(const double* r2, const double* d2, const double* inv_d, double K,
-                       double* f, std::size_t n) {
+double spring_f_over_r(const double* r2, const double* d2, const double* inv_d, double K, double* f,
+                       std::size_t n) {
   return law_f_over_r(simd_default(), LinearSpring{K}, r2, d2, inv_d, f, n);
 }
 

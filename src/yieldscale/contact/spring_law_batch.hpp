@@ -35,7 +35,7 @@ double law_f_over_r(SimdWidth w, const Law& law, const double* r2, const double*
 // The linear spring's batch (LinearSpring{K}) at width w, and at simd_default().
 double spring_f_over_r_at(SimdWidth w, const double* r2, const double* d2, const double* inv_d,
                           double K, double* f, std::size_t n);
-double spring_f_over_r(const double* r2, const double* d2, const double* inv_d, double K,
-                       double* f, std::size_t n);
+double spring_f_over_r(const double* r2, const double* d2, const double* inv_d, double K, double* f,
+                       std::size_t n);
 
 }  // namespace ys::contact

@@ -20,7 +20,7 @@ struct System {
   std::vector<Vec<D>> force;  // contact forces of the current configuration
   std::vector<double> diameter;
   std::vector<double> mass;
-  std::vector<double> drag;   // B_i
+  std::vector<double> drag;  // B_i
   std::vector<Kind> kind;
   std::size_t n_grains = 0;
   std::size_t wall_begin = 0;

@@ -9,13 +9,13 @@ namespace ys::dynamics {
 
 template <int D>
 struct Plate {
-  Vec<D> x{};         // unwrapped position of the plate (x: displacement; y: height above wall)
+  Vec<D> x{};  // unwrapped position of the plate (x: displacement; y: height above wall)
   Vec<D> v{};
   Vec<D> f_contact{};  // sum of contact forces on the plate particles
   Vec<D> f_ext{};
   double mass = 1.0;
   double drag = 1.0;
-  double area = 1.0;   // L^(d-1): the MS criterion's plate force is per D^(d-1) of this area
+  double area = 1.0;  // L^(d-1): the MS criterion's plate force is per D^(d-1) of this area
 
   Vec<D> net_force() const { return f_contact + f_ext; }
 

@@ -68,9 +68,9 @@ std::vector<Vec<D>> place_sparse(const Params& p, const std::vector<double>& dia
       }
     }
     if (!ok)
-      throw std::runtime_error(fmt::format(
-          "could not place grain {} of {} without overlap (prep_phi = {:g} too dense?)", i,
-          diameters.size(), p.prep_phi));
+      throw std::runtime_error(
+          fmt::format("could not place grain {} of {} without overlap (prep_phi = {:g} too dense?)",
+                      i, diameters.size(), p.prep_phi));
   }
   return placed;
 }

@@ -102,7 +102,8 @@ class PlacementGrid {
   }
   std::size_t cell_index(const std::array<int, D>& c) const {
     std::size_t idx = 0;
-    for (int a = D - 1; a >= 0; --a) idx = idx * static_cast<std::size_t>(n_[a]) + static_cast<std::size_t>(c[a]);
+    for (int a = D - 1; a >= 0; --a)
+      idx = idx * static_cast<std::size_t>(n_[a]) + static_cast<std::size_t>(c[a]);
     return idx;
   }
 

@@ -36,8 +36,7 @@ struct Riverbed {
   }
   // Shear stage: the fluid force of Sigma' on the stored bed (a bed has no plate to place).
   static Built<2> shear(const Params& p, const std::vector<Vec<2>>& grains,
-                        const std::vector<double>& diameters, const PlateAt& /*at*/,
-                        double sigma) {
+                        const std::vector<double>& diameters, const PlateAt& /*at*/, double sigma) {
     return at_sigma(p, grains, diameters, sigma);
   }
   static double height(const System<2>& sys, const std::optional<dynamics::Plate<2>>&) {

@@ -23,11 +23,11 @@ void check_output_file(const std::string& path, const std::string& what) {
   const fs::path parent = fs::path(path).parent_path();
   const std::string dir = parent.empty() ? "." : parent.string();
   if (!fs::is_directory(dir))
-    throw ConfigError(fmt::format("{}: cannot write '{}': the directory '{}' does not exist", what,
-                                  path, dir));
+    throw ConfigError(
+        fmt::format("{}: cannot write '{}': the directory '{}' does not exist", what, path, dir));
   if (::access(dir.c_str(), W_OK) != 0)
-    throw ConfigError(fmt::format("{}: cannot write '{}': the directory '{}' is not writable",
-                                  what, path, dir));
+    throw ConfigError(
+        fmt::format("{}: cannot write '{}': the directory '{}' is not writable", what, path, dir));
 }
 
 void refuse_output_onto_input(const std::string& output, const std::vector<std::string>& inputs,
@@ -39,9 +39,10 @@ void refuse_output_onto_input(const std::string& output, const std::vector<std::
                           ? fs::equivalent(output, in, ec)
                           : fs::weakly_canonical(output, ec) == fs::weakly_canonical(in, ec);
     if (same)
-      throw ConfigError(fmt::format("{}: '{}' is the input '{}'; refusing to overwrite an input "
-                                    "with an output (choose another file)",
-                                    what, output, in));
+      throw ConfigError(
+          fmt::format("{}: '{}' is the input '{}'; refusing to overwrite an input "
+                      "with an output (choose another file)",
+                      what, output, in));
   }
 }
 
@@ -78,7 +79,8 @@ void AtomicFile::commit() {
   if (!ok || !out_) {
     std::remove(tmp_.c_str());
     done_ = true;
-    throw std::runtime_error(fmt::format("writing '{}' failed (disk full?); it was not changed", path_));
+    throw std::runtime_error(
+        fmt::format("writing '{}' failed (disk full?); it was not changed", path_));
   }
   if (std::rename(tmp_.c_str(), path_.c_str()) != 0) {
     std::remove(tmp_.c_str());

@@ -23,26 +23,36 @@ KeySpec real_key(std::string name, T Params::*m, double lo, double hi, bool lo_o
                  std::string doc, bool physics = true) {
   std::string allowed = fmt::format("real, {} {} {} {} {}", fmt_num(lo), lo_open ? "<" : "<=", name,
                                     hi_open ? "<" : "<=", fmt_num(hi));
-  return KeySpec{name, "real", allowed, std::move(doc), physics,
-                 [=](Params& p, const Value& v) {
-                   double x;
-                   if (auto* d = std::get_if<double>(&v)) x = *d;
-                   else if (auto* i = std::get_if<long long>(&v)) x = static_cast<double>(*i);
-                   else return false;
-                   if (!std::isfinite(x) || (lo_open ? x <= lo : x < lo) || (hi_open ? x >= hi : x > hi))
-                     return false;
-                   p.*m = x;
-                   return true;
-                 },
-                 [=](const Params& p) { return Value{static_cast<double>(p.*m)}; },
-                 std::nullopt, {}};
+  return KeySpec{
+      name,
+      "real",
+      allowed,
+      std::move(doc),
+      physics,
+      [=](Params& p, const Value& v) {
+        double x;
+        if (auto* d = std::get_if<double>(&v)) x = *d;
+        else if (auto* i = std::get_if<long long>(&v)) x = static_cast<double>(*i);
+        else return false;
+        if (!std::isfinite(x) || (lo_open ? x <= lo : x < lo) || (hi_open ? x >= hi : x > hi))
+          return false;
+        p.*m = x;
+        return true;
+      },
+      [=](const Params& p) { return Value{static_cast<double>(p.*m)}; },
+      std::nullopt,
+      {}};
 }
 
 template <class T>
 KeySpec int_key(std::string name, T Params::*m, long long lo, long long hi, std::string doc,
                 bool physics = true) {
   std::string allowed = fmt::format("integer, {} <= {} <= {}", lo, name, hi);
-  return KeySpec{name, "integer", allowed, std::move(doc), physics,
+  return KeySpec{name,
+                 "integer",
+                 allowed,
+                 std::move(doc),
+                 physics,
                  [=](Params& p, const Value& v) {
                    auto* i = std::get_if<long long>(&v);
                    if (!i || *i < lo || *i > hi) return false;
@@ -50,7 +60,8 @@ KeySpec int_key(std::string name, T Params::*m, long long lo, long long hi, std:
                    return true;
                  },
                  [=](const Params& p) { return Value{static_cast<long long>(p.*m)}; },
-                 std::nullopt, {}};
+                 std::nullopt,
+                 {}};
 }
 
 KeySpec narrowed(KeySpec k, std::string why) {
@@ -62,7 +73,11 @@ KeySpec choice_key(std::string name, std::string Params::*m, std::vector<std::st
                    std::string doc) {
   std::string allowed = "one of";
   for (const auto& c : choices) allowed += " '" + c + "'";
-  return KeySpec{name, "string", allowed, std::move(doc), true,
+  return KeySpec{name,
+                 "string",
+                 allowed,
+                 std::move(doc),
+                 true,
                  [=](Params& p, const Value& v) {
                    auto* s = std::get_if<std::string>(&v);
                    if (!s) return false;
@@ -74,7 +89,8 @@ KeySpec choice_key(std::string name, std::string Params::*m, std::vector<std::st
                    return false;
                  },
                  [=](const Params& p) { return Value{p.*m}; },
-                 std::nullopt, {}};
+                 std::nullopt,
+                 {}};
 }
 
 std::vector<KeySpec> make_keys() {
@@ -102,7 +118,8 @@ std::vector<KeySpec> make_keys() {
   k.push_back(choice_key("drag_scaling", &Params::drag_scaling, {"uniform", "diameter", "mass"},
                          "B_i = B x (1 | D_i/D | m_i/m)"));
   k.push_back(choice_key("contact_law", &Params::contact_law, {"linear", "hertz"},
-                         "'linear' = F = K (1 - r/D_ij); 'hertz' = F = K (1 - r/D_ij)^(3/2) (contact/contact_law.hpp)"));
+                         "'linear' = F = K (1 - r/D_ij); 'hertz' = F = K (1 - r/D_ij)^(3/2) "
+                         "(contact/contact_law.hpp)"));
   {
     KeySpec b = choice_key("bottom_wall", &Params::bottom_wall, {"rough", "no_slip"},
                            "'rough' = the fixed small disks only; 'no_slip' = also no tangential "
@@ -117,22 +134,23 @@ std::vector<KeySpec> make_keys() {
     const bool plate = std::string(name) == "plate_spacing";
     KeySpec b = real_key(
         name, member, 0.0, 4.0, false, true,
-        fmt::format("centre spacing of the {}'s small particles (units D; the largest L/n <= it is used; "
-                    "0 = the measured no-slip default ({:g} in 2D, {:g} in 3D{}); 1 = "
-                    "touching particles, the geometry before this key (docs/boundaries.md)",
-                    what, plate ? Params::default_plate_spacing(2) : Params::default_wall_spacing(2),
-                    plate ? Params::default_plate_spacing(3) : Params::default_wall_spacing(3),
-                    plate ? "" : "; riverbed 1"));
+        fmt::format(
+            "centre spacing of the {}'s small particles (units D; the largest L/n <= it is used; "
+            "0 = the measured no-slip default ({:g} in 2D, {:g} in 3D{}); 1 = "
+            "touching particles, the geometry before this key (docs/boundaries.md)",
+            what, plate ? Params::default_plate_spacing(2) : Params::default_wall_spacing(2),
+            plate ? Params::default_plate_spacing(3) : Params::default_wall_spacing(3),
+            plate ? "" : "; riverbed 1"));
     if (plate)
       b.get = [](const Params& p) { return Value{p.plate_spacing_effective()}; };  // resolved
-    else
-      b.get = [](const Params& p) { return Value{p.wall_spacing_effective()}; };
+    else b.get = [](const Params& p) { return Value{p.wall_spacing_effective()}; };
     b.legacy = Value{1.0};
     k.push_back(std::move(b));
   }
-  k.push_back(real_key("fluid_height", &Params::fluid_height, 0.0, inf, true, true,
-                       "riverbed: height H above the wall centres where the fluid moves at v0 "
-                       "(force B v0 y/H) [5]; sedimented beds' surface: about 7.45 (docs/validation.md)"));
+  k.push_back(
+      real_key("fluid_height", &Params::fluid_height, 0.0, inf, true, true,
+               "riverbed: height H above the wall centres where the fluid moves at v0 "
+               "(force B v0 y/H) [5]; sedimented beds' surface: about 7.45 (docs/validation.md)"));
   k.push_back(narrowed(real_key("f_tol", &Params::f_tol, 1e-12, 1.0, false, true,
                                 "MS tolerance on every net force, units p D^(d-1)"),
                        "below 1e-12 the tolerance is under the round-off of a sum of contact "
@@ -161,9 +179,10 @@ std::vector<KeySpec> make_keys() {
                       "random seed (with dim, L, trial it fixes the initial packing)", false));
   k.push_back(int_key("trial", &Params::trial, 0, std::numeric_limits<int>::max(),
                       "trial index within a (Sigma, L) point", false));
-  k.push_back(narrowed(real_key("skin", &Params::skin, 0.01, 0.5, false, false,
-                                "Verlet-list skin, units D (numerics: changes summation order only)"),
-                       "below 0.01 D the neighbour list is rebuilt nearly every step"));
+  k.push_back(
+      narrowed(real_key("skin", &Params::skin, 0.01, 0.5, false, false,
+                        "Verlet-list skin, units D (numerics: changes summation order only)"),
+               "below 0.01 D the neighbour list is rebuilt nearly every step"));
   k.push_back(narrowed(real_key("prep_phi", &Params::prep_phi, 0.01, 0.5, false, false,
                                 "packing fraction of the sparse random start of the preparation"),
                        "below 0.01 the sparse start is > 25x taller than the default's and the "
@@ -226,17 +245,18 @@ void set_param_text(Params& p, const std::string& key, const std::string& text,
       }
     } catch (const std::out_of_range&) {
       // A number, but not representable: name that rather than "not a number".
-      throw ConfigError(fmt::format(
-          "{}: key '{}' = '{}' is {} (allowed: {}{})", where, key, text,
-          spec->type == "integer" ? "beyond the 64-bit integer range"
-                                  : "outside the range of a double (it over- or underflows)",
-          spec->allowed, spec->why.empty() ? "" : "; " + spec->why));
+      throw ConfigError(fmt::format("{}: key '{}' = '{}' is {} (allowed: {}{})", where, key, text,
+                                    spec->type == "integer"
+                                        ? "beyond the 64-bit integer range"
+                                        : "outside the range of a double (it over- or underflows)",
+                                    spec->allowed, spec->why.empty() ? "" : "; " + spec->why));
     } catch (const std::exception&) {
       ok = false;
     }
     if (!ok || used != text.size())
-      throw ConfigError(fmt::format("{}: key '{}' = '{}' is not {} (allowed: {})", where, key,
-                                    text, spec->type == "integer" ? "an integer" : "a real number", spec->allowed));
+      throw ConfigError(fmt::format("{}: key '{}' = '{}' is not {} (allowed: {})", where, key, text,
+                                    spec->type == "integer" ? "an integer" : "a real number",
+                                    spec->allowed));
   }
   set_param(p, key, v, where);
 }
@@ -253,11 +273,11 @@ void apply_toml(Params& p, const toml::table& t, const std::string& where,
     else if (auto d = node.value_exact<double>()) v = *d;
     else if (auto s = node.value_exact<std::string>()) v = *s;
     else
-      throw ConfigError(fmt::format("{}: key '{}' has the wrong type (allowed: {})", where, key,
-                                    spec->allowed));
+      throw ConfigError(
+          fmt::format("{}: key '{}' has the wrong type (allowed: {})", where, key, spec->allowed));
     if (spec->type == "integer" && !std::holds_alternative<long long>(v))
-      throw ConfigError(fmt::format("{}: key '{}' = {} is not an integer (allowed: {})", where,
-                                    key, show(v), spec->allowed));
+      throw ConfigError(fmt::format("{}: key '{}' = {} is not an integer (allowed: {})", where, key,
+                                    show(v), spec->allowed));
     set_param(p, key, v, where);
   }
 }
@@ -269,8 +289,8 @@ Params load_params_file(const std::string& path, Params base) {
   try {
     t = toml::parse(in, path);
   } catch (const toml::parse_error& e) {
-    throw ConfigError(fmt::format("{}:{}: TOML syntax error: {}", path,
-                                  e.source().begin.line, e.description()));
+    throw ConfigError(
+        fmt::format("{}:{}: TOML syntax error: {}", path, e.source().begin.line, e.description()));
   }
   apply_toml(base, t, path);
   validate(base, path);

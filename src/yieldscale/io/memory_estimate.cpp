@@ -63,8 +63,8 @@ std::string format_bytes(double b) {
 }
 
 void check_memory(const Params& p, const std::string& where, int copies) {
-  const double n = static_cast<double>(p.n_grains()) +
-                   2.0 * std::pow(static_cast<double>(p.L), p.dim - 1);
+  const double n =
+      static_cast<double>(p.n_grains()) + 2.0 * std::pow(static_cast<double>(p.L), p.dim - 1);
   if (n >= 4294967295.0)
     throw ConfigError(fmt::format(
         "{}: key 'L' = {} in {}D gives {:.3g} particles, beyond the engine's 32-bit particle "

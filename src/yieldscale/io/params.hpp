@@ -12,40 +12,40 @@
 namespace ys {
 
 struct Params {
-  std::string geometry = "shear";       // "shear" (simple shear, 2D/3D) | "riverbed" (2D only)
-  int dim = 2;                          // 2 or 3
-  int L = 10;                           // box edge in small diameters; N = L^d grains (riverbed: 5L)
-  double sigma = 0.1;                   // Sigma = tau/p (riverbed: Sigma' = B v0/(m g'))
-  double kappa = 1000.0;                // K / (p D^(d-1))
-  double Gamma = 5.0;                   // B / sqrt(m p D^(d-2))
-  double size_ratio = 0.0;              // D_large/D_small; 0 = the paper's (1.4 in 2D, 1.2 in 3D)
-  double small_fraction = 2.0 / 3.0;    // number fraction of small grains
-  std::string drag_scaling = "uniform"; // uniform | diameter | mass : B_i = B * (1 | D_i | m_i)
-  std::string contact_law = "linear";   // linear | hertz (contact/contact_law.hpp)
-  std::string bottom_wall;              // rough: fixed small disks only | no_slip: a grain touching
-                                        // them has no tangential motion (shear_sim.hpp); unset =
-                                        // by geometry (bottom_wall_effective)
-  double plate_spacing = 0.0;           // centre spacing of the plate's particles, units D; 0 = the
-                                        // default by dimension (plate_spacing_effective)
-  double wall_spacing = 0.0;            // centre spacing of the bottom wall's particles, units D;
-                                        // 0 = the default by geometry (wall_spacing_effective)
-  double fluid_height = 5.0;            // riverbed: H, the height (units D, above the wall centres)
-                                        // where the fluid velocity is v0 (docs/protocol.md: 5)
-  double f_tol = 1e-5;                  // MS tolerance on net forces, units p D^(d-1) (validation.md)
-  double dt_frac = 0.05;                // dt = dt_frac * t_c, t_c = pi sqrt(m_eff/K), small pair
-  double gamma_max = 10.0;              // censor the shear stage at this strain (riverbed: at
-                                        // this mean grain displacement delta, units D)
-  double sigma_step = 0.0;              // 0: Sigma applied in one step (the default); > 0: the
-                                        // paper's incremental protocol, Sigma raised from 0 in
-                                        // steps of this size, each run to MS, strain summed
-  double t_max = 1e6;                   // censor any stage at this simulated time
-  long long max_steps = 0;              // censor any stage after this many steps (0: no limit)
-  double max_wall_s = 0.0;              // censor any stage after this wall time (0: no limit;
-                                        // machine-dependent, so not reproducible)
-  std::uint64_t seed = 1;               // campaign seed
-  int trial = 0;                        // trial index: with (seed, dim, L) fixes the packing
-  double skin = 0.15;                   // Verlet skin, units D
-  double prep_phi = 0.25;               // packing fraction of the sparse random start
+  std::string geometry = "shear";     // "shear" (simple shear, 2D/3D) | "riverbed" (2D only)
+  int dim = 2;                        // 2 or 3
+  int L = 10;                         // box edge in small diameters; N = L^d grains (riverbed: 5L)
+  double sigma = 0.1;                 // Sigma = tau/p (riverbed: Sigma' = B v0/(m g'))
+  double kappa = 1000.0;              // K / (p D^(d-1))
+  double Gamma = 5.0;                 // B / sqrt(m p D^(d-2))
+  double size_ratio = 0.0;            // D_large/D_small; 0 = the paper's (1.4 in 2D, 1.2 in 3D)
+  double small_fraction = 2.0 / 3.0;  // number fraction of small grains
+  std::string drag_scaling = "uniform";  // uniform | diameter | mass : B_i = B * (1 | D_i | m_i)
+  std::string contact_law = "linear";    // linear | hertz (contact/contact_law.hpp)
+  std::string bottom_wall;     // rough: fixed small disks only | no_slip: a grain touching
+                               // them has no tangential motion (shear_sim.hpp); unset =
+                               // by geometry (bottom_wall_effective)
+  double plate_spacing = 0.0;  // centre spacing of the plate's particles, units D; 0 = the
+                               // default by dimension (plate_spacing_effective)
+  double wall_spacing = 0.0;   // centre spacing of the bottom wall's particles, units D;
+                               // 0 = the default by geometry (wall_spacing_effective)
+  double fluid_height = 5.0;   // riverbed: H, the height (units D, above the wall centres)
+                               // where the fluid velocity is v0 (docs/protocol.md: 5)
+  double f_tol = 1e-5;         // MS tolerance on net forces, units p D^(d-1) (validation.md)
+  double dt_frac = 0.05;       // dt = dt_frac * t_c, t_c = pi sqrt(m_eff/K), small pair
+  double gamma_max = 10.0;     // censor the shear stage at this strain (riverbed: at
+                               // this mean grain displacement delta, units D)
+  double sigma_step = 0.0;     // 0: Sigma applied in one step (the default); > 0: the
+                               // paper's incremental protocol, Sigma raised from 0 in
+                               // steps of this size, each run to MS, strain summed
+  double t_max = 1e6;          // censor any stage at this simulated time
+  long long max_steps = 0;     // censor any stage after this many steps (0: no limit)
+  double max_wall_s = 0.0;     // censor any stage after this wall time (0: no limit;
+                               // machine-dependent, so not reproducible)
+  std::uint64_t seed = 1;      // campaign seed
+  int trial = 0;               // trial index: with (seed, dim, L) fixes the packing
+  double skin = 0.15;          // Verlet skin, units D
+  double prep_phi = 0.25;      // packing fraction of the sparse random start
 
   // Derived quantities (p = 1, D = 1, m = 1).
   double K() const { return kappa; }

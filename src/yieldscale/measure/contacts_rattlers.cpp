@@ -35,8 +35,7 @@ ContactSet<D> find_contacts(const System<D>& sys, double K, double y_period) {
 }
 
 template <int D>
-ContactSet<D> find_contacts(const System<D>& sys, const contact::ContactLaw& law,
-                            double y_period) {
+ContactSet<D> find_contacts(const System<D>& sys, const contact::ContactLaw& law, double y_period) {
   ContactSet<D> out;
   double dmax = 0.0;
   for (double d : sys.diameter) dmax = std::max(dmax, d);
@@ -118,7 +117,8 @@ RattlerInfo find_rattlers(std::size_t n_grains,
   for (const auto& [i, j] : gg)
     if (!info.rattler[i] && !info.rattler[j]) ++info.n_contacts_backbone;
   for (std::size_t g = 0; g < n_grains && g < boundary_contacts.size(); ++g)
-    if (!info.rattler[g]) info.n_boundary_contacts_backbone += static_cast<std::size_t>(boundary_contacts[g]);
+    if (!info.rattler[g])
+      info.n_boundary_contacts_backbone += static_cast<std::size_t>(boundary_contacts[g]);
   const std::size_t n_back = n_grains - info.n_rattlers;
   if (n_back > 0) {
     info.Z = 2.0 * static_cast<double>(info.n_contacts_backbone) / static_cast<double>(n_back);

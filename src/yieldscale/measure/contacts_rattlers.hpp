@@ -18,10 +18,10 @@ namespace ys::measure {
 template <int D>
 struct Contact {
   std::uint32_t i = 0, j = 0;
-  Vec<D> r{};        // x_j + image shift - x_i
-  double dist = 0.0; // |r|
-  double dij = 0.0;  // (D_i + D_j)/2
-  Vec<D> f{};        // force on j from i: K (1 - |r|/D_ij) r/|r|
+  Vec<D> r{};         // x_j + image shift - x_i
+  double dist = 0.0;  // |r|
+  double dij = 0.0;   // (D_i + D_j)/2
+  Vec<D> f{};         // force on j from i: K (1 - |r|/D_ij) r/|r|
 };
 
 template <int D>

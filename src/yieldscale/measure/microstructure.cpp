@@ -18,8 +18,7 @@ template <int D>
 void put_tensor(nlohmann::json& j, const std::string& name, const Tensor<D>& t) {
   // Symmetric tensors (central forces): the upper triangle, keys name_xx, name_xy, ...
   for (int a = 0; a < D; ++a)
-    for (int b = a; b < D; ++b)
-      j[name + "_" + axis_name(a) + axis_name(b)] = t[a][b];
+    for (int b = a; b < D; ++b) j[name + "_" + axis_name(a) + axis_name(b)] = t[a][b];
 }
 
 template <int D>
@@ -108,16 +107,15 @@ nlohmann::json to_json(const Microstructure<D>& m) {
 template <int D>
 nlohmann::json measure_packing(const System<D>& sys, const dynamics::Plate<D>& plate,
                                const Params& p) {
-  return to_json(
-      compute_microstructure(sys, plate.x[1], contact::make_law(p.contact_law, p.K())));
+  return to_json(compute_microstructure(sys, plate.x[1], contact::make_law(p.contact_law, p.K())));
 }
 
 template Microstructure<2> compute_microstructure<2>(const System<2>&, double, double, double);
 template Microstructure<3> compute_microstructure<3>(const System<3>&, double, double, double);
 template Microstructure<2> compute_microstructure<2>(const System<2>&, double,
-                                                    const contact::ContactLaw&, double);
+                                                     const contact::ContactLaw&, double);
 template Microstructure<3> compute_microstructure<3>(const System<3>&, double,
-                                                    const contact::ContactLaw&, double);
+                                                     const contact::ContactLaw&, double);
 template nlohmann::json to_json<2>(const Microstructure<2>&);
 template nlohmann::json to_json<3>(const Microstructure<3>&);
 template nlohmann::json measure_packing<2>(const System<2>&, const dynamics::Plate<2>&,

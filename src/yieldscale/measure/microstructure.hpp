@@ -12,9 +12,9 @@ namespace ys::measure {
 
 template <int D>
 struct Microstructure {
-  double H = 0.0;       // plate height above the wall centres
-  double V = 0.0;       // L^(d-1) H
-  double phi_ms = 0.0;  // grain volume / V
+  double H = 0.0;         // plate height above the wall centres
+  double V = 0.0;         // L^(d-1) H
+  double phi_ms = 0.0;    // grain volume / V
   Tensor<D> sigma{};      // grain-grain contacts only (the paper's tensor)
   Tensor<D> sigma_all{};  // grain-grain + grain-wall + grain-plate contacts (momentum flux)
   Tensor<D> R{};          // fabric, grain-grain contacts, trace = 2 n_contacts_grain / N_g
@@ -45,12 +45,14 @@ template <int D>
 nlohmann::json measure_packing(const System<D>& sys, const dynamics::Plate<D>& plate,
                                const Params& p);
 
-extern template Microstructure<2> compute_microstructure<2>(const System<2>&, double, double, double);
-extern template Microstructure<3> compute_microstructure<3>(const System<3>&, double, double, double);
+extern template Microstructure<2> compute_microstructure<2>(const System<2>&, double, double,
+                                                            double);
+extern template Microstructure<3> compute_microstructure<3>(const System<3>&, double, double,
+                                                            double);
 extern template Microstructure<2> compute_microstructure<2>(const System<2>&, double,
-                                                           const contact::ContactLaw&, double);
+                                                            const contact::ContactLaw&, double);
 extern template Microstructure<3> compute_microstructure<3>(const System<3>&, double,
-                                                           const contact::ContactLaw&, double);
+                                                            const contact::ContactLaw&, double);
 extern template nlohmann::json to_json<2>(const Microstructure<2>&);
 extern template nlohmann::json to_json<3>(const Microstructure<3>&);
 extern template nlohmann::json measure_packing<2>(const System<2>&, const dynamics::Plate<2>&,

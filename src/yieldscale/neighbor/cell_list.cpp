@@ -46,7 +46,8 @@ void CellList<D>::bin(const System<D>& sys, double cutoff) {
   for (std::size_t c = 0; c < n_cells; ++c) cell_start_[c + 1] += cell_start_[c];
   cell_items_.resize(n);
   std::vector<std::uint32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
-  for (std::size_t i = 0; i < n; ++i) cell_items_[fill[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
+  for (std::size_t i = 0; i < n; ++i)
+    cell_items_[fill[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
 }
 
 template <int D>
@@ -62,8 +63,13 @@ void CellList<D>::for_stencil(const Box<D>& box, const Vec<D>& p, Visit&& visit)
     for (int a = 0; a < D; ++a, rest /= 3) {
       int c = ci[a] + rest % 3 - 1;
       if (box.is_periodic(a)) {
-        if (c < 0) { c += nc_[a]; img[a] = -1; }
-        else if (c >= nc_[a]) { c -= nc_[a]; img[a] = +1; }
+        if (c < 0) {
+          c += nc_[a];
+          img[a] = -1;
+        } else if (c >= nc_[a]) {
+          c -= nc_[a];
+          img[a] = +1;
+        }
       } else if (c < 0 || c >= nc_[a]) {
         inside = false;
         break;
@@ -98,8 +104,8 @@ void CellList<D>::build(const System<D>& sys, double cutoff, NeighborList<D>& nl
       for (std::uint32_t q = cell_start_[cell]; q < cell_start_[cell + 1]; ++q) {
         const std::uint32_t k = cell_items_[q];
         if (k <= i || !interacting(ki, sys.kind[k])) continue;
-        if (within(norm2(sys.pos[k] + sh - pi), rc2,
-                   per_pair ? ri + 0.5 * sys.diameter[k] : 0.0, pair_skin)) {
+        if (within(norm2(sys.pos[k] + sh - pi), rc2, per_pair ? ri + 0.5 * sys.diameter[k] : 0.0,
+                   pair_skin)) {
           nl.j.push_back(k);
           nl.image.push_back(static_cast<std::uint8_t>(code));
         }

@@ -49,7 +49,8 @@ class GrainSorter {
     for (std::size_t c = 0; c < ids.size(); ++c) class_begin_[c + 1] += class_begin_[c];
     std::vector<std::uint32_t> fill(class_begin_.begin(), class_begin_.end() - 1);
     slots_.resize(n);
-    for (std::size_t i = 0; i < n; ++i) slots_[fill[class_of_[i]]++] = static_cast<std::uint32_t>(i);
+    for (std::size_t i = 0; i < n; ++i)
+      slots_[fill[class_of_[i]]++] = static_cast<std::uint32_t>(i);
   }
 
   void permute(std::vector<Vec<D>>& a, std::vector<Vec<D>>& scratch) const {

@@ -92,7 +92,8 @@ Checkpoint decode_checkpoint(const std::vector<std::uint8_t>& bytes) {
   Reader r{bytes};
   for (char ch : kMagic)
     if (r.get<char>() != ch) throw std::runtime_error("not a yieldscale checkpoint blob");
-  if (r.get<std::uint32_t>() != kFormat) throw std::runtime_error("checkpoint blob of another format");
+  if (r.get<std::uint32_t>() != kFormat)
+    throw std::runtime_error("checkpoint blob of another format");
   Checkpoint c;
   c.dim = r.get<std::int32_t>();
   if (c.dim != 2 && c.dim != 3) throw std::runtime_error("checkpoint blob: bad dimension");

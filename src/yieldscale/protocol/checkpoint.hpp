@@ -25,11 +25,11 @@ struct StageBook {
   double h0 = 0.0;            // plate height when the stage started
   double inertial_sum = 0.0;  // sum over steps of the inertial number
   double max_inertial = 0.0;
-  double wall_before = 0.0;   // wall seconds of the stage before this (resumed) run
+  double wall_before = 0.0;  // wall seconds of the stage before this (resumed) run
 };
 
 struct Checkpoint {
-  std::string stage;          // "prepare" | "shear"
+  std::string stage;  // "prepare" | "shear"
   int dim = 2;
   std::vector<double> pos, ref, vel;  // every particle, dim values each
   std::array<double, 3> plate_x{}, plate_v{};
@@ -39,9 +39,11 @@ struct Checkpoint {
   long n_builds = 0;
   StageBook book;
   std::vector<double> observers;  // sums of the stage's read-only observers (the flow profile)
-  std::string code_version;   // protocol::version_string() of the build that wrote it
+  std::string code_version;       // protocol::version_string() of the build that wrote it
 
-  std::size_t n_particles() const { return dim > 0 ? pos.size() / static_cast<std::size_t>(dim) : 0; }
+  std::size_t n_particles() const {
+    return dim > 0 ? pos.size() / static_cast<std::size_t>(dim) : 0;
+  }
 };
 
 // Exact bytes (raw IEEE doubles, little-endian host order as the packing BLOB); decode throws

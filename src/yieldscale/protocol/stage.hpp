@@ -21,11 +21,11 @@ inline const char* to_string(Outcome o) {
 
 struct StageResult {
   Outcome outcome = Outcome::failed;
-  std::string reason;          // why it stopped ("mechanically stable", "gamma_max reached", ...)
+  std::string reason;  // why it stopped ("mechanically stable", "gamma_max reached", ...)
   long steps = 0;
-  double time = 0.0;           // simulated time of the stage
-  double grain_residual = 0.0; // largest grain net force at the end
-  double plate_residual = 0.0; // plate net force per plate particle at the end
+  double time = 0.0;            // simulated time of the stage
+  double grain_residual = 0.0;  // largest grain net force at the end
+  double plate_residual = 0.0;  // plate net force per plate particle at the end
   long neighbor_builds = 0;
   double wall_s = 0.0;
   double max_inertial = 0.0;   // largest I = gamma_dot sqrt(m/p) seen (shear stage)
@@ -36,8 +36,8 @@ struct StageLimits {
   double f_tol = 1e-6;
   double t_max = std::numeric_limits<double>::infinity();
   double gamma_max = std::numeric_limits<double>::infinity();  // shear stage only
-  long long max_steps = 0;   // censor after this many steps of the stage's sim (0: no limit)
-  double max_wall_s = 0.0;   // censor after this much wall time in the stage (0: no limit)
+  long long max_steps = 0;  // censor after this many steps of the stage's sim (0: no limit)
+  double max_wall_s = 0.0;  // censor after this much wall time in the stage (0: no limit)
 };
 
 // What a stage does besides integrating (all optional).
@@ -76,7 +76,9 @@ StageResult run_to_ms(ShearSim<D>& sim, const StageLimits& lim,
     book.h0 = sim.plate() ? sim.plate()->x[1] : 0.0;
   }
   const double h0 = book.h0;
-  auto wall = [&] { return book.wall_before + std::chrono::duration<double>(clock::now() - t0).count(); };
+  auto wall = [&] {
+    return book.wall_before + std::chrono::duration<double>(clock::now() - t0).count();
+  };
   bool wall_exceeded = false;
   // The wall clock is read every clock_every steps: 1024 for small systems (a few ms), down to
   // every step from 1e6 particles on (a step of 1e6 grains takes ~0.05 s or more).
@@ -102,9 +104,8 @@ StageResult run_to_ms(ShearSim<D>& sim, const StageLimits& lim,
         (sim.plate() && !std::isfinite(sim.plate()->x[1])))
       return finish(Outcome::failed, "non-finite force or position");
     if (sim.min_gap_ratio() < 0.5)
-      return finish(Outcome::failed,
-                    fmt::format("overlap beyond half a diameter (r/D_ij = {:.3f})",
-                                sim.min_gap_ratio()));
+      return finish(Outcome::failed, fmt::format("overlap beyond half a diameter (r/D_ij = {:.3f})",
+                                                 sim.min_gap_ratio()));
     if (fg <= lim.f_tol && fp <= lim.f_tol) return finish(Outcome::ms, "mechanically stable");
     const double g = strain ? strain(sim) : 0.0;
     if (std::abs(g) >= lim.gamma_max)
@@ -114,9 +115,9 @@ StageResult run_to_ms(ShearSim<D>& sim, const StageLimits& lim,
     if (lim.max_steps > 0 && sim.steps() >= lim.max_steps)
       return finish(Outcome::censored, fmt::format("max_steps = {} reached", lim.max_steps));
     if (wall_exceeded)
-      return finish(Outcome::censored,
-                    fmt::format("max_wall_s = {:g} reached (wall clock: not reproducible)",
-                                lim.max_wall_s));
+      return finish(
+          Outcome::censored,
+          fmt::format("max_wall_s = {:g} reached (wall clock: not reproducible)", lim.max_wall_s));
     sim.step();
     // Inertial number from the plate: gamma_dot = v_x / h, I = gamma_dot sqrt(m/p), m = p = 1
     // (0 without a plate: riverbed).
@@ -136,8 +137,8 @@ StageResult run_to_ms(ShearSim<D>& sim, const StageLimits& lim,
         last_report = now;
         hooks.progress(sim, g);
       }
-      if (hooks.checkpoint &&
-          std::chrono::duration<double>(now - last_checkpoint).count() >= hooks.checkpoint_every_s) {
+      if (hooks.checkpoint && std::chrono::duration<double>(now - last_checkpoint).count() >=
+                                  hooks.checkpoint_every_s) {
         last_checkpoint = now;
         Checkpoint c = sim.save();
         c.book = book;

@@ -17,7 +17,7 @@ namespace {
 
 template <int D>
 std::function<void(const ShearSim<D>&, double)> stage_progress(const Progress& progress,
-                                                              const std::string& stage) {
+                                                               const std::string& stage) {
   if (!progress) return {};
   return [progress, stage](const ShearSim<D>& sim, double strain) {
     progress(stage, sim.time(), strain, sim.grain_residual(), sim.plate_residual());
@@ -148,7 +148,9 @@ StageResult shear_incremental(ShearSim<D>& sim, const Params& p, StageHooks<D> h
     const double s_k = k == n_steps ? p.sigma : static_cast<double>(k) * p.sigma_step;
     sim.plate()->set_load(s_k * 1.0, 1.0, p.boundary_area());
     const double xk = sim.plate()->x[0], yk = sim.plate()->x[1], before = gamma;
-    auto strain = [xk, yk, before](const ShearSim<D>& s) { return before + plate_strain(s, xk, yk); };
+    auto strain = [xk, yk, before](const ShearSim<D>& s) {
+      return before + plate_strain(s, xk, yk);
+    };
     StageResult r = run_to_ms<D>(sim, lim, strain, hooks);
     gamma = strain(sim);
     inertial_sum += r.mean_inertial * static_cast<double>(r.steps);  // r.steps: the sim's total
@@ -156,9 +158,9 @@ StageResult shear_incremental(ShearSim<D>& sim, const Params& p, StageHooks<D> h
     wall += r.wall_s;
     total.max_inertial = std::max(total.max_inertial, r.max_inertial);
     total.outcome = r.outcome;
-    total.reason = r.outcome == Outcome::ms
-                       ? r.reason
-                       : fmt::format("{} (at Sigma = {:g}, step {} of {})", r.reason, s_k, k, n_steps);
+    total.reason = r.outcome == Outcome::ms ? r.reason
+                                            : fmt::format("{} (at Sigma = {:g}, step {} of {})",
+                                                          r.reason, s_k, k, n_steps);
     total.steps = r.steps;
     total.time = r.time;
     total.grain_residual = r.grain_residual;
@@ -193,8 +195,7 @@ TrialResult shear_g(const G& geo, const Params& p, const Packing& k, const Trial
   if (!stem.empty()) {
     if (sim.plate())  // the stored packing, rebuilt with its plate lattice
       snaps->packing(stem + "_initial", k, p);
-    else
-      snaps->state(stem + "_initial", sim.system(), nullptr, p, to_string(k.prep.outcome));
+    else snaps->state(stem + "_initial", sim.system(), nullptr, p, to_string(k.prep.outcome));
   }
   const double x0 = k.plate_x, y0 = k.plate_y;
   // The geometry's strain measure (censored at gamma_max): the plate's strain, or the riverbed's
@@ -220,7 +221,8 @@ TrialResult shear_g(const G& geo, const Params& p, const Packing& k, const Trial
   std::FILE* thermo = nullptr;
   if (thermo_every > 0) {
     thermo = std::fopen(opt.thermo_path.c_str(), "wb");
-    if (!thermo) throw io::ConfigError(fmt::format("cannot open '{}' for writing", opt.thermo_path));
+    if (!thermo)
+      throw io::ConfigError(fmt::format("cannot open '{}' for writing", opt.thermo_path));
     std::fprintf(thermo, "%s\n", thermo_columns());
     std::fputs(thermo_row(sim, p, strain(sim)).c_str(), thermo);
   }
@@ -265,8 +267,10 @@ TrialResult shear_g(const G& geo, const Params& p, const Packing& k, const Trial
 template <int D>
 geometry::Built<D> build_packing(const Params& p, const Packing& k, double sigma) {
   if (k.dim != D || p.dim != D || k.L != p.L)
-    throw io::ConfigError(fmt::format("packing (dim {}, L {}) does not match the parameters "
-                                      "(dim {}, L {})", k.dim, k.L, p.dim, p.L));
+    throw io::ConfigError(
+        fmt::format("packing (dim {}, L {}) does not match the parameters "
+                    "(dim {}, L {})",
+                    k.dim, k.L, p.dim, p.L));
   return geometry::visit_geometry(p, [&](const auto& geo) -> geometry::Built<D> {
     if constexpr (std::decay_t<decltype(geo)>::dim == D) return built_of(geo, p, k, sigma);
     throw std::logic_error("unreachable: dimension checked above");
@@ -314,11 +318,13 @@ TrialResult shear(const Params& p, const Packing& packing, const Progress& progr
 
 TrialResult shear(const Params& p, const Packing& packing, const TrialOptions& opt) {
   if (packing.dim != p.dim || packing.L != p.L)
-    throw io::ConfigError(fmt::format("packing (dim {}, L {}) does not match the parameters "
-                                      "(dim {}, L {})", packing.dim, packing.L, p.dim, p.L));
+    throw io::ConfigError(
+        fmt::format("packing (dim {}, L {}) does not match the parameters "
+                    "(dim {}, L {})",
+                    packing.dim, packing.L, p.dim, p.L));
   const auto t0 = std::chrono::steady_clock::now();
-  TrialResult r = geometry::visit_geometry(
-      p, [&](const auto& geo) { return shear_g(geo, p, packing, opt); });
+  TrialResult r =
+      geometry::visit_geometry(p, [&](const auto& geo) { return shear_g(geo, p, packing, opt); });
   r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() +
              packing.prep.wall_s;
   return r;
@@ -337,11 +343,16 @@ std::string snapshot_stem(const Params& p, const std::string& dir) {
 }
 
 nlohmann::json to_json(const StageResult& s) {
-  return {{"outcome", to_string(s.outcome)}, {"reason", s.reason},
-          {"steps", s.steps},                {"time", s.time},
-          {"grain_residual", s.grain_residual}, {"plate_residual", s.plate_residual},
-          {"neighbor_builds", s.neighbor_builds}, {"wall_s", s.wall_s},
-          {"max_inertial", s.max_inertial},  {"mean_inertial", s.mean_inertial}};
+  return {{"outcome", to_string(s.outcome)},
+          {"reason", s.reason},
+          {"steps", s.steps},
+          {"time", s.time},
+          {"grain_residual", s.grain_residual},
+          {"plate_residual", s.plate_residual},
+          {"neighbor_builds", s.neighbor_builds},
+          {"wall_s", s.wall_s},
+          {"max_inertial", s.max_inertial},
+          {"mean_inertial", s.mean_inertial}};
 }
 
 nlohmann::json to_json(const TrialResult& r) {
@@ -355,9 +366,9 @@ nlohmann::json to_json(const TrialResult& r) {
   j["y_final"] = r.y_final;
   j["plate_dx"] = r.plate_dx;
   j["max_grain_force"] = r.shear.steps > 0 || r.outcome == Outcome::ms ? r.shear.grain_residual
-                                                                        : r.prep.grain_residual;
+                                                                       : r.prep.grain_residual;
   j["max_plate_force"] = r.shear.steps > 0 || r.outcome == Outcome::ms ? r.shear.plate_residual
-                                                                        : r.prep.plate_residual;
+                                                                       : r.prep.plate_residual;
   j["prepare"] = to_json(r.prep);
   j["shear"] = to_json(r.shear);
   j["wall_s"] = r.wall_s;

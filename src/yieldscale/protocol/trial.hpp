@@ -19,10 +19,10 @@
 
 #include <nlohmann/json.hpp>
 
+#include "yieldscale/core/version.hpp"
 #include "yieldscale/geometry/simple_shear.hpp"
 #include "yieldscale/io/params.hpp"
 #include "yieldscale/protocol/shear_sim.hpp"
-#include "yieldscale/core/version.hpp"
 #include "yieldscale/protocol/stage.hpp"
 
 namespace ys::protocol {
@@ -68,17 +68,15 @@ class SnapshotWriter {
   // <stem>.extxyz and <stem>.data of a stored packing (rebuilt with its plate lattice).
   virtual void packing(const std::string& stem, const Packing& k, const Params& p) const = 0;
   // <stem>.extxyz and <stem>.data of the system as it is.
-  virtual void state(const std::string& stem, const System<2>& sys,
-                     const dynamics::Plate<2>* plate, const Params& p,
-                     const std::string& outcome) const = 0;
-  virtual void state(const std::string& stem, const System<3>& sys,
-                     const dynamics::Plate<3>* plate, const Params& p,
-                     const std::string& outcome) const = 0;
+  virtual void state(const std::string& stem, const System<2>& sys, const dynamics::Plate<2>* plate,
+                     const Params& p, const std::string& outcome) const = 0;
+  virtual void state(const std::string& stem, const System<3>& sys, const dynamics::Plate<3>* plate,
+                     const Params& p, const std::string& outcome) const = 0;
   // One "running" frame appended to the multi-frame extended XYZ at path.
-  virtual void frame(const std::string& path, const System<2>& sys,
-                     const dynamics::Plate<2>* plate, const Params& p) const = 0;
-  virtual void frame(const std::string& path, const System<3>& sys,
-                     const dynamics::Plate<3>* plate, const Params& p) const = 0;
+  virtual void frame(const std::string& path, const System<2>& sys, const dynamics::Plate<2>* plate,
+                     const Params& p) const = 0;
+  virtual void frame(const std::string& path, const System<3>& sys, const dynamics::Plate<3>* plate,
+                     const Params& p) const = 0;
 };
 
 using Progress = std::function<void(const std::string& stage, double time, double strain,
@@ -99,7 +97,8 @@ struct TrialOptions {
   bool measure = true;
   std::string snapshot_dir;
   long snapshot_every = 0;
-  const SnapshotWriter* snapshot_writer = nullptr;  // needed with snapshot_dir (io::snapshot_files())
+  const SnapshotWriter* snapshot_writer =
+      nullptr;  // needed with snapshot_dir (io::snapshot_files())
   std::string thermo_path;
   long thermo_every = 100;
   std::function<void(const Checkpoint&)> checkpoint;

@@ -7,8 +7,8 @@
 #include <map>
 #include <sstream>
 
-#include "yieldscale/snapshot/common.hpp"
 #include "yieldscale/measure/contacts_rattlers.hpp"
+#include "yieldscale/snapshot/common.hpp"
 
 namespace ys::io {
 namespace {
@@ -18,8 +18,7 @@ using snapshot_detail::real;
 constexpr const char* kProperties =
     "species:S:1:radius:R:1:pos:R:3:velo:R:3:force:R:3:kind:I:1:class:S:1";
 // Files written before the class column (and with species small/large/wall/plate) still read.
-constexpr const char* kPropertiesV1 =
-    "species:S:1:radius:R:1:pos:R:3:velo:R:3:force:R:3:kind:I:1";
+constexpr const char* kPropertiesV1 = "species:S:1:radius:R:1:pos:R:3:velo:R:3:force:R:3:kind:I:1";
 
 std::string params_fields(const Params& p) {
   std::string s;
@@ -70,8 +69,7 @@ std::string render(const System<D>& sys, const dynamics::Plate<D>* plate, const 
       "Lattice=\"{} 0 0 0 {} 0 0 0 {}\" Origin=\"0 {} {}\" Properties={} pbc=\"T F T\" dim={} "
       "L={} plate_x={} plate_y={} plate_z={} outcome={} n_grains={}",
       real(L), real(Ly), real(Lz), real(ylo), D == 3 ? "0" : "-0.5", kProperties, D, real(L),
-      real(px[0]), real(px[1]), real(D == 3 ? px[D - 1] : 0.0), outcome,
-      sys.n_grains);
+      real(px[0]), real(px[1]), real(D == 3 ? px[D - 1] : 0.0), outcome, sys.n_grains);
   out += params_fields(p);
   out += '\n';
   for (std::size_t i = 0; i < sys.size(); ++i) {
@@ -82,9 +80,13 @@ std::string render(const System<D>& sys, const dynamics::Plate<D>* plate, const 
     // Stand-in chemical symbols (ASE and OVITO type particles by element): S small grain,
     // La large grain, W wall, Pt plate; the class column names them.
     const char* species = k == Kind::wall ? "W" : k == Kind::plate ? "Pt" : large ? "La" : "S";
-    const char* cls = k == Kind::wall ? "wall" : k == Kind::plate ? "plate" : large ? "large" : "small";
+    const char* cls = k == Kind::wall    ? "wall"
+                      : k == Kind::plate ? "plate"
+                      : large            ? "large"
+                                         : "small";
     auto v3 = [](const Vec<D>& v) {
-      return fmt::format("{} {} {}", real(v[0]), real(v[1]), D == 3 ? real(v[D == 3 ? 2 : 0]) : "0");
+      return fmt::format("{} {} {}", real(v[0]), real(v[1]),
+                         D == 3 ? real(v[D == 3 ? 2 : 0]) : "0");
     };
     out += fmt::format("{} {} {} {} {} {} {}\n", species, real(0.5 * sys.diameter[i]), v3(x),
                        v3(sys.vel[i]), v3(force[i]), static_cast<int>(k), cls);
@@ -169,12 +171,9 @@ void write_extxyz(const std::string& path, const protocol::Packing& k, const Par
     snapshot_detail::write_text(
         path, render(sys, b.plate ? &*b.plate : nullptr, p, to_string(k.prep.outcome), f));
   };
-  if (k.dim == 2)
-    go.template operator()<2>();
-  else if (k.dim == 3)
-    go.template operator()<3>();
-  else
-    throw ConfigError(fmt::format("snapshot '{}': dim {} is not 2 or 3", path, k.dim));
+  if (k.dim == 2) go.template operator()<2>();
+  else if (k.dim == 3) go.template operator()<3>();
+  else throw ConfigError(fmt::format("snapshot '{}': dim {} is not 2 or 3", path, k.dim));
 }
 
 protocol::Packing read_snapshot(const std::string& path, nlohmann::json* params) {
@@ -182,8 +181,8 @@ protocol::Packing read_snapshot(const std::string& path, nlohmann::json* params)
   if (!in) throw ConfigError(fmt::format("cannot open snapshot '{}'", path));
   std::string line;
   if (!std::getline(in, line)) fail(path, 1, "empty file (expected the particle count)");
-  const long n = to_long(line.substr(0, line.find_last_not_of(" \t\r") + 1), path, 1,
-                         "particle count");
+  const long n =
+      to_long(line.substr(0, line.find_last_not_of(" \t\r") + 1), path, 1, "particle count");
   if (n < 0) fail(path, 1, "negative particle count");
   if (!std::getline(in, line)) fail(path, 2, "missing comment line");
   const auto kv = parse_comment(line, path);
@@ -226,8 +225,9 @@ protocol::Packing read_snapshot(const std::string& path, nlohmann::json* params)
     std::vector<std::string> t;
     for (std::string w; ls >> w;) t.push_back(w);
     if (t.size() != n_cols)
-      fail(path, ln, fmt::format("{} columns (expected {}: species radius pos*3 velo*3 force*3 kind{})",
-                                 t.size(), n_cols, v1 ? "" : " class"));
+      fail(path, ln,
+           fmt::format("{} columns (expected {}: species radius pos*3 velo*3 force*3 kind{})",
+                       t.size(), n_cols, v1 ? "" : " class"));
     const long kind = to_long(t[11], path, ln, "kind");
     if (kind < 0 || kind > 2) fail(path, ln, fmt::format("kind {} is not 0, 1 or 2", kind));
     const double radius = to_double(t[1], path, ln, "radius");
@@ -255,8 +255,9 @@ protocol::Packing read_snapshot(const std::string& path, nlohmann::json* params)
   if (params) {
     nlohmann::json j;
     for (const auto& [key, val] : kv) {
-      if (key == "Lattice" || key == "Origin" || key == "Properties" || key == "pbc" || key == "plate_x" ||
-          key == "plate_y" || key == "plate_z" || key == "outcome" || key == "n_grains")
+      if (key == "Lattice" || key == "Origin" || key == "Properties" || key == "pbc" ||
+          key == "plate_x" || key == "plate_y" || key == "plate_z" || key == "outcome" ||
+          key == "n_grains")
         continue;
       char* end = nullptr;
       const long long iv = std::strtoll(val.c_str(), &end, 10);
@@ -265,10 +266,8 @@ protocol::Packing read_snapshot(const std::string& path, nlohmann::json* params)
         continue;
       }
       const double dv = std::strtod(val.c_str(), &end);
-      if (!val.empty() && end == val.c_str() + val.size())
-        j[key] = dv;
-      else
-        j[key] = val;
+      if (!val.empty() && end == val.c_str() + val.size()) j[key] = dv;
+      else j[key] = val;
     }
     *params = j;
   }

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <numbers>
 
-#include "yieldscale/snapshot/common.hpp"
 #include "yieldscale/measure/packing_fraction.hpp"
+#include "yieldscale/snapshot/common.hpp"
 
 namespace ys::io {
 

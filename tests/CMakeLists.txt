@@ -19,7 +19,7 @@ gtest_discover_tests(test_engine PROPERTIES LABELS engine DISCOVERY_TIMEOUT 60)
 add_test(NAME cli.bad_input COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input.sh $<TARGET_FILE:yieldscale>)
 set_tests_properties(cli.bad_input PROPERTIES LABELS cli)
 add_test(NAME cli.help COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/help.sh $<TARGET_FILE:yieldscale>
-  ${PROJECT_SOURCE_DIR}/docs/yieldscale.1)
+  ${PROJECT_SOURCE_DIR}/docs/yieldscale.1 ${PROJECT_SOURCE_DIR}/docs/configuration.md)
 set_tests_properties(cli.help PROPERTIES LABELS cli)
 
 # Snapshots and trajectories of real trials read back by ASE (Debian's python3-ase; skipped if it

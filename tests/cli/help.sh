@@ -1,10 +1,11 @@
 #!/bin/bash
 # --help on every subcommand prints that subcommand's usage on stdout and exits 0; `help CMD`
 # prints the same; repeated options and stray arguments are refused with exit 2; the committed
-# man page (docs/yieldscale.1) is what `yieldscale help --man` prints.
-# usage: help.sh path/to/yieldscale path/to/docs/yieldscale.1
+# man page (docs/yieldscale.1) is what `yieldscale help --man` prints, and the key block of
+# docs/configuration.md (its first ``` block) is what `yieldscale keys` prints.
+# usage: help.sh path/to/yieldscale path/to/docs/yieldscale.1 [path/to/docs/configuration.md]
 set -u
-ys=$1 man=$2
+ys=$1 man=$2 conf=${3:-}
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 fails=0 n=0
@@ -54,6 +55,12 @@ else echo "ok: campaign status (no database) -> $out"; fi
 n=$((n+1))
 if ! diff <("$ys" help --man) "$man" > "$tmp/man.diff"; then
   fail "docs/yieldscale.1 differs from 'yieldscale help --man' (regenerate it): $(head -5 "$tmp/man.diff")"
+fi
+if [ -n "$conf" ]; then
+  n=$((n+1))
+  if ! diff <(awk '/^```$/ {if (f) exit; f = 1; next} f' "$conf") <("$ys" keys) > "$tmp/conf.diff"; then
+    fail "the key block of $conf differs from 'yieldscale keys' (paste it there): $(head -5 "$tmp/conf.diff")"
+  fi
 fi
 if command -v groff >/dev/null 2>&1; then
   n=$((n+1))

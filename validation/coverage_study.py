@@ -6,6 +6,8 @@ Generators (2D "shear", exponential arrest strains, censored at gamma_max):
   exact       <g>^-1 = L^(-beta/nu) G(x), log G = the paper's cubic (Eq. B1): the fitted model
   smooth      log G = a0 - c1 x/s - c2 tanh(2 x/s): smooth, not a polynomial
   correction  the exact model times (1 + c L^-omega), a correction to scaling (c = 2, omega = 1)
+  correction_w05  the same with omega = 0.5 (c = 2): the headline's correction-to-scaling check
+              assumes omega = 1, so it does not match this generator (an honesty check)
 with x = (Sigma - Sigma_c) L^(1/nu), Sigma_c = 0.12, nu = 1.6, beta/nu = 0.5 (not the paper's
 values), L = 8, 12, 16, 24, 32, 48, ten Sigma values 0.09 .. 0.15, 150 trials per point,
 gamma_max = 50. Every seed draws a fresh ensemble, writes it as CSV and runs
@@ -13,10 +15,13 @@ gamma_max = 50. Every seed draws a fresh ensemble, writes it as CSV and runs
 
 Per shape and critical value: 68 % / 95 % coverage (truth inside headline.*.interval_68 / _95),
 median |error| / sigma (sigma = headline.*.err), how often any warning flagged that the model may
-not describe the data ("model": true), and how often there was no headline at all.
+not describe the data ("model": true), how often the correction_to_scaling warning alone fired,
+and how often there was no headline at all.
 
-usage: coverage_study.py [--seeds 20] [--shapes exact,smooth,correction] [--jobs 1]
-                         [--build build] [--out validation/results/coverage]
+usage: coverage_study.py [--seeds 20] [--shapes exact,smooth,correction,correction_w05]
+                         [--jobs 1] [--build build] [--out validation/results/coverage]
+       coverage_study.py --from-runs A/runs.json,B/runs.json [--out OUT]
+       (merge earlier runs, e.g. shapes run separately, into one OUT/runs.json and table)
        coverage_study.py --write-csv data.csv [--shape exact] [--seed 1] [--trials 150]
        (one ensemble as CSV; --trials 200 gives the 12,000-trial timing input)
 Writes OUT/runs.json (every run) and OUT/table.md (the table of docs/validation.md).
@@ -38,6 +43,7 @@ SIGMAS = np.linspace(0.09, 0.15, 10)
 TRIALS = 150
 GAMMA_MAX = 50.0
 TRUTH = {"sigma_c": SIGMA_C, "nu": NU, "beta_over_nu": BN}
+ALL_SHAPES = ["exact", "smooth", "correction", "correction_w05"]  # seeds 1000 s + seed, in order
 SPAN = max(abs(SIGMAS - SIGMA_C)) * max(SIZES) ** (1 / NU)  # largest |x| of the grid
 
 
@@ -48,6 +54,8 @@ def log_g(shape, x, L):
     cubic = 0.3 - 3.0 * u + 0.5 * u ** 2 + 0.3 * u ** 3
     if shape == "correction":
         return cubic + np.log1p(2.0 / L)
+    if shape == "correction_w05":
+        return cubic + np.log1p(2.0 / np.sqrt(L))
     return cubic
 
 
@@ -87,6 +95,9 @@ def run_one(args, shape, seed):
     rec = {"shape": shape, "seed": seed, "wall_s": wall,
            "warnings": [w["code"] for w in fss.get("warnings", [])],
            "model_warning": any(w.get("model") for w in fss.get("warnings", [])),
+           "correction_warning": any(w["code"] == "correction_to_scaling"
+                                     for w in fss.get("warnings", [])),
+           "correction_to_scaling": h.get("correction_to_scaling"),
            "reason": h.get("reason"), "window": None}
     if h.get("window"):
         rec["window"] = [h["window"]["x_max"], h["window"]["L_min"]]
@@ -103,8 +114,9 @@ def inside(iv, t):
 
 def table(runs, shapes):
     lines = ["| shape | quantity | runs | headline | 68 % coverage | 95 % coverage | "
-             "median abs(error)/sigma | model warning | model warning when 95 % misses |",
-             "|---|---|---|---|---|---|---|---|---|"]
+             "median abs(error)/sigma | model warning | model warning when 95 % misses | "
+             "correction warning | correction warning when 95 % misses |",
+             "|---|---|---|---|---|---|---|---|---|---|---|"]
     for shape in shapes:
         rs = [r for r in runs if r["shape"] == shape and "error" not in r]
         n = len(rs)
@@ -116,9 +128,12 @@ def table(runs, shapes):
             warn = sum(r["model_warning"] for r in rs)
             miss = [r for r in with_iv if not inside(r[k]["interval_95"], TRUTH[k])]
             miss_w = sum(r["model_warning"] for r in miss)
+            cw = sum(bool(r.get("correction_warning")) for r in rs)
+            miss_cw = sum(bool(r.get("correction_warning")) for r in miss)
             med = f"{np.median(z):.2f}" if z else "-"
             lines.append(f"| {shape} | {k} | {n} | {len(with_iv)} | {c68}/{len(with_iv)} | "
-                         f"{c95}/{len(with_iv)} | {med} | {warn}/{n} | {miss_w}/{len(miss)} |")
+                         f"{c95}/{len(with_iv)} | {med} | {warn}/{n} | {miss_w}/{len(miss)} | "
+                         f"{cw}/{n} | {miss_cw}/{len(miss)} |")
     return "\n".join(lines)
 
 
@@ -135,13 +150,29 @@ def main():
     ap.add_argument("--shape", default="exact")
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--trials", type=int, default=TRIALS)
+    ap.add_argument("--from-runs", metavar="A,B",
+                    help="merge these runs.json files into OUT (no new runs) and write the table")
     args = ap.parse_args()
     if args.write_csv:
         write_csv(args.write_csv, args.shape, args.seed, args.trials)
         return 0
-    shapes = args.shapes.split(",")
     os.makedirs(args.out, exist_ok=True)
-    jobs = [(s, 1000 * (i + 1) + seed) for i, s in enumerate(["exact", "smooth", "correction"])
+    if args.from_runs:
+        runs = []
+        for path in args.from_runs.split(","):
+            with open(path) as f:
+                runs += json.load(f)
+        shapes = [s for s in ALL_SHAPES if any(r["shape"] == s for r in runs)]
+        runs.sort(key=lambda r: (ALL_SHAPES.index(r["shape"]), r["seed"]))
+        with open(os.path.join(args.out, "runs.json"), "w") as f:
+            json.dump(runs, f, indent=1)
+        t = table(runs, shapes)
+        with open(os.path.join(args.out, "table.md"), "w") as f:
+            f.write(t + "\n")
+        print(t)
+        return 0
+    shapes = args.shapes.split(",")
+    jobs = [(s, 1000 * (i + 1) + seed) for i, s in enumerate(ALL_SHAPES)
             if s in shapes for seed in range(args.first_seed, args.first_seed + args.seeds)]
     runs = []
     t0 = time.time()

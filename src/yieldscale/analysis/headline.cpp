@@ -21,6 +21,8 @@ namespace {
 
 constexpr const char* kNames[3] = {"Sigma_c", "nu", "beta/nu"};
 constexpr const char* kKeys[3] = {"sigma_c", "nu", "beta_over_nu"};
+// The 1-dof chi2 95 % point: the correction_to_scaling significance threshold.
+constexpr double kCorrectionDeltaChi2 = 3.841458820694124;
 
 nlohmann::json pair_json(const std::array<double, 2>& v) {
   if (!std::isfinite(v[0]) || !std::isfinite(v[1])) return nullptr;
@@ -111,6 +113,7 @@ nlohmann::json headline_json(const HeadlineInputs& in, std::vector<Warning>& war
                         {"bootstrap", nullptr},
                         {"reference_comparison", nullptr},
                         {"rule", headline_rule_text(in.rule)},
+                        {"correction_to_scaling", nullptr},
                         {"reason", nullptr}};
   int n_runaway = 0;
   for (const auto& r : c.reasons) n_runaway += r.rfind("runaway", 0) == 0 ? 1 : 0;
@@ -268,6 +271,84 @@ nlohmann::json headline_json(const HeadlineInputs& in, std::vector<Warning>& war
       }
     }
   }
+  // A leading correction to scaling on the headline window's points (not in the bootstrap: once
+  // on the headline window). The corrected fit adds log(1 + c L^-omega), omega fixed, and starts
+  // from the headline fit with c = 0. The warning fires when
+  //  (a) the correction is significant: the likelihood-ratio statistic of the nested fits,
+  //      delta chi2 = (chi2_headline - chi2_corrected) / max(1, chi2_corrected/dof), exceeds the
+  //      1-dof 95 % point 3.84 (the scale as for reference_comparison: a poor fit's scatter is not
+  //      evidence for c); or
+  //  (b) it moves a critical value by more than the headline's combined error while the move is
+  //      resolved: |shift| > 2 sqrt(e_corr^2 - e_head^2) with the two fits' errors on the same
+  //      points (the variance of the difference of nested fits). Without that condition (b) would
+  //      fire on most exact-model data sets, where the corrected fit is unbiased but much less
+  //      precise than the headline.
+  // A corrected fit that did not converge or ran away (the window rule's runaway ranges) gives
+  // converged = false and no warning.
+  std::vector<ScalingPoint> sel;
+  for (std::size_t i : h.selected) sel.push_back(pts[i]);
+  {
+    const CorrectionFit cf = fit_scaling_correction(sel, h.fit.p, kCorrectionOmega);
+    const bool ok = cf.fit.converged && !is_runaway(cf.fit, range, in.rule) &&
+                    std::isfinite(cf.c) && std::isfinite(cf.c_err) && cf.c_err > 0.0;
+    nlohmann::json cj = {{"omega", num(cf.omega)},  {"c", nullptr},
+                         {"c_err", nullptr},        {"chi2", nullptr},
+                         {"dof", cf.fit.dof},       {"scale", nullptr},
+                         {"delta_chi2", nullptr},   {"p_value", nullptr},
+                         {"sigma_c", nullptr},      {"nu", nullptr},
+                         {"beta_over_nu", nullptr}, {"significant", false},
+                         {"converged", ok}};
+    if (ok) {
+      const auto vc = critical_values(cf.fit.p);
+      const auto ec = critical_values(cf.fit.err);
+      const double scale = std::max(1.0, cf.fit.chi2 / cf.fit.dof);
+      const double d = std::max(0.0, h.fit.chi2 - cf.fit.chi2) / scale;
+      const double p = gsl_cdf_chisq_Q(d, 1.0);
+      const bool significant = d > kCorrectionDeltaChi2;
+      cj["c"] = num(cf.c);
+      cj["c_err"] = num(cf.c_err);
+      cj["chi2"] = num(cf.fit.chi2);
+      cj["scale"] = scale;
+      cj["delta_chi2"] = num(d);
+      cj["p_value"] = num(p);
+      cj["significant"] = significant;
+      std::string moved;
+      for (std::size_t k = 0; k < 3; ++k) {
+        const double shift = vc[k] - v[k];
+        const double e_head = std::isfinite(u[k].err) ? u[k].err : fit_err[k];
+        const double sd = std::sqrt(std::max(0.0, ec[k] * ec[k] - fit_err[k] * fit_err[k]));
+        const bool resolved = std::abs(shift) > 2.0 * sd;
+        cj[kKeys[k]] = {{"value", num(vc[k])},
+                        {"err", num(ec[k])},
+                        {"shift", num(shift)},
+                        {"shift_sd", num(sd)}};
+        if (std::isfinite(e_head) && std::abs(shift) > e_head && resolved) {
+          moved += fmt::format("{}{} by {:.2g} (headline error {:.2g})", moved.empty() ? "" : ", ",
+                               kNames[k], shift, e_head);
+        }
+      }
+      cj["moves"] = !moved.empty();
+      if (significant || !moved.empty()) {
+        std::string why = significant ? fmt::format(
+                                            "is significant (delta chi2 = {:.1f} for 1 "
+                                            "parameter, p = {:.2g})",
+                                            d, p)
+                                      : std::string();
+        if (!moved.empty()) {
+          why += fmt::format("{}moves {} beyond the headline error", why.empty() ? "" : " and ",
+                             moved);
+        }
+        warn(warnings, "correction_to_scaling", true,
+             fmt::format(
+                 "{}: a leading correction to scaling (1 + c L^-{:g}, c = {:.3g} +- {:.2g}) "
+                 "on the headline window {}; the corrected fit gives Sigma_c = {:.4g} +- "
+                 "{:.2g}, nu = {:.3g} +- {:.2g}, beta/nu = {:.3g} +- {:.2g}: the headline "
+                 "may be biased by corrections to scaling",
+                 label, cf.omega, cf.c, cf.c_err, why, vc[0], ec[0], vc[1], ec[1], vc[2], ec[2]));
+      }
+    }
+    out["correction_to_scaling"] = cj;
+  }
   // Houdayer-Hartmann, which does not assume a polynomial g.
   if (in.hh && in.hh->converged) {
     const std::array<double, 3> hv{in.hh->sigma_c, in.hh->nu, in.hh->beta_over_nu};
@@ -290,8 +371,6 @@ nlohmann::json headline_json(const HeadlineInputs& in, std::vector<Warning>& war
   }
   // The paper's values on the same points.
   if (in.reference) {
-    std::vector<ScalingPoint> sel;
-    for (std::size_t i : h.selected) sel.push_back(pts[i]);
     if (const auto ref = fixed_values_fit(sel, *in.reference)) {
       const double scale = std::max(1.0, h.fit.chi2 / h.fit.dof);
       const double d = (ref->chi2 - h.fit.chi2) / scale;

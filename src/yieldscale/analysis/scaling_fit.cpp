@@ -2,6 +2,7 @@
 
 #include <gsl/gsl_errno.h>
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 
@@ -146,6 +147,67 @@ ScalingFit fit_scaling(const std::vector<ScalingPoint>& pts, const ScalingParams
   fit.chi2 = lm.chi2;
   fit.converged = lm.converged && fit.p.nu > 0.0;
   return fit;
+}
+
+double correction_model(const ScalingParams& p, double c, double omega, int L, double sigma) {
+  const double q = 1.0 + c * std::pow(static_cast<double>(L), -omega);
+  return scaling_model(p, L, sigma) + std::log(std::max(q, kCorrectionFloor));
+}
+
+CorrectionFit fit_scaling_correction(const std::vector<ScalingPoint>& pts,
+                                     const ScalingParams& start, double omega, double c0) {
+  CorrectionFit out;
+  out.omega = omega;
+  ScalingFit& fit = out.fit;
+  fit.n_points = static_cast<int>(pts.size());
+  fit.dof = fit.n_points - kCorrectionParams;
+  if (fit.dof < 1 || n_sizes(pts) < 3 || !std::isfinite(start.sigma_c) || !std::isfinite(omega)) {
+    return out;
+  }
+  const std::vector<double> p0{start.sigma_c, start.nu,      start.beta_over_nu, start.poly[0],
+                               start.poly[1], start.poly[2], start.poly[3],      c0};
+  auto unpack = [](const std::vector<double>& v) {
+    return ScalingParams{v[0], v[1], v[2], {v[3], v[4], v[5], v[6]}};
+  };
+  const ResidualFn residuals = [&](const std::vector<double>& v, std::vector<double>& r) {
+    const ScalingParams p = unpack(v);
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+      r[i] = (pts[i].y - correction_model(p, v[7], omega, pts[i].L, pts[i].sigma)) / pts[i].e;
+    }
+  };
+  // As fit_scaling's Jacobian, plus d/dc log(1 + c L^-omega) = L^-omega / (1 + c L^-omega)
+  // (zero where the term is held at the floor).
+  const JacobianFn jacobian = [&](const std::vector<double>& v, std::vector<double>& J) {
+    const ScalingParams p = unpack(v);
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+      const double lnL = std::log(static_cast<double>(pts[i].L));
+      const double Lp = std::exp(lnL / p.nu);
+      const double Lw = std::exp(-omega * lnL);
+      const double q = 1.0 + v[7] * Lw;
+      const double x = (pts[i].sigma - p.sigma_c) * Lp;
+      const double dP = p.poly[1] + x * (2.0 * p.poly[2] + x * 3.0 * p.poly[3]);
+      const double s = -1.0 / pts[i].e;  // dr/dm
+      double* row = &J[i * kCorrectionParams];
+      row[0] = s * dP * (-Lp);
+      row[1] = s * dP * x * lnL * (-1.0 / (p.nu * p.nu));
+      row[2] = s * (-lnL);
+      row[3] = s;
+      row[4] = s * x;
+      row[5] = s * x * x;
+      row[6] = s * x * x * x;
+      row[7] = q > kCorrectionFloor ? s * Lw / q : 0.0;
+    }
+  };
+  const LmResult lm = lm_fit(pts.size(), p0, residuals, 500, jacobian);
+  fit.p = unpack(lm.p);
+  fit.err = unpack(lm.err);
+  fit.chi2 = lm.chi2;
+  out.c = lm.p[7];
+  out.c_err = lm.err[7];
+  bool finite = true;
+  for (double e : lm.err) finite = finite && std::isfinite(e);
+  fit.converged = lm.converged && finite && fit.p.nu > 0.0;
+  return out;
 }
 
 }  // namespace ys::analysis

@@ -69,4 +69,29 @@ ScalingParams grid_start(const std::vector<ScalingPoint>& pts, const GridOptions
 // is reported as not converged.
 ScalingFit fit_scaling(const std::vector<ScalingPoint>& pts, const ScalingParams& start);
 
+// Leading correction to scaling (Wegner): <g>^-1 = L^(-beta/nu) G(x) (1 + c L^-omega), i.e.
+// log(<g>^-1) = scaling_model + log(1 + c L^-omega), with omega fixed (not fitted) and one extra
+// parameter c. omega = 1 is the usual analytic-correction default (docs/analysis-json.md
+// "correction_to_scaling"). Where 1 + c L^-omega <= kCorrectionFloor the term is held at
+// log(kCorrectionFloor) so that the fit stays finite; such a fit is a runaway.
+inline constexpr int kCorrectionParams = kScalingParams + 1;
+inline constexpr double kCorrectionOmega = 1.0;
+inline constexpr double kCorrectionFloor = 1e-3;
+
+struct CorrectionFit {
+  double omega = kNaN;
+  double c = kNaN, c_err = kNaN;  // c_err: one standard deviation, scaled as in lm_fit.hpp
+  ScalingFit fit;                 // the other 7 parameters; dof = n - 8
+};
+
+double correction_model(const ScalingParams& p, double c, double omega, int L, double sigma);
+
+// Levenberg-Marquardt on the 8 parameters from `start` with c = c0 (the headline fit and 0).
+// Needs >= 9 points (dof >= 1) and >= 3 sizes (with 2 the correction is degenerate with a0 and
+// beta/nu); otherwise converged = false without fitting. Not converged when nu <= 0 or any
+// parameter or error is not finite.
+CorrectionFit fit_scaling_correction(const std::vector<ScalingPoint>& pts,
+                                     const ScalingParams& start, double omega = kCorrectionOmega,
+                                     double c0 = 0.0);
+
 }  // namespace ys::analysis

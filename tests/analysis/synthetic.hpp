@@ -1,5 +1,6 @@
 // Synthetic finite-size-scaling data for the analysis tests: exponential trials with
-// <g>^-1 = L^(-b) exp(a0 + a1 x + a2 x^2 + a3 x^3), x = (Sigma - Sigma_c) L^(1/nu).
+// <g>^-1 = L^(-b) exp(a0 + a1 x + a2 x^2 + a3 x^3) (1 + corr_c L^-corr_omega),
+// x = (Sigma - Sigma_c) L^(1/nu); corr_c = 0 (the default) is the exact fitted model.
 #pragma once
 #include <array>
 #include <cmath>
@@ -18,6 +19,7 @@ struct Truth {
   std::vector<int> sizes{8, 12, 16, 24, 32};
   std::vector<double> X{-0.25, -0.18, -0.11, -0.04, 0.04, 0.11, 0.18, 0.25};
   int trials = 200;
+  double corr_c = 0.0, corr_omega = 1.0;  // a correction to scaling, none by default
 };
 
 // Polynomial scaled to the data's x range (|x| <= span) so that log<g> changes by ~6 over it.
@@ -36,7 +38,7 @@ inline std::vector<TrialRecord> synth_records(const Truth& t, std::uint64_t seed
   for (int L : t.sizes) {
     for (double X : t.X) {
       const double sigma = t.sigma_c * (1.0 + X);
-      const double mean = std::exp(-scaling_model(p, L, sigma));
+      const double mean = std::exp(-correction_model(p, t.corr_c, t.corr_omega, L, sigma));
       for (int i = 0; i < t.trials; ++i) {
         TrialRecord r;
         r.geometry = geometry;

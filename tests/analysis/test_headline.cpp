@@ -67,7 +67,56 @@ TEST(Headline, ExactModelCoveredOnThreeSeeds) {
     for (const auto& e : f.at("scan")) n_headline += e.at("headline").get<bool>() ? 1 : 0;
     EXPECT_EQ(n_headline, 1);
     EXPECT_FALSE(has_code(f, "sigma_c_at_edge"));
+    // The correction-to-scaling check on the exact model: c consistent with 0, no warning.
+    const auto& cs = h.at("correction_to_scaling");
+    ASSERT_TRUE(cs.at("converged").get<bool>()) << cs.dump();
+    EXPECT_EQ(cs.at("omega").get<double>(), 1.0);
+    EXPECT_EQ(cs.at("dof").get<int>(), h.at("window").at("dof").get<int>() - 1);
+    EXPECT_LT(std::abs(cs.at("c").get<double>()), 2.0 * cs.at("c_err").get<double>()) << cs.dump();
+    EXPECT_LT(cs.at("delta_chi2").get<double>(), 3.84);
+    EXPECT_FALSE(cs.at("significant").get<bool>());
+    EXPECT_FALSE(has_code(f, "correction_to_scaling")) << f.at("warnings").dump();
   }
+}
+
+// A large correction to scaling, (1 + 2/L), with small errors (2000 trials a point) and sizes
+// down to L = 4: the check fires a model warning whose corrected beta/nu is near the truth while
+// the headline's is not. (With L = 8 .. 32 alone c = 2 is not resolved even at 2000 trials:
+// c_err ~ 2.4 on the headline window.)
+TEST(Headline, CorrectionToScalingFlagged) {
+  testing::Truth t{0.11, 1.8, 0.57};
+  t.sizes = {4, 6, 8, 12, 16, 24, 32};
+  t.trials = 2000;
+  t.corr_c = 2.0;
+  t.corr_omega = 1.0;
+  const nlohmann::json a = analyze(testing::synth_records(t, 5), fast());
+  const auto& f = a.at("fss")[0];
+  const auto& h = f.at("headline");
+  ASSERT_TRUE(h.at("beta_over_nu").is_object()) << h.dump();
+  const auto& cs = h.at("correction_to_scaling");
+  ASSERT_TRUE(cs.at("converged").get<bool>()) << cs.dump();
+  EXPECT_TRUE(cs.at("significant").get<bool>()) << cs.dump();
+  EXPECT_GT(cs.at("delta_chi2").get<double>(), 3.84);
+  EXPECT_NEAR(cs.at("c").get<double>(), 2.0, 3.0 * cs.at("c_err").get<double>());
+  const double bn = cs.at("beta_over_nu").at("value").get<double>();
+  const double bn_err = cs.at("beta_over_nu").at("err").get<double>();
+  EXPECT_NEAR(bn, t.b, 2.5 * bn_err) << cs.dump();
+  EXPECT_NEAR(bn, t.b, 0.15);
+  EXPECT_LT(bn_err, 0.25);
+  const double head = h.at("beta_over_nu").at("value").get<double>();
+  EXPECT_GT(std::abs(head - t.b), 0.2);                 // the headline is biased (0.94 on seed 5)
+  EXPECT_LT(std::abs(bn - t.b), std::abs(head - t.b));  // the correction removes most of it
+  EXPECT_TRUE(cs.at("moves").get<bool>());              // and says so: beta/nu moves > err
+  EXPECT_NEAR(cs.at("beta_over_nu").at("shift").get<double>(), bn - head, 1e-12);
+  bool found = false;
+  for (const auto& w : f.at("warnings")) {
+    if (w.at("code") != "correction_to_scaling") continue;
+    found = true;
+    EXPECT_TRUE(w.at("model").get<bool>());
+    const std::string msg = w.at("message");
+    EXPECT_NE(msg.find("beta/nu = "), std::string::npos) << msg;
+  }
+  EXPECT_TRUE(found) << f.at("warnings").dump();
 }
 
 // Sampled only above Sigma_c: the fit cannot place Sigma_c inside the data; a warning or no

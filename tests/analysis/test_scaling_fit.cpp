@@ -80,5 +80,89 @@ TEST(ScalingFit, SyntheticRecoveryAndCoverage) {
   }
 }
 
+// Noiseless points of the corrected model (errors 0.01): the correction fit started from the
+// truth with c = 0 recovers c and every parameter, for omega = 1 and omega = 0.5, and its chi2
+// is ~0; the 7-parameter fit of the same points is biased in beta/nu and has chi2 > 4.
+TEST(ScalingFit, CorrectionRecoversNoiselessCorrectedModel) {
+  const testing::Truth t{0.11, 1.8, 0.57};
+  const ScalingParams truth = testing::truth_params(t);
+  for (double omega : {1.0, 0.5}) {
+    std::vector<ScalingPoint> pts;
+    for (int L : t.sizes) {
+      for (double X : t.X) {
+        const double sigma = t.sigma_c * (1.0 + X);
+        pts.push_back({L, sigma, correction_model(truth, 2.0, omega, L, sigma), 0.01});
+      }
+    }
+    const CorrectionFit cf = fit_scaling_correction(pts, truth, omega);
+    ASSERT_TRUE(cf.fit.converged) << "omega " << omega;
+    EXPECT_EQ(cf.fit.dof, 40 - 8);
+    EXPECT_EQ(cf.omega, omega);
+    EXPECT_NEAR(cf.c, 2.0, 1e-4) << "omega " << omega;
+    EXPECT_NEAR(cf.fit.p.beta_over_nu, 0.57, 1e-5);
+    EXPECT_NEAR(cf.fit.p.nu, 1.8, 1e-5);
+    EXPECT_NEAR(cf.fit.p.sigma_c, 0.11, 1e-7);
+    EXPECT_LT(cf.fit.chi2, 1e-6);
+    EXPECT_GT(cf.c_err, 0.0);
+    const ScalingFit plain = fit_scaling(pts, truth);
+    ASSERT_TRUE(plain.converged);
+    EXPECT_GT(plain.chi2, 4.0);                              // the correction is visible
+    EXPECT_GT(std::abs(plain.p.beta_over_nu - 0.57), 0.05);  // and biases beta/nu
+  }
+  // c = 0 points: c = 0 exactly.
+  std::vector<ScalingPoint> exact;
+  for (int L : t.sizes)
+    for (double X : t.X) {
+      const double sigma = t.sigma_c * (1.0 + X);
+      exact.push_back({L, sigma, scaling_model(truth, L, sigma), 0.01});
+    }
+  ScalingParams start = truth;  // not the exact minimum: a fit that starts at chi2 = 0 stalls
+  start.poly[0] += 0.01;
+  start.beta_over_nu += 0.01;
+  const CorrectionFit c0 = fit_scaling_correction(exact, start);
+  ASSERT_TRUE(c0.fit.converged);
+  EXPECT_NEAR(c0.c, 0.0, 1e-5);
+  EXPECT_NEAR(c0.fit.p.beta_over_nu, 0.57, 1e-6);
+  EXPECT_EQ(c0.omega, 1.0);  // the default
+}
+
+// Exact-model ensembles (200 trials a point), three seeds: from the 7-parameter fit, the
+// correction fit has c consistent with 0 (|c| < 2 c_err), a chi2 no larger than the plain fit's,
+// and a beta/nu error larger than the plain fit's (the correction is degenerate in part with
+// beta/nu over L = 8 .. 32).
+TEST(ScalingFit, CorrectionIsZeroOnExactModel) {
+  const testing::Truth t{0.11, 1.8, 0.57};
+  for (std::uint64_t seed : {21u, 22u, 23u}) {
+    const auto pts = testing::synth_points(t, seed);
+    const ScalingFit plain = fit_scaling(pts, grid_start(pts));
+    ASSERT_TRUE(plain.converged);
+    const CorrectionFit cf = fit_scaling_correction(pts, plain.p);
+    ASSERT_TRUE(cf.fit.converged) << "seed " << seed;
+    EXPECT_LT(std::abs(cf.c), 2.0 * cf.c_err) << "seed " << seed << " c = " << cf.c;
+    // With 200 trials a point over L = 8 .. 32, c is determined only to a few units (c_err ~
+    // 3.5): the correction is nearly degenerate with beta/nu and a0. Neither free nor sharp.
+    EXPECT_GT(cf.c_err, 1.0) << "seed " << seed;
+    EXPECT_LT(cf.c_err, 6.0) << "seed " << seed;
+    EXPECT_LE(cf.fit.chi2, plain.chi2 + 1e-6);
+    EXPECT_GT(cf.fit.err.beta_over_nu, plain.err.beta_over_nu);
+    EXPECT_NEAR(cf.fit.p.beta_over_nu, 0.57, 3.0 * cf.fit.err.beta_over_nu);
+  }
+}
+
+TEST(ScalingFit, CorrectionNeedsThreeSizesAndNinePoints) {
+  const testing::Truth t{0.11, 1.8, 0.57};
+  const ScalingParams truth = testing::truth_params(t);
+  std::vector<ScalingPoint> two;  // 16 points, 2 sizes
+  for (int L : {8, 16})
+    for (double X : t.X) two.push_back({L, t.sigma_c * (1 + X), 0.0, 0.1});
+  const CorrectionFit f2 = fit_scaling_correction(two, truth);
+  EXPECT_FALSE(f2.fit.converged);
+  EXPECT_EQ(f2.fit.dof, 16 - 8);
+  std::vector<ScalingPoint> eight(two.begin(), two.begin() + 8);
+  eight[7].L = 32;
+  eight[6].L = 16;
+  EXPECT_FALSE(fit_scaling_correction(eight, truth).fit.converged);  // dof = 0
+}
+
 }  // namespace
 }  // namespace ys::analysis

@@ -101,6 +101,17 @@ def headline_section(group):
     if rc:
         notes.append(f"the paper's values on the same points: delta chi2 = {num(rc.get('delta_chi2'))} for 3 "
                      f"parameters (p = {num(rc.get('p_value'), 2)})")
+    cs = h.get("correction_to_scaling")
+    if cs and cs.get("converged"):
+        cv = [f"{name} = {pm((cs.get(k) or {}).get('value'), (cs.get(k) or {}).get('err'), 3)}"
+              for k, name in PARAMS]
+        notes.append(f"correction to scaling (1 + c L^-{num(cs.get('omega'))}) on the same points: "
+                     f"c = {pm(cs.get('c'), cs.get('c_err'), 2)}, delta chi2 = {num(cs.get('delta_chi2'))} "
+                     f"for 1 parameter (p = {num(cs.get('p_value'), 2)}); corrected values "
+                     + ", ".join(cv))
+    elif cs:
+        notes.append("correction to scaling on the same points: the corrected fit did not converge "
+                     "or ran away")
     if h.get("reason"):
         notes.append(f"<b>{esc(h['reason'])}</b>")
     notes.append(f"rule: {esc(h.get('rule'))}")

@@ -23,6 +23,8 @@ constexpr const char* kNames[3] = {"Sigma_c", "nu", "beta/nu"};
 constexpr const char* kKeys[3] = {"sigma_c", "nu", "beta_over_nu"};
 // The 1-dof chi2 95 % point: the correction_to_scaling significance threshold.
 constexpr double kCorrectionDeltaChi2 = 3.841458820694124;
+// The largest correction |c| L_min^-omega a corrected fit may have (the leading term is 1).
+constexpr double kCorrectionMaxSize = 1.0;
 
 nlohmann::json pair_json(const std::array<double, 2>& v) {
   if (!std::isfinite(v[0]) || !std::isfinite(v[1])) return nullptr;
@@ -289,15 +291,45 @@ nlohmann::json headline_json(const HeadlineInputs& in, std::vector<Warning>& war
   for (std::size_t i : h.selected) sel.push_back(pts[i]);
   {
     const CorrectionFit cf = fit_scaling_correction(sel, h.fit.p, kCorrectionOmega);
-    const bool ok = cf.fit.converged && !is_runaway(cf.fit, range, in.rule) &&
-                    std::isfinite(cf.c) && std::isfinite(cf.c_err) && cf.c_err > 0.0;
-    nlohmann::json cj = {{"omega", num(cf.omega)},  {"c", nullptr},
-                         {"c_err", nullptr},        {"chi2", nullptr},
-                         {"dof", cf.fit.dof},       {"scale", nullptr},
-                         {"delta_chi2", nullptr},   {"p_value", nullptr},
-                         {"sigma_c", nullptr},      {"nu", nullptr},
-                         {"beta_over_nu", nullptr}, {"significant", false},
-                         {"converged", ok}};
+    // A correction must stay smaller than the leading term at every fitted size:
+    // |c| L_min^-omega <= kCorrectionMaxSize. Beyond it the fit has left the correction regime:
+    // for |c| -> infinity log(1 + c L^-omega) -> log|c| - omega log L, which is a0 and beta/nu
+    // shifted by omega, the degenerate direction of the 8-parameter fit, not a correction.
+    int l_min = sel.empty() ? 0 : sel[0].L;
+    for (const auto& q : sel) l_min = std::min(l_min, q.L);
+    const double size_at_l_min =
+        std::abs(cf.c) * std::pow(static_cast<double>(std::max(l_min, 1)), -cf.omega);
+    std::string why_not;
+    if (!cf.fit.converged || !std::isfinite(cf.c) || !std::isfinite(cf.c_err) ||
+        !(cf.c_err > 0.0)) {
+      why_not = "the corrected fit did not converge";
+    } else if (is_runaway(cf.fit, range, in.rule)) {
+      why_not =
+          "runaway: the corrected fit's Sigma_c, nu or beta/nu is outside the window rule's "
+          "ranges";
+    } else if (!(size_at_l_min <= kCorrectionMaxSize)) {
+      why_not = fmt::format(
+          "runaway: |c| L_min^-omega = {:.3g} > {:g} at L_min = {} (c = {:.3g}): the correction "
+          "would exceed the leading term",
+          size_at_l_min, kCorrectionMaxSize, l_min, cf.c);
+    }
+    const bool ok = why_not.empty();
+    nlohmann::json cj = {
+        {"omega", num(cf.omega)},
+        {"c", nullptr},
+        {"c_err", nullptr},
+        {"chi2", nullptr},
+        {"dof", cf.fit.dof},
+        {"scale", nullptr},
+        {"delta_chi2", nullptr},
+        {"p_value", nullptr},
+        {"sigma_c", nullptr},
+        {"nu", nullptr},
+        {"beta_over_nu", nullptr},
+        {"significant", false},
+        {"moves", false},
+        {"converged", ok},
+        {"reason", why_not.empty() ? nlohmann::json(nullptr) : nlohmann::json(why_not)}};
     if (ok) {
       const auto vc = critical_values(cf.fit.p);
       const auto ec = critical_values(cf.fit.err);

@@ -137,6 +137,27 @@ def table(runs, shapes):
     return "\n".join(lines)
 
 
+def correction_table(runs, shapes):
+    """The headline window's correction-to-scaling fit (headline.correction_to_scaling) per shape:
+    how often it converged (no runaway), was significant or moved a value, median c and c_err,
+    and how often the corrected value +- its fit error holds the truth."""
+    lines = ["| shape | runs | corrected fit converged | significant | moves | median c | "
+             "median c_err | corrected value +- err holds the truth (Sigma_c, nu, beta/nu) |",
+             "|---|---|---|---|---|---|---|---|"]
+    for shape in shapes:
+        rs = [r for r in runs if r["shape"] == shape and "error" not in r]
+        ok = [r["correction_to_scaling"] for r in rs
+              if r.get("correction_to_scaling") and r["correction_to_scaling"].get("converged")]
+        sig = sum(bool(c.get("significant")) for c in ok)
+        mov = sum(bool(c.get("moves")) for c in ok)
+        med_c = f"{np.median([c['c'] for c in ok]):.2f}" if ok else "-"
+        med_e = f"{np.median([c['c_err'] for c in ok]):.2f}" if ok else "-"
+        held = [sum(abs(c[k]["value"] - TRUTH[k]) <= c[k]["err"] for c in ok) for k in TRUTH]
+        lines.append(f"| {shape} | {len(rs)} | {len(ok)}/{len(rs)} | {sig} | {mov} | {med_c} | "
+                     f"{med_e} | " + ", ".join(f"{h}/{len(ok)}" for h in held) + " |")
+    return "\n".join(lines)
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--seeds", type=int, default=20)
@@ -166,7 +187,7 @@ def main():
         runs.sort(key=lambda r: (ALL_SHAPES.index(r["shape"]), r["seed"]))
         with open(os.path.join(args.out, "runs.json"), "w") as f:
             json.dump(runs, f, indent=1)
-        t = table(runs, shapes)
+        t = table(runs, shapes) + "\n\n" + correction_table(runs, shapes)
         with open(os.path.join(args.out, "table.md"), "w") as f:
             f.write(t + "\n")
         print(t)
@@ -183,7 +204,7 @@ def main():
                   f"({r['wall_s']:.1f} s)", file=sys.stderr, flush=True)
     with open(os.path.join(args.out, "runs.json"), "w") as f:
         json.dump(runs, f, indent=1)
-    t = table(runs, shapes)
+    t = table(runs, shapes) + "\n\n" + correction_table(runs, shapes)
     with open(os.path.join(args.out, "table.md"), "w") as f:
         f.write(t + "\n")
     print(t)

@@ -79,6 +79,41 @@ TEST(Headline, ExactModelCoveredOnThreeSeeds) {
   }
 }
 
+// Which corrected fits are used: converged, inside the rule's ranges, and a correction no larger
+// than the leading term at the smallest size (|c| L_min^-omega <= 1).
+TEST(Headline, CorrectionRejection) {
+  std::vector<ScalingPoint> sel;
+  for (int L : {8, 12, 16})
+    for (double s : {0.1, 0.12}) sel.push_back({L, s, 0.0, 0.1});
+  const SigmaRange range{0.1, 0.12};
+  const WindowRule rule;
+  CorrectionFit cf;
+  cf.omega = 1.0;
+  cf.c = 2.0;
+  cf.c_err = 3.0;
+  cf.fit.p = {0.11, 1.6, 0.5, {0.3, -1.0, 0.1, 0.0}};
+  cf.fit.converged = true;
+  EXPECT_EQ(correction_rejection(cf, sel, range, rule), "");
+  cf.c = 7.9;  // 7.9 / 8 < 1
+  EXPECT_EQ(correction_rejection(cf, sel, range, rule), "");
+  cf.c = -8.5;  // |c| / 8 > 1
+  EXPECT_NE(correction_rejection(cf, sel, range, rule).find("L_min = 8"), std::string::npos);
+  cf.c = 20.0;
+  EXPECT_EQ(correction_rejection(cf, sel, range, rule).rfind("runaway", 0), 0u);
+  cf.omega = 0.5;  // 20 / sqrt(8) = 7.1 > 1; 2.5 / sqrt(8) = 0.88 <= 1
+  EXPECT_NE(correction_rejection(cf, sel, range, rule), "");
+  cf.c = 2.5;
+  EXPECT_EQ(correction_rejection(cf, sel, range, rule), "");
+  cf.fit.p.nu = 12.0;  // outside the rule's nu range
+  EXPECT_EQ(correction_rejection(cf, sel, range, rule).rfind("runaway", 0), 0u);
+  cf.fit.p.nu = 1.6;
+  cf.c_err = kNaN;
+  EXPECT_EQ(correction_rejection(cf, sel, range, rule), "the corrected fit did not converge");
+  cf.c_err = 3.0;
+  cf.fit.converged = false;
+  EXPECT_EQ(correction_rejection(cf, sel, range, rule), "the corrected fit did not converge");
+}
+
 // A large correction to scaling, (1 + 2/L), with small errors (2000 trials a point) and sizes
 // down to L = 4: the check fires a model warning whose corrected beta/nu is near the truth while
 // the headline's is not. (With L = 8 .. 32 alone c = 2 is not resolved even at 2000 trials:

@@ -23,8 +23,6 @@ constexpr const char* kNames[3] = {"Sigma_c", "nu", "beta/nu"};
 constexpr const char* kKeys[3] = {"sigma_c", "nu", "beta_over_nu"};
 // The 1-dof chi2 95 % point: the correction_to_scaling significance threshold.
 constexpr double kCorrectionDeltaChi2 = 3.841458820694124;
-// The largest correction |c| L_min^-omega a corrected fit may have (the leading term is 1).
-constexpr double kCorrectionMaxSize = 1.0;
 
 nlohmann::json pair_json(const std::array<double, 2>& v) {
   if (!std::isfinite(v[0]) || !std::isfinite(v[1])) return nullptr;
@@ -85,6 +83,31 @@ Uncertainty combine_uncertainty(double value, const std::vector<double>& boot, d
   u.i68 = {value - u.err, value + u.err};
   u.i95 = {value - e95, value + e95};
   return u;
+}
+
+std::string correction_rejection(const CorrectionFit& cf, const std::vector<ScalingPoint>& sel,
+                                 const SigmaRange& range, const WindowRule& rule) {
+  if (!cf.fit.converged || !std::isfinite(cf.c) || !std::isfinite(cf.c_err) || !(cf.c_err > 0.0)) {
+    return "the corrected fit did not converge";
+  }
+  if (is_runaway(cf.fit, range, rule)) {
+    return "runaway: the corrected fit's Sigma_c, nu or beta/nu is outside the window rule's "
+           "ranges";
+  }
+  // A correction must stay smaller than the leading term at every fitted size. Beyond it the fit
+  // has left the correction regime: for |c| -> infinity log(1 + c L^-omega) -> log|c| - omega
+  // log L, which is a0 and beta/nu shifted by omega, the degenerate direction of the 8-parameter
+  // fit, not a correction.
+  int l_min = sel.empty() ? 1 : sel[0].L;
+  for (const auto& q : sel) l_min = std::min(l_min, q.L);
+  const double size = std::abs(cf.c) * std::pow(static_cast<double>(std::max(l_min, 1)), -cf.omega);
+  if (!(size <= kCorrectionMaxSize)) {
+    return fmt::format(
+        "runaway: |c| L_min^-omega = {:.3g} > {:g} at L_min = {} (c = {:.3g}): the correction "
+        "would exceed the leading term",
+        size, kCorrectionMaxSize, l_min, cf.c);
+  }
+  return "";
 }
 
 std::string headline_rule_text(const WindowRule& r) {
@@ -291,28 +314,7 @@ nlohmann::json headline_json(const HeadlineInputs& in, std::vector<Warning>& war
   for (std::size_t i : h.selected) sel.push_back(pts[i]);
   {
     const CorrectionFit cf = fit_scaling_correction(sel, h.fit.p, kCorrectionOmega);
-    // A correction must stay smaller than the leading term at every fitted size:
-    // |c| L_min^-omega <= kCorrectionMaxSize. Beyond it the fit has left the correction regime:
-    // for |c| -> infinity log(1 + c L^-omega) -> log|c| - omega log L, which is a0 and beta/nu
-    // shifted by omega, the degenerate direction of the 8-parameter fit, not a correction.
-    int l_min = sel.empty() ? 0 : sel[0].L;
-    for (const auto& q : sel) l_min = std::min(l_min, q.L);
-    const double size_at_l_min =
-        std::abs(cf.c) * std::pow(static_cast<double>(std::max(l_min, 1)), -cf.omega);
-    std::string why_not;
-    if (!cf.fit.converged || !std::isfinite(cf.c) || !std::isfinite(cf.c_err) ||
-        !(cf.c_err > 0.0)) {
-      why_not = "the corrected fit did not converge";
-    } else if (is_runaway(cf.fit, range, in.rule)) {
-      why_not =
-          "runaway: the corrected fit's Sigma_c, nu or beta/nu is outside the window rule's "
-          "ranges";
-    } else if (!(size_at_l_min <= kCorrectionMaxSize)) {
-      why_not = fmt::format(
-          "runaway: |c| L_min^-omega = {:.3g} > {:g} at L_min = {} (c = {:.3g}): the correction "
-          "would exceed the leading term",
-          size_at_l_min, kCorrectionMaxSize, l_min, cf.c);
-    }
+    const std::string why_not = correction_rejection(cf, sel, range, in.rule);
     const bool ok = why_not.empty();
     nlohmann::json cj = {
         {"omega", num(cf.omega)},

@@ -54,6 +54,15 @@ struct HeadlineInputs {
 // The "headline" block; appends its warnings to `warnings`.
 nlohmann::json headline_json(const HeadlineInputs& in, std::vector<Warning>& warnings);
 
+// The largest correction |c| L_min^-omega a corrected fit may have (the leading term is 1).
+inline constexpr double kCorrectionMaxSize = 1.0;
+
+// Why the headline window's correction-to-scaling fit `cf` on the points `sel` is not used ("" when
+// it is): not converged (or an error not finite), runaway by the window rule's ranges, or
+// |c| L_min^-omega > kCorrectionMaxSize (docs/analysis-json.md "correction_to_scaling").
+std::string correction_rejection(const CorrectionFit& cf, const std::vector<ScalingPoint>& sel,
+                                 const SigmaRange& range, const WindowRule& rule);
+
 // The rule in words (analysis.json "headline.rule").
 std::string headline_rule_text(const WindowRule& rule);
 

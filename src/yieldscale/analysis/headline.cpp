@@ -369,8 +369,7 @@ nlohmann::json headline_json(const HeadlineInputs& in, std::vector<Warning>& war
                                             d, p)
                                       : std::string();
         if (!moved.empty()) {
-          why += fmt::format("{}moves {} beyond the headline error", why.empty() ? "" : " and ",
-                             moved);
+          why += fmt::format("{}moves {}", why.empty() ? "" : " and ", moved);
         }
         warn(warnings, "correction_to_scaling", true,
              fmt::format(

@@ -159,9 +159,11 @@ def main():
             settings.append((key, v))
     default_id = "default"
     ids = {}
-    for key, v in settings:
-        is_default = any(TABLES[t][0] == key and TABLES[t][2] == v for t in TABLES)
-        ids[(key, v)] = default_id if is_default else f"{key}={v}"
+    for t in TABLES:
+        key, values, _ = TABLES[t]
+        for v in values:
+            is_default = any(TABLES[u][0] == key and TABLES[u][2] == v for u in TABLES)
+            ids[(key, v)] = default_id if is_default else f"{key}={v}"
     todo = sorted({ids[s] for s in settings} - set(cache), key=lambda s: s != default_id)
     if a.cached_only:
         todo = []
@@ -188,7 +190,12 @@ def main():
     lines = [f"# Robustness at {a.dim}D, L = {a.L}, Sigma = {a.sigma:g} ({a.trials} trials per row, "
              f"seed {a.seed}; `{' '.join(['validation/robustness_study.py'] + sys.argv[1:])}`)", ""]
     summary = {}
-    for t in tables:
+    # The tables asked for, and every other table with a stored row (from earlier runs), so the
+    # written table always holds everything the JSON holds.
+    shown = [t for t in TABLES if t in tables or any(
+        ids[(TABLES[t][0], v)] != default_id and ids[(TABLES[t][0], v)] in cache
+        for v in TABLES[t][1])]
+    for t in shown:
         key, values, dflt = TABLES[t]
         lines += [f"## {t}: {key}", "",
                   f"| {key} | MS / cens / failed | <gamma_ms> (MLE) | KM median | z vs default | "

@@ -79,6 +79,12 @@ TEST(CostModel, BuiltInWithoutSamplesAndEstimateCommand) {
   const auto after = test::yieldscale({"campaign", "estimate", dir / "c.toml"});
   EXPECT_NE(after.out.find("0 of 8 trials to run"), std::string::npos) << after.out;
   EXPECT_NE(after.out.find("fitted to 8 stored trials"), std::string::npos) << after.out;
+  // A dump of the same store passed with --from adds no trials: each is counted once.
+  ASSERT_EQ(
+      test::yieldscale({"campaign", "dump", dir / "c.db", "-o", dir / "c.jsonl.gz"}).exit_code, 0);
+  const auto twice =
+      test::yieldscale({"campaign", "estimate", dir / "c.toml", "--from", dir / "c.jsonl.gz"});
+  EXPECT_NE(twice.out.find("fitted to 8 stored trials"), std::string::npos) << twice.out;
   const auto bad =
       test::yieldscale({"campaign", "estimate", dir / "c.toml", "--from", dir / "c.toml"});
   EXPECT_EQ(bad.exit_code, 2) << bad.out;

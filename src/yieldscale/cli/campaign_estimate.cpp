@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <iostream>
 #include <map>
+#include <tuple>
 
 #include <fmt/format.h>
 
@@ -68,6 +69,17 @@ int estimate_command(const std::vector<std::string>& args) {
     auto s = campaign::load_cost_samples(f);
     samples.insert(samples.end(), s.begin(), s.end());
   }
+  // The same trial read twice (the campaign's own store and a dump of it, or two overlapping
+  // dumps) counts once: equal in every field is the same stored result.
+  const auto fields = [](const campaign::CostSample& c) {
+    return std::tie(c.dim, c.L, c.sigma, c.gamma, c.gamma_max, c.censored, c.particles,
+                    c.prep_steps, c.shear_steps, c.cpu_s);
+  };
+  std::sort(samples.begin(), samples.end(),
+            [&](const auto& a, const auto& b) { return fields(a) < fields(b); });
+  samples.erase(std::unique(samples.begin(), samples.end(),
+                            [&](const auto& a, const auto& b) { return fields(a) == fields(b); }),
+                samples.end());
   const campaign::CostModel model(samples, spec.base.gamma_max);
   // Per size, from the grid and the stored rows (never trial by trial: a grid may hold 1e9).
   std::map<int, std::pair<long, double>> by_L;  // pending trials, CPU seconds

@@ -34,6 +34,8 @@ check "TOML syntax error" trial "$tmp/syntax.toml"
 check "drag_scaling' = 'volume' is not allowed (allowed: one of 'uniform' 'diameter' 'mass')" trial --drag_scaling volume
 check "key 'fluid_height' = 7.5 applies only to geometry = 'riverbed'" trial --fluid_height 7.5
 check "key 'fluid_height' = 0 is not allowed (allowed: real, 0 < fluid_height" trial --geometry riverbed --fluid_height 0
+check "key 'fluid_origin' = 0.5 applies only to geometry = 'riverbed'" trial --fluid_origin 0.5
+check "key 'fluid_origin' = 6 must be below 'fluid_height' = 5" trial --geometry riverbed --fluid_origin 6
 check "unknown command 'trail' (did you mean 'trial'?)" trail
 check "cannot open snapshot '$tmp/none.extxyz'" trial --from-snapshot "$tmp/none.extxyz"
 check "option '--snapshot-every' = '-3' is not allowed" trial --snapshot-every -3

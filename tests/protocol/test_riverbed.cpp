@@ -223,6 +223,50 @@ TEST(Riverbed, OnlySigmaOverFluidHeightEntersTheMotion) {
   EXPECT_THROW(io::set_param(b, "fluid_height", -1.0, "cfg"), io::ConfigError);
 }
 
+// fluid_origin y0: the fluid is at rest at y0 above the wall centres, B v0 (y - y0)/H above it
+// and nothing below. It is not a relabelling of Sigma': the force changes by a constant per
+// grain, so the trial differs from the default one; y0 = 0 is the default to the last bit.
+TEST(Riverbed, FluidOriginShiftsTheProfilesZero) {
+  Params a = riverbed(10, 0.30), b = riverbed(10, 0.30), c = riverbed(10, 0.30);
+  io::set_param(b, "fluid_origin", 0.0, "test");
+  io::set_param(c, "fluid_origin", 0.5, "test");
+  protocol::Packing k;
+  k.dim = 2;
+  k.L = 10;
+  k.pos = {2.0, 3.0, 6.0, 8.5};
+  k.diameter = {1.0, 1.4};
+  auto sim = protocol::make_sim<2>(c, k, c.sigma);
+  const double grad = (0.30 / 5.0) / 5.0;  // v0/H, v0 = Sigma'/Gamma'
+  EXPECT_NEAR(sim.system().force[0][0], 5.0 * grad * (3.0 - 0.5), 1e-15);
+  EXPECT_NEAR(sim.system().force[1][0], 5.0 * grad * (8.5 - 0.5), 1e-15);
+  EXPECT_NEAR(sim.system().force[0][1], -1.0, 1e-15);        // gravity unchanged
+  EXPECT_NEAR(sim.system().force[1][1], -1.4 * 1.4, 1e-15);  // m ~ D^2
+  const auto body = dynamics::BodyForce::riverbed(0.30 / 5.0, 5.0, 0.5);
+  EXPECT_EQ(body.at<2>(1.0, 5.0, Vec<2>{1.0, 0.3})[0], 0.0);  // below y0: no fluid
+  EXPECT_DOUBLE_EQ(body.at<2>(1.0, 5.0, Vec<2>{1.0, 0.7})[0], 5.0 * grad * 0.2);
+  const auto ra = protocol::run_trial(a), rb = protocol::run_trial(b), rc = protocol::run_trial(c);
+  ASSERT_EQ(ra.outcome, protocol::Outcome::ms) << ra.reason;
+  ASSERT_EQ(rc.outcome, protocol::Outcome::ms) << rc.reason;
+  EXPECT_EQ(ra.strain_ms, rb.strain_ms);
+  EXPECT_EQ(ra.shear.steps, rb.shear.steps);
+  EXPECT_NE(ra.strain_ms, rc.strain_ms);
+  // Only for the riverbed, and below the fluid height.
+  Params shear;
+  io::set_param(shear, "fluid_origin", 0.5, "cfg");
+  EXPECT_THROW(io::validate(shear, "cfg"), io::ConfigError);
+  Params high = riverbed(10, 0.30);
+  io::set_param(high, "fluid_origin", 5.0, "cfg");
+  try {
+    io::validate(high, "cfg");
+    FAIL() << "no ConfigError";
+  } catch (const io::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("key 'fluid_origin' = 5 must be below 'fluid_height' = 5"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_THROW(io::set_param(b, "fluid_origin", -0.5, "cfg"), io::ConfigError);
+}
+
 TEST(Riverbed, ThreeDimensionsIsAConfigError) {
   Params p = riverbed(10, 0.1);
   p.dim = 3;

@@ -52,7 +52,7 @@ struct Riverbed {
                            const std::vector<double>& diameters, double sigma) {
     Built<2> b;
     b.system = assemble_riverbed(p, grains, diameters);
-    b.body = dynamics::BodyForce::riverbed(sigma / p.B(), p.riverbed_H());
+    b.body = dynamics::BodyForce::riverbed(sigma / p.B(), p.riverbed_H(), p.riverbed_y0());
     return b;
   }
 };

@@ -151,6 +151,10 @@ std::vector<KeySpec> make_keys() {
       real_key("fluid_height", &Params::fluid_height, 0.0, inf, true, true,
                "riverbed: height H above the wall centres where the fluid moves at v0 "
                "(force B v0 y/H) [5]; sedimented beds' surface: about 7.45 (docs/validation.md)"));
+  k.push_back(real_key("fluid_origin", &Params::fluid_origin, 0.0, inf, false, true,
+                       "riverbed: height y0 above the wall centres where the fluid is at rest "
+                       "(force B v0 (y - y0)/H, none below y0) [0]; 0.5 = the wall disks' tops "
+                       "(docs/validation.md)"));
   k.push_back(narrowed(real_key("f_tol", &Params::f_tol, 1e-12, 1.0, false, true,
                                 "MS tolerance on every net force, units p D^(d-1)"),
                        "below 1e-12 the tolerance is under the round-off of a sum of contact "
@@ -309,6 +313,16 @@ void validate(const Params& p, const std::string& where) {
         "{}: key 'fluid_height' = {} applies only to geometry = 'riverbed' (this is '{}'; the "
         "shear geometries have no fluid)",
         where, fmt_num(p.fluid_height), p.geometry));
+  if (!p.riverbed() && p.fluid_origin != Params{}.fluid_origin)
+    throw ConfigError(fmt::format(
+        "{}: key 'fluid_origin' = {} applies only to geometry = 'riverbed' (this is '{}'; the "
+        "shear geometries have no fluid)",
+        where, fmt_num(p.fluid_origin), p.geometry));
+  if (p.riverbed() && p.fluid_origin >= p.fluid_height)
+    throw ConfigError(fmt::format(
+        "{}: key 'fluid_origin' = {} must be below 'fluid_height' = {} (the fluid is at rest at "
+        "y0 and moves at v0 at H; allowed: 0 <= fluid_origin < fluid_height)",
+        where, fmt_num(p.fluid_origin), fmt_num(p.fluid_height)));
   if (p.riverbed() && p.sigma_step != 0.0)
     throw ConfigError(fmt::format(
         "{}: key 'sigma_step' = {} applies only to geometry = 'shear' (the riverbed's stress "

@@ -31,6 +31,9 @@ struct Params {
                                // 0 = the default by geometry (wall_spacing_effective)
   double fluid_height = 5.0;   // riverbed: H, the height (units D, above the wall centres)
                                // where the fluid velocity is v0 (docs/protocol.md: 5)
+  double fluid_origin = 0.0;   // riverbed: y0, the height (units D, above the wall centres)
+                               // where the fluid velocity is 0: force B v0 (y - y0)/H, none
+                               // below y0 (0: docs/protocol.md; 0.5: the wall disks' tops)
   double f_tol = 1e-5;         // MS tolerance on net forces, units p D^(d-1) (validation.md)
   double dt_frac = 0.05;       // dt = dt_frac * t_c, t_c = pi sqrt(m_eff/K), small pair
   double gamma_max = 10.0;     // censor the shear stage at this strain (riverbed: at
@@ -62,6 +65,7 @@ struct Params {
   // H = fluid_height (5 D by default). Only Sigma'/H enters the equations of motion, so a bed
   // run at (Sigma', H) is the bed at (Sigma' 5/H, 5): H relabels the Sigma' axis.
   double riverbed_H() const { return fluid_height; }
+  double riverbed_y0() const { return fluid_origin; }
   double v0() const { return sigma / B(); }
   // The bottom boundary in use: the one set, else docs/protocol.md's fixed small disks ("rough") for
   // simple shear and, for the riverbed, those disks with the paper's "no-slip condition for any

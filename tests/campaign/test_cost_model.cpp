@@ -42,7 +42,7 @@ std::vector<CostSample> samples(double gamma_max, bool censored) {
 
 TEST(CostModel, RecoversPowerLawsAndTheRate) {
   const CostModel m(samples(10.0, false), 10.0);
-  EXPECT_EQ(m.samples(2), 6);
+  EXPECT_EQ(m.samples(params(10, 0.1)), 6);
   const Params p = params(20, 0.1);
   const double n = static_cast<double>(p.n_particles());
   EXPECT_NEAR(m.prep_seconds(p), 3e-8 * n * 1000.0 * 400.0, 1e-9 * m.prep_seconds(p));
@@ -64,9 +64,41 @@ TEST(CostModel, CensoredTrialsScaleWithTheCap) {
   EXPECT_NEAR(cut.shear_seconds(p), 0.5 * full.shear_seconds(p), 1e-9 * full.shear_seconds(p));
 }
 
+// The riverbed (N = 5L) and simple shear (N = L^2) are separate models: a riverbed store's trials
+// calibrate the riverbed only, and each keeps its own built-in constants until it has samples.
+TEST(CostModel, RiverbedAndShearAreSeparateModels) {
+  std::vector<CostSample> rb;
+  for (int L : {20, 40, 80}) {
+    CostSample s;
+    s.riverbed = true;
+    s.L = L;
+    s.sigma = 0.35;
+    s.gamma = 5.0;
+    s.gamma_max = 100.0;
+    s.particles = 5L * L + L;  // grains and the wall's disks
+    s.prep_steps = 200000;     // L^0
+    s.shear_steps = 1000L * L;
+    s.cpu_s = 5e-8 * static_cast<double>(s.particles * (s.prep_steps + s.shear_steps));
+    rb.push_back(s);
+  }
+  const CostModel m(rb, 100.0), builtin;
+  Params river = params(160, 0.35);
+  river.geometry = "riverbed";
+  const double n = static_cast<double>(river.n_particles());
+  EXPECT_NEAR(m.prep_seconds(river), 5e-8 * n * 2e5, 1e-9 * m.prep_seconds(river));
+  EXPECT_NEAR(m.shear_seconds(river), 5e-8 * n * 1000.0 * 160, 1e-9 * m.shear_seconds(river));
+  EXPECT_EQ(m.samples(river), 3);
+  EXPECT_NE(m.describe(river).find("2D riverbed"), std::string::npos) << m.describe(river);
+  // Simple shear keeps the built-in model.
+  const Params shear = params(20, 0.1);
+  EXPECT_EQ(m.samples(shear), 0);
+  EXPECT_EQ(m.trial_seconds(shear), builtin.trial_seconds(shear));
+  EXPECT_EQ(builtin.samples(river), 0);
+}
+
 TEST(CostModel, BuiltInWithoutSamplesAndEstimateCommand) {
   const CostModel m;
-  EXPECT_EQ(m.samples(2), 0);
+  EXPECT_EQ(m.samples(params(10, 0.1)), 0);
   EXPECT_GT(m.trial_seconds(params(20, 0.1)), m.trial_seconds(params(10, 0.1)) * 10.0);
   const test::TempDir dir;
   test::write_file(dir / "c.toml", test::campaign_toml("[3, 4]", "[0.1, 0.3]", 2));

@@ -48,6 +48,24 @@ bool linear_fit(const std::vector<ScalingPoint>& pts, double sigma_c, double nu,
   return ok;
 }
 
+// One point's row of the analytic Jacobian of r = (y - m)/e for the seven parameters the plain
+// and the corrected models share (Sigma_c, nu, beta/nu, the cubic's four coefficients):
+// m = -b log L + P(x), x = (Sigma - Sigma_c) L^(1/nu).
+void scaling_row(const ScalingParams& p, const ScalingPoint& pt, double* row) {
+  const double lnL = std::log(static_cast<double>(pt.L));
+  const double Lp = std::exp(lnL / p.nu);
+  const double x = (pt.sigma - p.sigma_c) * Lp;
+  const double dP = p.poly[1] + x * (2.0 * p.poly[2] + x * 3.0 * p.poly[3]);
+  const double s = -1.0 / pt.e;  // dr/dm
+  row[0] = s * dP * (-Lp);
+  row[1] = s * dP * x * lnL * (-1.0 / (p.nu * p.nu));
+  row[2] = s * (-lnL);
+  row[3] = s;
+  row[4] = s * x;
+  row[5] = s * x * x;
+  row[6] = s * x * x * x;
+}
+
 }  // namespace
 
 bool make_scaling_point(int L, double sigma, const MeanSem& m, ScalingPoint& out) {
@@ -125,21 +143,7 @@ ScalingFit fit_scaling(const std::vector<ScalingPoint>& pts, const ScalingParams
   // Analytic Jacobian of r_i = (y_i - m_i)/e_i, m = -b log L + P(x), x = (Sigma - Sigma_c) L^(1/nu).
   const JacobianFn jacobian = [&](const std::vector<double>& v, std::vector<double>& J) {
     const ScalingParams p = unpack(v);
-    for (std::size_t i = 0; i < pts.size(); ++i) {
-      const double lnL = std::log(static_cast<double>(pts[i].L));
-      const double Lp = std::exp(lnL / p.nu);
-      const double x = (pts[i].sigma - p.sigma_c) * Lp;
-      const double dP = p.poly[1] + x * (2.0 * p.poly[2] + x * 3.0 * p.poly[3]);
-      const double s = -1.0 / pts[i].e;  // dr/dm
-      double* row = &J[i * kScalingParams];
-      row[0] = s * dP * (-Lp);
-      row[1] = s * dP * x * lnL * (-1.0 / (p.nu * p.nu));
-      row[2] = s * (-lnL);
-      row[3] = s;
-      row[4] = s * x;
-      row[5] = s * x * x;
-      row[6] = s * x * x * x;
-    }
+    for (std::size_t i = 0; i < pts.size(); ++i) scaling_row(p, pts[i], &J[i * kScalingParams]);
   };
   const LmResult lm = lm_fit(pts.size(), p0, residuals, 500, jacobian);
   fit.p = unpack(lm.p);
@@ -180,21 +184,11 @@ CorrectionFit fit_scaling_correction(const std::vector<ScalingPoint>& pts,
   const JacobianFn jacobian = [&](const std::vector<double>& v, std::vector<double>& J) {
     const ScalingParams p = unpack(v);
     for (std::size_t i = 0; i < pts.size(); ++i) {
-      const double lnL = std::log(static_cast<double>(pts[i].L));
-      const double Lp = std::exp(lnL / p.nu);
-      const double Lw = std::exp(-omega * lnL);
-      const double q = 1.0 + v[7] * Lw;
-      const double x = (pts[i].sigma - p.sigma_c) * Lp;
-      const double dP = p.poly[1] + x * (2.0 * p.poly[2] + x * 3.0 * p.poly[3]);
-      const double s = -1.0 / pts[i].e;  // dr/dm
       double* row = &J[i * kCorrectionParams];
-      row[0] = s * dP * (-Lp);
-      row[1] = s * dP * x * lnL * (-1.0 / (p.nu * p.nu));
-      row[2] = s * (-lnL);
-      row[3] = s;
-      row[4] = s * x;
-      row[5] = s * x * x;
-      row[6] = s * x * x * x;
+      scaling_row(p, pts[i], row);
+      const double Lw = std::exp(-omega * std::log(static_cast<double>(pts[i].L)));
+      const double q = 1.0 + v[7] * Lw;
+      const double s = -1.0 / pts[i].e;  // dr/dm
       row[7] = q > kCorrectionFloor ? s * Lw / q : 0.0;
     }
   };

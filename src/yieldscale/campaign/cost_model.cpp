@@ -53,22 +53,35 @@ CostModel::CostModel() {
   // loaded, as a campaign loads it), and the step counts' growth with L, e.g. 2D L = 10: 3.5e5
   // preparation steps, 0.7-2.7e5 shear steps from Sigma = 0.05 to 0.2; 3D L = 6: 1.8e5 and
   // 0.6-1.5e5. A store's own trials replace these as soon as it has some.
-  PerDim d2, d3;
+  PerDim d2, d3, rb;
   d2.sec_per_particle_step = 2.5e-8;
   d2.prep = {std::log(3500.0), 2.0};
   d2.shear[0.0] = {std::log(1500.0), 2.0};
   d3.sec_per_particle_step = 4e-8;
   d3.prep = {std::log(4500.0), 2.0};
   d3.shear[0.0] = {std::log(2500.0), 2.0};
-  dims_[2] = d2;
-  dims_[3] = d3;
+  // The riverbed (N = 5L, its depth fixed): the sedimentation's steps barely grow with L, and a
+  // bed's shear steps are set by how far it moves before it stops or is capped. Step counts
+  // measured with validation/campaigns/riverbed_causes/base.toml (L = 20 and 40, 50 beds per
+  // point, cap 100 D): preparation 37.5e3 / 43.6e3 steps; shear 0.96e5 / 1.92e5 at Sigma' 0.30,
+  // 1.79e5 / 5.72e5 at 0.35, 4.66e5 / 12.6e5 at 0.40. The rate is the 2D shear box's (the same
+  // kernels). Beyond L = 40 at Sigma' >= 0.35, where most beds reach the cap, the laws overstate
+  // the steps (a capped bed's steps follow the cap, not L): calibrate with --from.
+  rb.sec_per_particle_step = d2.sec_per_particle_step;
+  rb.prep = {std::log(19570.0), 0.217};
+  rb.shear[0.30] = {std::log(4820.0), 1.00};
+  rb.shear[0.35] = {std::log(1165.0), 1.68};
+  rb.shear[0.40] = {std::log(6430.0), 1.43};
+  dims_[{false, 2}] = d2;
+  dims_[{false, 3}] = d3;
+  dims_[{true, 2}] = rb;
 }
 
 CostModel::CostModel(const std::vector<CostSample>& samples, double gamma_max) : CostModel() {
-  std::map<int, std::vector<const CostSample*>> by_dim;
-  for (const auto& s : samples) by_dim[s.dim].push_back(&s);
-  for (const auto& [dim, ss] : by_dim) {
-    PerDim d = dims_.count(dim) ? dims_[dim] : PerDim{};
+  std::map<Kind, std::vector<const CostSample*>> by_kind;
+  for (const auto& s : samples) by_kind[{s.riverbed, s.dim}].push_back(&s);
+  for (const auto& [kind, ss] : by_kind) {
+    PerDim d = dims_.count(kind) ? dims_[kind] : PerDim{};
     double cpu = 0.0, work = 0.0;  // seconds and particle-steps of the samples
     std::map<int, std::pair<double, long>> prep;
     std::map<double, std::map<int, std::pair<double, long>>> shear;
@@ -96,24 +109,24 @@ CostModel::CostModel(const std::vector<CostSample>& samples, double gamma_max) :
     d.shear.clear();
     for (const auto& [sigma, by_L] : shear) d.shear[sigma] = fit(by_L);
     d.n = static_cast<long>(ss.size());
-    dims_[dim] = d;
+    dims_[kind] = d;
   }
 }
 
-const CostModel::PerDim& CostModel::at(int dim) const {
-  const auto it = dims_.find(dim);
+const CostModel::PerDim& CostModel::at(const Kind& k) const {
+  const auto it = dims_.find(k);
   return it != dims_.end() ? it->second : dims_.begin()->second;
 }
 
 double CostModel::particles(const Params& p) const { return static_cast<double>(p.n_particles()); }
 
 double CostModel::prep_seconds(const Params& p) const {
-  const PerDim& d = at(p.dim);
+  const PerDim& d = at(kind(p));
   return d.sec_per_particle_step * particles(p) * d.prep.at(p.L);
 }
 
 double CostModel::shear_seconds(const Params& p) const {
-  const PerDim& d = at(p.dim);
+  const PerDim& d = at(kind(p));
   return d.sec_per_particle_step * particles(p) * interpolate(d.shear, p.sigma, p.L);
 }
 
@@ -121,19 +134,19 @@ double CostModel::trial_seconds(const Params& p) const {
   return prep_seconds(p) + shear_seconds(p);
 }
 
-long CostModel::samples(int dim) const {
-  const auto it = dims_.find(dim);
+long CostModel::samples(const Params& p) const {
+  const auto it = dims_.find(kind(p));
   return it != dims_.end() ? it->second.n : 0;
 }
 
-std::string CostModel::describe(int dim) const {
-  const PerDim& d = at(dim);
+std::string CostModel::describe(const Params& p) const {
+  const PerDim& d = at(kind(p));
   std::string s = fmt::format(
-      "{}D: {:.3g} us per particle-step; preparation {:.3g} L^{:.2f} steps; "
+      "{}D{}: {:.3g} us per particle-step; preparation {:.3g} L^{:.2f} steps; "
       "shear steps",
-      dim, 1e6 * d.sec_per_particle_step, std::exp(d.prep.log_a), d.prep.exponent);
+      p.dim, p.riverbed() ? " riverbed" : "", 1e6 * d.sec_per_particle_step, std::exp(d.prep.log_a), d.prep.exponent);
   for (const auto& [sigma, law] : d.shear)
-    s += fmt::format(" {}{:.3g} L^{:.2f}", d.n ? fmt::format("[Sigma {:g}] ", sigma) : "",
+    s += fmt::format(" {}{:.3g} L^{:.2f}", d.shear.size() > 1 ? fmt::format("[Sigma {:g}] ", sigma) : "",
                      std::exp(law.log_a), law.exponent);
   s += d.n ? fmt::format(" (fitted to {} stored trials)", d.n) : " (built-in)";
   return s;
@@ -166,6 +179,7 @@ std::vector<CostSample> store_cost_samples(const Store& store) {
     s.shear_steps = st.column_int(6);
     s.cpu_s = st.column_double(7);
     s.gamma_max = gamma_max;
+    s.riverbed = q.riverbed();
     q.L = s.L;
     q.dim = s.dim;
     s.particles = q.n_particles();
@@ -199,6 +213,7 @@ std::vector<CostSample> load_cost_samples(const std::string& path) {
       if (p.contains(k)) io::set_param(q, k, p[k].get<double>(), path);
       else io::set_param(q, k, 1.0, path);  // stores made before the keys: touching lattices
     s.particles = q.n_particles();
+    s.riverbed = q.riverbed();
     out.push_back(s);
   };
   // A dump (gzip or plain JSONL) or a campaign database.

@@ -6,7 +6,9 @@
 //   steps_shear = b_d(Sigma) L^r_d(Sigma) * (censoring at gamma_max: a stored censored trial's
 //                 steps scale with gamma_max / its own gamma_max, an MS trial's are cut at
 //                 gamma_max / gamma_ms),
-// fitted to stored trials (a campaign database or dump of the same dimension and boundaries):
+// fitted to stored trials (a campaign database or dump of the same geometry, dimension and
+// boundaries; the riverbed and simple shear are separate models, as their step counts grow
+// differently with L):
 // per stored Sigma a least-squares line of log(mean steps) against log L, linear interpolation
 // in Sigma between stored values and the nearest outside them. Without calibration data the
 // model is the built-in one measured on this project's reference machine (cost_model.cpp).
@@ -20,6 +22,7 @@
 namespace ys::campaign {
 
 struct CostSample {  // one stored trial, as the model reads it
+  bool riverbed = false;
   int dim = 2, L = 10;
   double sigma = 0.1, gamma = 0.0, gamma_max = 10.0;
   bool censored = false;
@@ -45,9 +48,10 @@ class CostModel {
   double trial_seconds(const Params& p) const;
   double prep_seconds(const Params& p) const;
   double shear_seconds(const Params& p) const;
-  // Number of stored trials the model was fitted to, per dimension (0: built-in).
-  long samples(int dim) const;
-  std::string describe(int dim) const;  // one line: the fitted constants
+  // Number of stored trials the model was fitted to, for the geometry and dimension of p
+  // (0: built-in).
+  long samples(const Params& p) const;
+  std::string describe(const Params& p) const;  // one line: the fitted constants
 
  private:
   struct PerDim {
@@ -56,9 +60,11 @@ class CostModel {
     std::map<double, PowerLaw> shear;  // by Sigma (built-in: one law for every Sigma)
     long n = 0;
   };
-  const PerDim& at(int dim) const;
+  using Kind = std::pair<bool, int>;  // (riverbed, dim)
+  static Kind kind(const Params& p) { return {p.riverbed(), p.dim}; }
+  const PerDim& at(const Kind& k) const;
   double particles(const Params& p) const;
-  std::map<int, PerDim> dims_;
+  std::map<Kind, PerDim> dims_;
 };
 
 // Trials of a campaign database or dump file as cost samples.

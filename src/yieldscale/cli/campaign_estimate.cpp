@@ -72,7 +72,7 @@ int estimate_command(const std::vector<std::string>& args) {
   // The same trial read twice (the campaign's own store and a dump of it, or two overlapping
   // dumps) counts once: equal in every field is the same stored result.
   const auto fields = [](const campaign::CostSample& c) {
-    return std::tie(c.dim, c.L, c.sigma, c.gamma, c.gamma_max, c.censored, c.particles,
+    return std::tie(c.riverbed, c.dim, c.L, c.sigma, c.gamma, c.gamma_max, c.censored, c.particles,
                     c.prep_steps, c.shear_steps, c.cpu_s);
   };
   std::sort(samples.begin(), samples.end(),
@@ -114,10 +114,11 @@ int estimate_command(const std::vector<std::string>& args) {
   }
   std::cout << fmt::format("campaign estimate: {} ({}D, {} of {} trials to run)\n", spec.name,
                            spec.base.dim, pending_all, spec.total_trials());
-  std::cout << "model: " << model.describe(spec.base.dim) << "\n";
-  if (model.samples(spec.base.dim) == 0)
-    std::cout << "  (no stored trials of this dimension to calibrate with: pass --from a "
-                 "campaign database or dump of the same boundaries, or run a few trials first)\n";
+  std::cout << "model: " << model.describe(spec.base) << "\n";
+  if (model.samples(spec.base) == 0)
+    std::cout << "  (no stored trials of this geometry and dimension to calibrate with: pass "
+                 "--from a campaign database or dump of the same boundaries, or run a few trials "
+                 "first)\n";
   for (const auto& [L, v] : by_L)
     std::cout << fmt::format("  L = {:>3}: {:>9} trials  {:>10.4g} CPU-hours\n", L, v.first,
                              v.second / 3600.0);

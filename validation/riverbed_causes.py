@@ -16,7 +16,7 @@ Sigma' between its grid values, s such that <delta>_variant(Sigma') = <delta>_re
 per point (bisection) where the variant's mean lies inside the reference's range at that L. A
 variant that only rescales the applied stress (s constant) moves the critical point to
 Sigma'_c,ref / s. Writes PREFIX.md and PREFIX.json (default
-validation/results/riverbed_causes.{md,json}).
+validation/results/riverbed_causes/summary.{md,json}; the dumps beside it).
 """
 import argparse
 import gzip
@@ -64,7 +64,7 @@ def shift(ref_curve, sigma, value):
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
     ap.add_argument("dumps", nargs="+")
-    ap.add_argument("--out", default="validation/results/riverbed_causes")
+    ap.add_argument("--out", default="validation/results/riverbed_causes/summary")
     ap.add_argument("--min-trials", type=int, default=10,
                     help="points with fewer beds are left out (default 10)")
     a = ap.parse_args()

@@ -163,7 +163,11 @@ TEST(StageLimits, WallClockLimitHoldsForLargeSystems) {
   const auto k = protocol::prepare(p);
   EXPECT_EQ(k.prep.outcome, protocol::Outcome::censored);
   EXPECT_GE(k.prep.wall_s, 0.3);
-  EXPECT_LT(k.prep.wall_s, 1.0) << "after " << k.prep.steps << " steps";
+  // The check that cannot be fooled by a loaded machine: the stage stopped before one old
+  // clock interval of 1024 steps (the limit is crossed within ~100 steps on an idle core). The
+  // wall bound is loose, as in WallClockLimitCensorsWithItsReason: a step under load took 0.15 s.
+  EXPECT_LT(k.prep.steps, 1024);
+  EXPECT_LT(k.prep.wall_s, 5.0) << "after " << k.prep.steps << " steps";
 }
 
 }  // namespace

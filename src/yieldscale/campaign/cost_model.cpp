@@ -144,9 +144,11 @@ std::string CostModel::describe(const Params& p) const {
   std::string s = fmt::format(
       "{}D{}: {:.3g} us per particle-step; preparation {:.3g} L^{:.2f} steps; "
       "shear steps",
-      p.dim, p.riverbed() ? " riverbed" : "", 1e6 * d.sec_per_particle_step, std::exp(d.prep.log_a), d.prep.exponent);
+      p.dim, p.riverbed() ? " riverbed" : "", 1e6 * d.sec_per_particle_step, std::exp(d.prep.log_a),
+      d.prep.exponent);
   for (const auto& [sigma, law] : d.shear)
-    s += fmt::format(" {}{:.3g} L^{:.2f}", d.shear.size() > 1 ? fmt::format("[Sigma {:g}] ", sigma) : "",
+    s += fmt::format(" {}{:.3g} L^{:.2f}",
+                     d.shear.size() > 1 ? fmt::format("[Sigma {:g}] ", sigma) : "",
                      std::exp(law.log_a), law.exponent);
   s += d.n ? fmt::format(" (fitted to {} stored trials)", d.n) : " (built-in)";
   return s;

@@ -27,8 +27,9 @@ struct BodyForce {
   template <int D>
   Vec<D> at(double m, double b, const Vec<D>& x) const {
     Vec<D> f{};
-    f[0] = origin == 0.0 ? b * gradient * x[1]
-                         : x[1] > origin ? b * gradient * (x[1] - origin) : 0.0;
+    f[0] = origin == 0.0   ? b * gradient * x[1]
+           : x[1] > origin ? b * gradient * (x[1] - origin)
+                           : 0.0;
     f[1] = -m * gravity;
     return f;
   }

@@ -57,7 +57,7 @@ class CostModel {
   struct PerDim {
     double sec_per_particle_step = 2e-8;
     PowerLaw prep;
-    std::map<double, PowerLaw> shear;  // by Sigma (built-in: one law for every Sigma)
+    std::map<double, PowerLaw> shear;  // by Sigma (built-in: one law, the riverbed three)
     long n = 0;
   };
   using Kind = std::pair<bool, int>;  // (riverbed, dim)

@@ -25,6 +25,16 @@ Params riverbed(int L, double sigma) {
   return p;
 }
 
+// Two grains out of contact in an L = 10 bed: a small one at (2, 3), a large one at (6, 8.5).
+protocol::Packing two_lone_grains() {
+  protocol::Packing k;
+  k.dim = 2;
+  k.L = 10;
+  k.pos = {2.0, 3.0, 6.0, 8.5};
+  k.diameter = {1.0, 1.4};
+  return k;
+}
+
 // Every grain touches another particle (grain or wall), periodic in x.
 void expect_all_in_contact(const System<2>& s) {
   for (std::size_t i = 0; i < s.n_grains; ++i) {
@@ -97,11 +107,7 @@ TEST(Riverbed, FluidForceAtRestIsBv0yOverH) {
   }
   // In the engine: lone grains out of contact carry exactly the body force as their net force.
   Params p = riverbed(10, 0.5);
-  protocol::Packing k;
-  k.dim = 2;
-  k.L = 10;
-  k.pos = {2.0, 3.0, 6.0, 8.5};
-  k.diameter = {1.0, 1.4};
+  const protocol::Packing k = two_lone_grains();
   auto sim = protocol::make_sim<2>(p, k, p.sigma);
   const auto& s = sim.system();
   const double v0 = p.sigma / p.Gamma;
@@ -230,11 +236,7 @@ TEST(Riverbed, FluidOriginShiftsTheProfilesZero) {
   Params a = riverbed(10, 0.30), b = riverbed(10, 0.30), c = riverbed(10, 0.30);
   io::set_param(b, "fluid_origin", 0.0, "test");
   io::set_param(c, "fluid_origin", 0.5, "test");
-  protocol::Packing k;
-  k.dim = 2;
-  k.L = 10;
-  k.pos = {2.0, 3.0, 6.0, 8.5};
-  k.diameter = {1.0, 1.4};
+  const protocol::Packing k = two_lone_grains();
   auto sim = protocol::make_sim<2>(c, k, c.sigma);
   const double grad = (0.30 / 5.0) / 5.0;  // v0/H, v0 = Sigma'/Gamma'
   EXPECT_NEAR(sim.system().force[0][0], 5.0 * grad * (3.0 - 0.5), 1e-15);

@@ -27,6 +27,55 @@ TEST(EnsembleStats, MleFormula) {
   EXPECT_TRUE(std::isnan(exponential_mle({10}, {true}).mean));
 }
 
+TEST(EnsembleStats, RobustMleErrorFormula) {
+  // mean 11.5; residuals 1 - 11.5, 2 - 11.5, 10, 10: sum of squares 400.5, / n_ms^2 = 4,
+  // times N/(N-1) = 4/3: variance 133.5.
+  const MeanSem m = exponential_mle_robust({1, 2, 10, 10}, {false, false, true, true});
+  EXPECT_DOUBLE_EQ(m.mean, 11.5);
+  EXPECT_NEAR(m.sem, std::sqrt(133.5), 1e-12);
+  EXPECT_EQ(m.n, 2);
+  EXPECT_TRUE(std::isnan(exponential_mle_robust({10}, {true}).mean));
+  EXPECT_TRUE(std::isnan(exponential_mle_robust({3}, {false}).sem));
+  // Nothing censored: the paper's e_i, the sample standard deviation over sqrt(N).
+  const std::vector<double> g{0.3, 1.7, 0.05, 2.4, 0.9};
+  EXPECT_NEAR(exponential_mle_robust(g, std::vector<bool>(g.size(), false)).sem, mean_sem(g).sem,
+              1e-15);
+}
+
+// The robust error follows the spread of the values, the Fisher error mean/sqrt(n_ms) does not:
+// for exponential values they agree; for a peaked (sum of 4 exponentials, CV 1/2) and a broad
+// (mixture, CV > 1) distribution the robust one matches the sample sd/sqrt(N) and the Fisher one
+// is off by the CV.
+TEST(EnsembleStats, RobustMleErrorTracksTheSpreadNotTheModel) {
+  Rng rng(11);
+  const int n = 4000;
+  std::vector<double> expo(n), peaked(n), broad(n);
+  for (int i = 0; i < n; ++i) {
+    expo[i] = rng.exponential(1.0);
+    double s = 0.0;
+    for (int k = 0; k < 4; ++k) s += rng.exponential(0.25);
+    peaked[i] = s;
+    broad[i] = i % 10 == 0 ? rng.exponential(5.0) : rng.exponential(0.5);
+  }
+  const std::vector<bool> none(n, false);
+  for (const auto* g : {&expo, &peaked, &broad}) {
+    const MeanSem robust = exponential_mle_robust(*g, none);
+    const MeanSem fisher = exponential_mle(*g, none);
+    const MeanSem plain = mean_sem(*g);
+    EXPECT_NEAR(robust.sem, plain.sem, 1e-12);
+    EXPECT_DOUBLE_EQ(robust.mean, fisher.mean);
+  }
+  const double ratio_expo =
+      exponential_mle_robust(expo, none).sem / exponential_mle(expo, none).sem;
+  const double ratio_peaked =
+      exponential_mle_robust(peaked, none).sem / exponential_mle(peaked, none).sem;
+  const double ratio_broad =
+      exponential_mle_robust(broad, none).sem / exponential_mle(broad, none).sem;
+  EXPECT_NEAR(ratio_expo, 1.0, 0.06);
+  EXPECT_NEAR(ratio_peaked, 0.5, 0.04);  // CV of a sum of 4 exponentials
+  EXPECT_GT(ratio_broad, 1.6);           // mixture: mean 0.95, E[g^2] = 5.45, CV = 2.13/0.95 = 2.2
+}
+
 // Exponential samples of mean 1 censored at 2 (13.5% censored): the censored MLE recovers the
 // mean; the naive mean of min(g, 2) is biased to E[min(g, 2)] = 1 - e^-2 = 0.865.
 TEST(EnsembleStats, CensoredMleRecoversMeanNaiveIsBiasedLow) {

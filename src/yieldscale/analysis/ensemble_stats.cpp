@@ -36,6 +36,24 @@ MeanSem exponential_mle(const std::vector<double>& values, const std::vector<boo
   return r;
 }
 
+MeanSem exponential_mle_robust(const std::vector<double>& values,
+                               const std::vector<bool>& censored) {
+  MeanSem r = exponential_mle(values, censored);
+  const std::size_t N = values.size();
+  if (r.n == 0 || N < 2) {
+    r.sem = kNaN;
+    return r;
+  }
+  double ss = 0.0;
+  for (std::size_t i = 0; i < N; ++i) {
+    const double u = values[i] - (censored[i] ? 0.0 : r.mean);
+    ss += u * u;
+  }
+  const double n_ms = static_cast<double>(r.n);
+  r.sem = std::sqrt(ss / (n_ms * n_ms) * static_cast<double>(N) / static_cast<double>(N - 1));
+  return r;
+}
+
 double median(std::vector<double> values) {
   if (values.empty()) return kNaN;
   std::sort(values.begin(), values.end());

@@ -29,7 +29,7 @@ MeanSem estimate(Estimator e, const std::vector<double>& values,
                  const std::vector<bool>& censored) {
   switch (e) {
     case Estimator::mean_mle:
-      return exponential_mle(values, censored);
+      return exponential_mle_robust(values, censored);
     case Estimator::mean:
       return mean_sem(values);
     case Estimator::rmean_km: {

@@ -14,7 +14,7 @@ enum class Estimator { mean_mle, mean, rmean_km };
 Estimator parse_estimator(const std::string& name);
 std::string estimator_name(Estimator e);
 
-// mean_mle: exponential_mle; mean: mean_sem over MS and censored values (censored at their
+// mean_mle: exponential_mle_robust (the MLE with the sandwich error); mean: mean_sem over MS and censored values (censored at their
 // value); rmean_km: Kaplan-Meier restricted mean and its Greenwood-type standard error.
 MeanSem estimate(Estimator e, const std::vector<double>& values, const std::vector<bool>& censored);
 

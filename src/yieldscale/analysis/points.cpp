@@ -46,7 +46,8 @@ nlohmann::json point_json(const PointGroup& p, const AnalysisOptions& opt, std::
   int n_censored = 0;
   for (bool b : c) n_censored += b ? 1 : 0;
   const MeanSem plain = mean_sem(g);
-  const MeanSem mle = exponential_mle(g, c);
+  const MeanSem mle = exponential_mle_robust(g, c);
+  const MeanSem mle_fisher = exponential_mle(g, c);
   const KaplanMeier km = kaplan_meier(g, c);
   const GofResult gof = exponential_gof(g, c, opt.gof_resamples, seed);
 
@@ -71,6 +72,7 @@ nlohmann::json point_json(const PointGroup& p, const AnalysisOptions& opt, std::
           {"sem", num(plain.sem)},
           {"mean_mle", num(mle.mean)},
           {"sem_mle", num(mle.sem)},
+          {"sem_mle_fisher", num(mle_fisher.sem)},
           {"median_km", num(km.median)},
           {"rmean_km", num(km.rmean)},
           {"sem_rmean_km", num(km.rmean_sem)},

@@ -134,6 +134,33 @@ def scan_entry(rng, x_max, L_min):
     return entry
 
 
+def nu_profile_window(nu, n_points, width, shift, **extra):
+    """A parabola in log nu about NU * exp(shift): chi2 = chi2_min + ((log nu - log nu0)/width)^2."""
+    dof = n_points - 7
+    chi2_min = 1.1 * dof
+    chi2 = chi2_min + ((np.log(nu) - np.log(NU) - shift) / width) ** 2
+    at_ref = ((np.log(REFERENCE["shear2"]["nu"][0]) - np.log(NU) - shift) / width) ** 2
+    return {"n_points": n_points, "dof": dof, "sigma_c_range": [0.09, 0.13],
+            "chi2": chi2.tolist(), "sigma_c": [SIGMA_C] * len(nu),
+            "beta_over_nu": [BETA_OVER_NU] * len(nu), "chi2_min": chi2_min,
+            "nu_best": float(NU * np.exp(shift)), "scale": 1.1,
+            "nu_interval": [float(NU * np.exp(shift - width * 1.1 ** 0.5)),
+                            float(NU * np.exp(shift + width * 1.1 ** 0.5))],
+            "delta_at_reference_nu": float(at_ref / 1.1), **extra}
+
+
+def make_nu_profile():
+    nu = np.exp(np.linspace(np.log(0.25), np.log(8.0), 71))
+    return {"nu": nu.tolist(), "reference_nu": REFERENCE["shear2"]["nu"][0],
+            "level": "Delta chi2 / scale <= 1, scale = max(1, chi2_min/dof)",
+            "windows": [nu_profile_window(nu, 16, 0.2, 0.05,
+                                          selected_by=[{"x_max": 0.2, "L_min": 8}]),
+                        nu_profile_window(nu, 24, 0.15, -0.03,
+                                          selected_by=[{"x_max": 0.3, "L_min": 8}])],
+            "reference_window": nu_profile_window(nu, 24, 0.15, 0.0, x_max=0.3,
+                                                  sigma_c_centre=SIGMA_C)}
+
+
 def make_fss(rng):
     scan = [e for x_max in (0.1, 0.15, 0.2, 0.3) for L_min in SIZES[:3]
             if (e := scan_entry(rng, x_max, L_min))]
@@ -158,7 +185,7 @@ def make_fss(rng):
                        "interval_68": [best[k] - err, best[k] + err],
                        "interval_95": [best[k] - 1.96 * err, best[k] + 1.96 * err], "fit_err": stat}
     return {"geometry": "shear", "dim": 2, "estimator": "mean_mle", "headline": headline,
-            "scan": scan, "best": best, "summary": summary,
+            "scan": scan, "best": best, "summary": summary, "nu_profile": make_nu_profile(),
             "warnings": [{"code": "paper_values_indistinguishable", "model": False,
                           "message": "synthetic: the data do not distinguish the paper's values"}],
             "bootstrap": {"n_resamples": 200, "level": 0.68,

@@ -6,6 +6,7 @@ add_executable(test_analysis
   test_flow_profile.cpp
   test_fss_scan.cpp
   test_kaplan_meier.cpp
+  test_nu_profile.cpp
   test_scaling_fit.cpp
   test_window_rule.cpp
   test_headline.cpp

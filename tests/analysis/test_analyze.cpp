@@ -103,6 +103,18 @@ TEST(Analyze, SyntheticCampaignEndToEnd) {
   ASSERT_EQ(a.at("nu_J").size(), 1u);
   EXPECT_TRUE(a.at("nu_J")[0].at("phi_J_fitted").get<bool>());  // no "shear2" phi_J given
   EXPECT_NEAR(a.at("reference").at("shear3").at("sigma_c")[0].get<double>(), 0.109, 1e-12);
+  // The nu profile: one per distinct window, and the reference (paper's) window; the truth
+  // (nu = 1.8) and the paper's 1.84 are both inside the data's one-sigma range.
+  const auto& np = f.at("nu_profile");
+  ASSERT_FALSE(np.at("windows").empty());
+  EXPECT_EQ(np.at("windows")[0].at("chi2").size(), np.at("nu").size());
+  EXPECT_NEAR(np.at("reference_nu").get<double>(), 1.84, 1e-12);
+  const auto& rw = np.at("reference_window");
+  ASSERT_FALSE(rw.is_null());
+  EXPECT_LT(rw.at("delta_at_reference_nu").get<double>(), 1.0);
+  const auto& iv = rw.at("nu_interval");
+  EXPECT_TRUE(iv[0].is_null() || iv[0].get<double>() < t.nu);
+  EXPECT_TRUE(iv[1].is_null() || iv[1].get<double>() > t.nu);
 
   // Same input and seed: identical output.
   EXPECT_EQ(analyze(recs, opt), a);

@@ -17,6 +17,8 @@ add_library(ys_analysis STATIC
   lm_fit.cpp
   micro.cpp
   nu_j.cpp
+  nu_profile.cpp
+  nu_profile_json.cpp
   points.cpp
   scaling_fit.cpp
   reference_check.cpp

@@ -10,6 +10,7 @@
 #include "yieldscale/analysis/estimator.hpp"
 #include "yieldscale/analysis/headline.hpp"
 #include "yieldscale/analysis/json_util.hpp"
+#include "yieldscale/analysis/nu_profile.hpp"
 #include "yieldscale/analysis/reference_check.hpp"
 #include "yieldscale/analysis/window_rule.hpp"
 
@@ -117,6 +118,7 @@ nlohmann::json fss_entry(const std::string& geometry, int dim,
                         {"scan", nlohmann::json::array()},
                         {"best", nullptr},
                         {"reference_fit", nullptr},
+                        {"nu_profile", nullptr},
                         {"summary", null_summary(opt)},
                         {"warnings", nlohmann::json::array()}};
   out["bootstrap"] = {{"n_resamples", opt.bootstrap_resamples},
@@ -162,11 +164,9 @@ nlohmann::json fss_entry(const std::string& geometry, int dim,
 
   // The paper's critical values held fixed: does our data collapse with them? (widest window)
   const auto ref = reference_critical_values(geometry, dim);
-  if (ref) {
-    const double xm =
-        opt.x_max.empty() ? 0.3 : *std::max_element(opt.x_max.begin(), opt.x_max.end());
-    out["reference_fit"] = to_json(reference_check(pts, *ref, xm));
-  }
+  const double ref_x_max =
+      opt.x_max.empty() ? 0.3 : *std::max_element(opt.x_max.begin(), opt.x_max.end());
+  if (ref) out["reference_fit"] = to_json(reference_check(pts, *ref, ref_x_max));
 
   ScanOptions so;
   so.x_max = opt.x_max;
@@ -197,6 +197,7 @@ nlohmann::json fss_entry(const std::string& geometry, int dim,
     s["beta_over_nu"] = num(sum.beta_over_nu.value);
     s["beta_over_nu_err"] = num(sum.beta_over_nu.err);
   }
+  out["nu_profile"] = nu_profile_block(pts, scan, ref, ref_x_max);
   out["summary"]["n_good_fits"] = sum.n_good;
   out["summary"]["n_runaway_excluded"] = sum.n_runaway;
 

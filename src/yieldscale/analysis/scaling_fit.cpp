@@ -24,9 +24,11 @@ std::size_t n_sizes(const std::vector<ScalingPoint>& pts) {
   return sizes.size();
 }
 
+}  // namespace
+
 // Weighted linear fit of y_i against (-log L, 1, x, x^2, x^3) for fixed (Sigma_c, nu).
-bool linear_fit(const std::vector<ScalingPoint>& pts, double sigma_c, double nu, ScalingParams& out,
-                double& chi2) {
+bool fit_fixed_sigma_c_nu(const std::vector<ScalingPoint>& pts, double sigma_c, double nu,
+                          ScalingParams& out, double& chi2) {
   const std::size_t n = pts.size();
   std::vector<double> X(n * 5), y(n), w(n), c;
   for (std::size_t i = 0; i < n; ++i) {
@@ -47,6 +49,8 @@ bool linear_fit(const std::vector<ScalingPoint>& pts, double sigma_c, double nu,
   for (std::size_t k = 0; k < 4; ++k) out.poly[k] = c[k + 1];
   return ok;
 }
+
+namespace {
 
 // One point's row of the analytic Jacobian of r = (y - m)/e for the seven parameters the plain
 // and the corrected models share (Sigma_c, nu, beta/nu, the cubic's four coefficients):
@@ -115,7 +119,7 @@ ScalingParams grid_start(const std::vector<ScalingPoint>& pts, const GridOptions
       const double nu = g.nu_min * std::pow(g.nu_max / g.nu_min, j / std::max(1.0, g.n_nu - 1.0));
       ScalingParams p;
       double chi2 = 0.0;
-      if (linear_fit(pts, sc, nu, p, chi2) && chi2 < best_chi2) {
+      if (fit_fixed_sigma_c_nu(pts, sc, nu, p, chi2) && chi2 < best_chi2) {
         best_chi2 = chi2;
         best = p;
       }

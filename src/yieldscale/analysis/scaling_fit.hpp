@@ -52,6 +52,11 @@ double scaling_chi2(const std::vector<ScalingPoint>& pts, const ScalingParams& p
 // chi2/n with n = n_points - n_params; NaN when n < 1.
 double reduced_chi2(double chi2, int n_points, int n_params);
 
+// For fixed (Sigma_c, nu) the model is linear in (beta/nu, a0..a3): their weighted linear
+// least-squares solution and its chi2. False when the normal equations are singular.
+bool fit_fixed_sigma_c_nu(const std::vector<ScalingPoint>& pts, double sigma_c, double nu,
+                          ScalingParams& out, double& chi2);
+
 // Start values: for fixed (Sigma_c, nu) the model is linear in (beta/nu, a0..a3), so every grid
 // node is solved exactly by weighted linear least squares; this is the paper's cubic fit with a
 // continuous search over beta/nu. Grid: Sigma_c over [min, max] of the data's Sigma, nu

@@ -34,6 +34,14 @@ double crossing(double nu_a, double d_a, double nu_b, double d_b) {
 
 }  // namespace
 
+std::vector<double> nu_grid(const NuProfileOptions& opt) {
+  std::vector<double> grid;
+  for (int j = 0; j < opt.n_nu; ++j) {
+    grid.push_back(opt.nu_min * std::pow(opt.nu_max / opt.nu_min, j / (opt.n_nu - 1.0)));
+  }
+  return grid;
+}
+
 NuProfile nu_profile(const std::vector<ScalingPoint>& pts, const NuProfileOptions& opt) {
   NuProfile r;
   r.n_points = static_cast<int>(pts.size());
@@ -47,8 +55,7 @@ NuProfile nu_profile(const std::vector<ScalingPoint>& pts, const NuProfileOption
     r.sigma_c_hi = std::max(r.sigma_c_hi, q.sigma);
   }
   std::size_t best = 0;
-  for (int j = 0; j < opt.n_nu; ++j) {
-    const double nu = opt.nu_min * std::pow(opt.nu_max / opt.nu_min, j / (opt.n_nu - 1.0));
+  for (const double nu : nu_grid(opt)) {
     const Node n = profile_at(pts, nu, r.sigma_c_lo, r.sigma_c_hi, opt.n_sigma_c);
     r.nu.push_back(nu);
     r.chi2.push_back(n.chi2);

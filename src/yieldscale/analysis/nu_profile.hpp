@@ -26,6 +26,9 @@ struct NuProfileOptions {
   int n_sigma_c = 201;
 };
 
+// The log grid of nu the profile is computed on.
+std::vector<double> nu_grid(const NuProfileOptions& opt = {});
+
 struct NuProfile {
   std::vector<double> nu;            // the grid
   std::vector<double> chi2;          // min over Sigma_c at each nu (NaN where no fit)

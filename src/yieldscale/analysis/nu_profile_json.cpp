@@ -1,5 +1,4 @@
 #include <algorithm>
-#include <cmath>
 #include <map>
 
 #include "yieldscale/analysis/json_util.hpp"
@@ -32,11 +31,7 @@ nlohmann::json nu_profile_block(const std::vector<ScalingPoint>& pts,
                                 const std::vector<ScanEntry>& scan,
                                 const std::optional<std::array<double, 3>>& ref, double ref_x_max,
                                 const NuProfileOptions& opt) {
-  std::vector<double> grid;
-  for (int j = 0; j < opt.n_nu; ++j) {
-    grid.push_back(opt.nu_min * std::pow(opt.nu_max / opt.nu_min, j / (opt.n_nu - 1.0)));
-  }
-  nlohmann::json out = {{"nu", num_array(grid)},
+  nlohmann::json out = {{"nu", num_array(nu_grid(opt))},
                         {"reference_nu", ref ? num((*ref)[1]) : nlohmann::json(nullptr)},
                         {"level", "Delta chi2 / scale <= 1, scale = max(1, chi2_min/dof)"},
                         {"windows", nlohmann::json::array()},

@@ -4,7 +4,8 @@
 paper's statement "good scaling collapses are possible with nu from 1.2 to 2.2" (App. B) is
 made quantitative. Below the dotted line (Delta = 1) is the one-standard-deviation range of nu;
 the grey band is the paper's nu +- its uncertainty; the black dashed curve is the paper's
-window (its Sigma_c, the widest X_max, every size).
+window (its Sigma_c, the widest X_max, every size). A label "Sigma_c at lower/upper edge" says
+that at the minimum the profiled Sigma_c is pinned to the edge of the window's Sigma range.
 """
 import numpy as np
 
@@ -22,9 +23,15 @@ def delta(w):
     return (chi2 - w["chi2_min"]) / w["scale"]
 
 
-def label(w):
+def edge_note(w, group):
+    """Where the profiled Sigma_c sits at the chi2 minimum when it is pinned to the window's edge."""
+    edge = w.get("sigma_c_at_edge")
+    return f", ${group.Sc}$ at {edge} edge" if edge else ""
+
+
+def label(w, group):
     by = ", ".join(f"{s['x_max']:g}/{s['L_min']}" for s in w.get("selected_by", []))
-    return f"$X_{{\\rm max}}/L_{{\\rm min}}$ {by} ({w['n_points']} pts)"
+    return f"$X_{{\\rm max}}/L_{{\\rm min}}$ {by} ({w['n_points']} pts{edge_note(w, group)})"
 
 
 def draw(group):
@@ -36,14 +43,15 @@ def draw(group):
     n_data = 0
     for w in prof.get("windows") or []:
         d = delta(w)
-        ax.plot(nu, np.minimum(d, Y_MAX), "-", lw=1.2, label=label(w))
+        ax.plot(nu, np.minimum(d, Y_MAX), "-", lw=1.2, label=label(w, group))
         n_data += int(np.isfinite(d).sum())
     ref_w = prof.get("reference_window")
     if ref_w:
         d = delta(ref_w)
         ax.plot(nu, np.minimum(d, Y_MAX), "k--", lw=1.5,
                 label=f"paper's window ($X\\leq{ref_w['x_max']:g}$ about "
-                      f"${group.Sc}={ref_w['sigma_c_centre']:g}$, {ref_w['n_points']} pts)")
+                      f"${group.Sc}={ref_w['sigma_c_centre']:g}$, {ref_w['n_points']} pts"
+                      f"{edge_note(ref_w, group)})")
         n_data += int(np.isfinite(d).sum())
     ref = (group.reference or {}).get("nu")
     if ref:
@@ -66,7 +74,10 @@ def draw(group):
                f"(within the window's Sigma range), beta/nu and the cubic are fitted; Delta chi^2 "
                f"is scaled by s = max(1, chi^2_min/dof). Dotted lines: Delta = 1 (one standard "
                f"deviation) and 4 (two); grey band: the paper's nu; black dashed: the paper's "
-               f"window (its Sigma_c, the widest X_max); curves are cut at {Y_MAX:g}.")
+               f"window (its Sigma_c, the widest X_max); curves are cut at {Y_MAX:g}. "
+               f"'Sigma_c at lower/upper edge': at the minimum the profiled Sigma_c is pinned to "
+               f"the edge of the window's Sigma range (the window is not centred on its own "
+               f"Sigma_c; the curve is conditional on that bound).")
     if ref and ref_w and ref_w.get("delta_at_reference_nu") is not None:
         caption += (f" At the paper's nu = {ref[0]:g} the paper's window is "
                     f"Delta = {ref_w['delta_at_reference_nu']:.2f} from its minimum.")

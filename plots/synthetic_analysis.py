@@ -146,14 +146,16 @@ def nu_profile_window(nu, n_points, width, shift, **extra):
             "nu_best": float(NU * np.exp(shift)), "scale": 1.1,
             "nu_interval": [float(NU * np.exp(shift - width * 1.1 ** 0.5)),
                             float(NU * np.exp(shift + width * 1.1 ** 0.5))],
-            "delta_at_reference_nu": float(at_ref / 1.1), **extra}
+            "sigma_c_best": SIGMA_C, "sigma_c_at_edge": extra.pop("edge", None),
+            "delta_at_reference_nu": float(at_ref / 1.1), "sigma_c_at_reference_nu": SIGMA_C,
+            "sigma_c_at_edge_at_reference_nu": None, **extra}
 
 
 def make_nu_profile():
     nu = np.exp(np.linspace(np.log(0.25), np.log(8.0), 71))
     return {"nu": nu.tolist(), "reference_nu": REFERENCE["shear2"]["nu"][0],
             "level": "Delta chi2 / scale <= 1, scale = max(1, chi2_min/dof)",
-            "windows": [nu_profile_window(nu, 16, 0.2, 0.05,
+            "windows": [nu_profile_window(nu, 16, 0.2, 0.05, edge="lower",
                                           selected_by=[{"x_max": 0.2, "L_min": 8}]),
                         nu_profile_window(nu, 24, 0.15, -0.03,
                                           selected_by=[{"x_max": 0.3, "L_min": 8}])],

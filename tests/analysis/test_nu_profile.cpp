@@ -40,8 +40,36 @@ TEST(NuProfile, ExactDataMinimumAtTheTruth) {
   EXPECT_GT(prof.nu_hi, 2.0);
   EXPECT_GT(prof.nu_lo, 1.5);
   EXPECT_LT(prof.nu_hi, 2.7);
-  EXPECT_GT(nu_profile_delta_at(pts, prof, 1.0), 25.0);
-  EXPECT_NEAR(nu_profile_delta_at(pts, prof, 2.0), 0.0, 1e-9);
+  EXPECT_GT(nu_profile_at(pts, prof, 1.0).delta, 25.0);
+  EXPECT_NEAR(nu_profile_at(pts, prof, 2.0).delta, 0.0, 1e-9);
+  // Sigma_c is found inside the window, not at an edge.
+  EXPECT_NEAR(prof.sigma_c_best, 0.11, 1e-12);
+  EXPECT_EQ(prof.sigma_c_edge, 0);
+  EXPECT_EQ(nu_profile_at(pts, prof, 2.0).sigma_c_edge, 0);
+}
+
+// A window whose points all lie above the true Sigma_c (X = 0.04-0.25): the chi2 wants Sigma_c
+// below the points, the profile keeps it inside their range, and says that it sits at the lower
+// edge (at the minimum and at the true nu).
+TEST(NuProfile, SigmaCOutsideTheWindowIsFlaggedAtTheEdge) {
+  const testing::Truth t{0.11, 2.0, 0.57};
+  const ScalingParams p = testing::truth_params(t);
+  std::vector<ScalingPoint> pts;
+  for (int L : t.sizes) {
+    for (double X : t.X) {
+      if (X < 0.0) continue;
+      const double sigma = t.sigma_c * (1.0 + X);
+      pts.push_back({L, sigma, scaling_model(p, L, sigma), 0.05});
+    }
+  }
+  const NuProfile prof = nu_profile(pts);
+  ASSERT_TRUE(prof.ok);
+  EXPECT_NEAR(prof.sigma_c_lo, 0.11 * 1.04, 1e-15);
+  EXPECT_EQ(prof.sigma_c_edge, -1);
+  EXPECT_DOUBLE_EQ(prof.sigma_c_best, prof.sigma_c_lo);
+  const NuProfileAt at = nu_profile_at(pts, prof, 2.0);
+  EXPECT_EQ(at.sigma_c_edge, -1);
+  EXPECT_DOUBLE_EQ(at.sigma_c, prof.sigma_c_lo);
 }
 
 // Exponential ensembles (200 trials a point): the one-standard-deviation range of nu covers the
@@ -54,7 +82,7 @@ TEST(NuProfile, IntervalCoversTheTruthOnNoisyData) {
     const std::vector<ScalingPoint> pts = testing::synth_points(t, seed);
     const NuProfile prof = nu_profile(pts);
     ASSERT_TRUE(prof.ok);
-    const double d = nu_profile_delta_at(pts, prof, t.nu);
+    const double d = nu_profile_at(pts, prof, t.nu).delta;
     EXPECT_LT(d, 9.0) << "seed " << seed;
     const bool lo_ok = !std::isfinite(prof.nu_lo) || prof.nu_lo <= t.nu;
     const bool hi_ok = !std::isfinite(prof.nu_hi) || prof.nu_hi >= t.nu;
@@ -70,7 +98,7 @@ TEST(NuProfile, TooFewPointsOrOneSizeIsNotOk) {
   std::vector<ScalingPoint> one;
   for (int i = 0; i < 12; ++i) one.push_back({8, 0.1 + 0.01 * i, 1.0 + 0.1 * i, 0.1});
   EXPECT_FALSE(nu_profile(one).ok);  // one size
-  EXPECT_TRUE(std::isnan(nu_profile_delta_at(one, nu_profile(one), 1.0)));
+  EXPECT_TRUE(std::isnan(nu_profile_at(one, nu_profile(one), 1.0).delta));
 }
 
 }  // namespace

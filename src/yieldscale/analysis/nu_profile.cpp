@@ -10,6 +10,7 @@ namespace {
 
 struct Node {
   double chi2 = kNaN, sigma_c = kNaN, beta_over_nu = kNaN;
+  int edge = 0;  // -1 / +1: the minimum is at the first / last Sigma_c node
 };
 
 Node profile_at(const std::vector<ScalingPoint>& pts, double nu, double lo, double hi, int n) {
@@ -20,7 +21,7 @@ Node profile_at(const std::vector<ScalingPoint>& pts, double nu, double lo, doub
     double chi2 = kNaN;
     if (!fit_fixed_sigma_c_nu(pts, sc, nu, p, chi2) || !std::isfinite(chi2)) continue;
     if (!(chi2 >= best.chi2)) {  // also when best.chi2 is NaN
-      best = {chi2, sc, p.beta_over_nu};
+      best = {chi2, sc, p.beta_over_nu, n > 1 && i == 0 ? -1 : (n > 1 && i == n - 1 ? 1 : 0)};
     }
   }
   return best;
@@ -55,6 +56,7 @@ NuProfile nu_profile(const std::vector<ScalingPoint>& pts, const NuProfileOption
     r.sigma_c_hi = std::max(r.sigma_c_hi, q.sigma);
   }
   std::size_t best = 0;
+  int best_edge = 0;
   for (const double nu : nu_grid(opt)) {
     const Node n = profile_at(pts, nu, r.sigma_c_lo, r.sigma_c_hi, opt.n_sigma_c);
     r.nu.push_back(nu);
@@ -64,11 +66,14 @@ NuProfile nu_profile(const std::vector<ScalingPoint>& pts, const NuProfileOption
     if (std::isfinite(n.chi2) && !(n.chi2 >= r.chi2_min)) {
       r.chi2_min = n.chi2;
       best = r.nu.size() - 1;
+      best_edge = n.edge;
     }
   }
   if (!std::isfinite(r.chi2_min)) return r;
   r.ok = true;
   r.nu_best = r.nu[best];
+  r.sigma_c_best = r.sigma_c[best];
+  r.sigma_c_edge = best_edge;
   r.scale = std::max(1.0, r.chi2_min / r.dof);
   auto d = [&](std::size_t k) { return (r.chi2[k] - r.chi2_min) / r.scale; };
   for (std::size_t k = best; k > 0; --k) {
@@ -86,11 +91,11 @@ NuProfile nu_profile(const std::vector<ScalingPoint>& pts, const NuProfileOption
   return r;
 }
 
-double nu_profile_delta_at(const std::vector<ScalingPoint>& pts, const NuProfile& prof, double nu,
-                           const NuProfileOptions& opt) {
-  if (!prof.ok) return kNaN;
+NuProfileAt nu_profile_at(const std::vector<ScalingPoint>& pts, const NuProfile& prof, double nu,
+                          const NuProfileOptions& opt) {
+  if (!prof.ok) return {};
   const Node n = profile_at(pts, nu, prof.sigma_c_lo, prof.sigma_c_hi, opt.n_sigma_c);
-  return std::max(0.0, (n.chi2 - prof.chi2_min) / prof.scale);
+  return {std::max(0.0, (n.chi2 - prof.chi2_min) / prof.scale), n.sigma_c, n.edge};
 }
 
 }  // namespace ys::analysis

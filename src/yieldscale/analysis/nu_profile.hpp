@@ -43,6 +43,12 @@ struct NuProfile {
   // Where Delta chi2/scale crosses 1 (log-linear interpolation); NaN when it does not cross
   // inside the grid (the range is open on that side).
   double nu_lo = kNaN, nu_hi = kNaN;
+  // The profiled Sigma_c at nu_best, and where it sits: -1 at the lower edge of the window's
+  // Sigma range, +1 at the upper, 0 inside. At an edge the window's chi2 wants Sigma_c outside
+  // its own points (the window is not centred on its Sigma_c) and the profile is conditional on
+  // that bound.
+  double sigma_c_best = kNaN;
+  int sigma_c_edge = 0;
   bool ok = false;  // dof >= 1, >= 2 sizes, a finite chi2 somewhere
 };
 
@@ -50,9 +56,15 @@ struct NuProfile {
 // [min, max] of their Sigma.
 NuProfile nu_profile(const std::vector<ScalingPoint>& pts, const NuProfileOptions& opt = {});
 
-// Delta chi2/scale at one nu (Sigma_c profiled on the same grid); NaN when !prof.ok.
-double nu_profile_delta_at(const std::vector<ScalingPoint>& pts, const NuProfile& prof, double nu,
-                           const NuProfileOptions& opt = {});
+// Delta chi2/scale at one nu (Sigma_c profiled on the same grid), with the minimising Sigma_c
+// and its edge flag as in NuProfile; delta NaN when !prof.ok.
+struct NuProfileAt {
+  double delta = kNaN;
+  double sigma_c = kNaN;
+  int sigma_c_edge = 0;
+};
+NuProfileAt nu_profile_at(const std::vector<ScalingPoint>& pts, const NuProfile& prof, double nu,
+                          const NuProfileOptions& opt = {});
 
 // The "nu_profile" block of an fss entry (nu_profile_json.cpp): the grid, and one profile per
 // distinct point set of the scan's windows with dof >= 1 (each listing the windows that selected

@@ -8,10 +8,16 @@ namespace ys::analysis {
 
 namespace {
 
+nlohmann::json edge_name(int edge) {
+  if (edge < 0) return "lower";
+  if (edge > 0) return "upper";
+  return nullptr;
+}
+
 nlohmann::json profile_json(const std::vector<ScalingPoint>& sel, const NuProfile& p,
                             const std::optional<std::array<double, 3>>& ref,
                             const NuProfileOptions& opt) {
-  const double at_ref = ref ? nu_profile_delta_at(sel, p, (*ref)[1], opt) : kNaN;
+  const NuProfileAt at_ref = ref ? nu_profile_at(sel, p, (*ref)[1], opt) : NuProfileAt{};
   return {{"n_points", p.n_points},
           {"dof", p.dof},
           {"sigma_c_range", {num(p.sigma_c_lo), num(p.sigma_c_hi)}},
@@ -22,7 +28,11 @@ nlohmann::json profile_json(const std::vector<ScalingPoint>& sel, const NuProfil
           {"nu_best", num(p.nu_best)},
           {"scale", num(p.scale)},
           {"nu_interval", {num(p.nu_lo), num(p.nu_hi)}},
-          {"delta_at_reference_nu", num(at_ref)}};
+          {"sigma_c_best", num(p.sigma_c_best)},
+          {"sigma_c_at_edge", edge_name(p.sigma_c_edge)},
+          {"delta_at_reference_nu", num(at_ref.delta)},
+          {"sigma_c_at_reference_nu", num(at_ref.sigma_c)},
+          {"sigma_c_at_edge_at_reference_nu", ref ? edge_name(at_ref.sigma_c_edge) : nullptr}};
 }
 
 }  // namespace

@@ -126,6 +126,7 @@ TEST(Analyze, SyntheticCampaignEndToEnd) {
   std::string line;
   std::getline(pts, line);
   EXPECT_EQ(line.rfind("geometry,dim,L,sigma,n,n_ms", 0), 0u);
+  EXPECT_NE(line.find(",sem_mle,sem_mle_fisher,"), std::string::npos);
   int rows = 0;
   while (std::getline(pts, line)) ++rows;
   EXPECT_EQ(rows, 41);

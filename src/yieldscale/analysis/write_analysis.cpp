@@ -47,8 +47,9 @@ void write_analysis(const nlohmann::json& analysis, const std::string& out_dir) 
   }
 
   const std::vector<std::string> ph{
-      "geometry", "dim", "L",        "sigma",   "n",         "n_ms",     "n_censored",  "n_failed",
-      "mean",     "sem", "mean_mle", "sem_mle", "median_km", "rmean_km", "sem_rmean_km"};
+      "geometry",       "dim",       "L",        "sigma",       "n",        "n_ms",
+      "n_censored",     "n_failed",  "mean",     "sem",         "mean_mle", "sem_mle",
+      "sem_mle_fisher", "median_km", "rmean_km", "sem_rmean_km"};
   std::vector<std::vector<std::string>> rows;
   for (const auto& p : analysis.at("points")) {
     std::vector<std::string> r;

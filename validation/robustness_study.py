@@ -14,8 +14,8 @@ Tables (each row one setting; the default setting is the reference row of every 
              restricted mean and median) and the cost; same packings as the default
   protocol   Sigma applied at once / raised in steps of 0.01 (sigma_step, the paper's
              incremental protocol); same packings
-Every row gives n, MS / censored / failed counts, the exponential MLE mean with its standard
-error, the Kaplan-Meier median, z of the MLE mean against the default row, the two-sample
+Every row gives n, MS / censored / failed counts, the exponential MLE mean with its robust
+standard error (the analysis's, sem_mle_robust; the JSON keeps the exponential Fisher error too), the Kaplan-Meier median, z of the MLE mean against the default row, the two-sample
 Kolmogorov-Smirnov p against the default row (on gamma_ms, censored values as stored, so only
 where neither row is censored it is exact), how many trials give the default's gamma_ms for the
 same trial index (within 1e-6 relative), the shear stage's inertial number (mean over trials of
@@ -43,6 +43,19 @@ TABLES = {
     "cap": ("gamma_max", [1, 3, 10], 10),
     "protocol": ("sigma_step", [0, 0.01], 0),
 }
+
+
+def sem_mle_robust(g, cens, mle):
+    """The robust (sandwich) standard error of the censored exponential MLE mean, as the analysis
+    computes it (analysis/ensemble_stats exponential_mle_robust): sum_i (g_i - d_i mean)^2 / n_ms^2
+    times N/(N-1), d_i = 1 for an MS trial. Without censoring it is the sample sd over sqrt(N),
+    the paper's e_i; the exponential (Fisher) error mean/sqrt(n_ms) is right only for exponential
+    strains."""
+    n_ms = sum(1 for c in cens if not c)
+    if n_ms == 0 or len(g) < 2:
+        return float("nan")
+    ss = sum((x - (0.0 if c else mle)) ** 2 for x, c in zip(g, cens))
+    return math.sqrt(ss / n_ms ** 2 * len(g) / (len(g) - 1))
 
 
 def run_one(ys, base, key, value, trial):
@@ -113,7 +126,8 @@ def summarize(rows):
     med, rmean = km(g, cens) if g else (float("nan"), float("nan"))
     return {"n": len(rows), "n_ms": n_ms, "n_censored": sum(cens),
             "n_failed": len(rows) - len(ok), "mean_mle": mle,
-            "sem_mle": mle / math.sqrt(n_ms) if n_ms else float("nan"),
+            "sem_mle": sem_mle_robust(g, cens, mle),
+            "sem_mle_fisher": mle / math.sqrt(n_ms) if n_ms else float("nan"),
             "km_median": med, "km_rmean": rmean,
             "mean_inertial": sum(r["mean_inertial"] for r in ok) / max(len(ok), 1),
             "max_inertial": max((r["max_inertial"] for r in ok), default=float("nan")),

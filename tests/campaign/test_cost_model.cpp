@@ -1,5 +1,6 @@
 // The cost model (campaign/cost_model.hpp) recovers known power laws from samples, rescales
-// censored trials to the campaign's gamma_max, interpolates in Sigma, and `campaign estimate`
+// censored trials to the campaign's gamma_max, interpolates in Sigma, uses the measured mean
+// steps where a point has enough trials, and `campaign estimate`
 // prints a prediction that follows it.
 #include <gtest/gtest.h>
 
@@ -94,6 +95,45 @@ TEST(CostModel, RiverbedAndShearAreSeparateModels) {
   EXPECT_EQ(m.samples(shear), 0);
   EXPECT_EQ(m.trial_seconds(shear), builtin.trial_seconds(shear));
   EXPECT_EQ(builtin.samples(river), 0);
+}
+
+// Where a (Sigma, L) point has kMinMeasured or more stored trials, their mean steps are the
+// prediction there (above Sigma_c the largest size grows faster than the power law fitted over
+// all sizes); with fewer, and at sizes not run, the law.
+TEST(CostModel, MeasuredPointsOverrideThePowerLaw) {
+  auto make = [](int n_at_8) {
+    std::vector<CostSample> out;
+    for (int L : {4, 6, 8})
+      for (int i = 0; i < (L == 8 ? n_at_8 : 6); ++i) {
+        CostSample s;
+        s.dim = 2;
+        s.L = L;
+        s.sigma = 0.2;
+        s.gamma = 0.5;
+        s.particles = params(L, 0.2).n_particles();
+        s.prep_steps = 1000L * L * L;
+        // 100 L^3 at L = 4, 6; twice that at L = 8 (the upper branch taking off).
+        s.shear_steps = (L == 8 ? 200L : 100L) * L * L * L;
+        s.cpu_s = 3e-8 * static_cast<double>(s.particles * (s.prep_steps + s.shear_steps));
+        out.push_back(s);
+      }
+    return out;
+  };
+  const Params p8 = params(8, 0.2), p12 = params(12, 0.2);
+  const double c = 3e-8 * static_cast<double>(p8.n_particles());
+  const CostModel m(make(kMinMeasured), 10.0);
+  EXPECT_NEAR(m.shear_seconds(p8), c * 200.0 * 512.0, 1e-9 * m.shear_seconds(p8));
+  EXPECT_NEAR(m.prep_seconds(p8), c * 1000.0 * 64.0, 1e-9 * m.prep_seconds(p8));
+  EXPECT_NE(m.describe(p8).find("measured mean steps"), std::string::npos) << m.describe(p8);
+  // Fewer trials at L = 8: the law fitted over L = 4, 6, 8 (its L = 8 value below the
+  // measured mean, above the L = 4-6 law's 100 L^3).
+  const CostModel few(make(kMinMeasured - 1), 10.0);
+  EXPECT_LT(few.shear_seconds(p8), 0.9 * c * 200.0 * 512.0);
+  EXPECT_GT(few.shear_seconds(p8), 1.1 * c * 100.0 * 512.0);
+  // A size not run: the law (fitted to the per-size means, so the same in both models), above
+  // the L = 8 mean.
+  EXPECT_GT(m.shear_seconds(p12), m.shear_seconds(p8));
+  EXPECT_DOUBLE_EQ(m.shear_seconds(p12), few.shear_seconds(p12));
 }
 
 TEST(CostModel, BuiltInWithoutSamplesAndEstimateCommand) {

@@ -33,14 +33,35 @@ PowerLaw fit(const std::map<int, std::pair<double, long>>& by_L) {
   return p;
 }
 
-double interpolate(const std::map<double, PowerLaw>& m, double sigma, double L) {
+// The mean steps where at least kMinMeasured trials measured them.
+std::map<int, double> measured(const std::map<int, std::pair<double, long>>& by_L) {
+  std::map<int, double> out;
+  for (const auto& [L, v] : by_L)
+    if (v.second >= kMinMeasured && v.first > 0.0) out[L] = v.first / static_cast<double>(v.second);
+  return out;
+}
+
+// The steps at one stored Sigma: measured at this L, else the law.
+double steps_at(const PowerLaw& law, const std::map<int, double>* meas, int L) {
+  if (meas) {
+    if (const auto it = meas->find(L); it != meas->end()) return it->second;
+  }
+  return law.at(L);
+}
+
+double interpolate(const std::map<double, PowerLaw>& m,
+                   const std::map<double, std::map<int, double>>& meas, double sigma, int L) {
   if (m.empty()) return 0.0;
+  auto at = [&](std::map<double, PowerLaw>::const_iterator it) {
+    const auto mi = meas.find(it->first);
+    return steps_at(it->second, mi != meas.end() ? &mi->second : nullptr, L);
+  };
   auto hi = m.lower_bound(sigma);
-  if (hi == m.end()) return std::prev(hi)->second.at(L);
-  if (hi == m.begin() || hi->first == sigma) return hi->second.at(L);
+  if (hi == m.end()) return at(std::prev(hi));
+  if (hi == m.begin() || hi->first == sigma) return at(hi);
   const auto lo = std::prev(hi);
   const double w = (sigma - lo->first) / (hi->first - lo->first);
-  return (1 - w) * lo->second.at(L) + w * hi->second.at(L);
+  return (1 - w) * at(lo) + w * at(hi);
 }
 
 }  // namespace
@@ -106,8 +127,13 @@ CostModel::CostModel(const std::vector<CostSample>& samples, double gamma_max) :
     // miss the slow tail of a loaded machine).
     if (work > 0.0) d.sec_per_particle_step = cpu / work;
     d.prep = fit(prep);
+    d.prep_measured = measured(prep);
     d.shear.clear();
-    for (const auto& [sigma, by_L] : shear) d.shear[sigma] = fit(by_L);
+    d.shear_measured.clear();
+    for (const auto& [sigma, by_L] : shear) {
+      d.shear[sigma] = fit(by_L);
+      d.shear_measured[sigma] = measured(by_L);
+    }
     d.n = static_cast<long>(ss.size());
     dims_[kind] = d;
   }
@@ -122,12 +148,13 @@ double CostModel::particles(const Params& p) const { return static_cast<double>(
 
 double CostModel::prep_seconds(const Params& p) const {
   const PerDim& d = at(kind(p));
-  return d.sec_per_particle_step * particles(p) * d.prep.at(p.L);
+  return d.sec_per_particle_step * particles(p) * steps_at(d.prep, &d.prep_measured, p.L);
 }
 
 double CostModel::shear_seconds(const Params& p) const {
   const PerDim& d = at(kind(p));
-  return d.sec_per_particle_step * particles(p) * interpolate(d.shear, p.sigma, p.L);
+  return d.sec_per_particle_step * particles(p) *
+         interpolate(d.shear, d.shear_measured, p.sigma, p.L);
 }
 
 double CostModel::trial_seconds(const Params& p) const {
@@ -150,6 +177,11 @@ std::string CostModel::describe(const Params& p) const {
     s += fmt::format(" {}{:.3g} L^{:.2f}",
                      d.shear.size() > 1 ? fmt::format("[Sigma {:g}] ", sigma) : "",
                      std::exp(law.log_a), law.exponent);
+  long n_meas = 0;
+  for (const auto& [sigma, by_L] : d.shear_measured) n_meas += static_cast<long>(by_L.size());
+  if (n_meas)
+    s += fmt::format("; the measured mean steps at the {} (Sigma, L) points with >= {} trials",
+                     n_meas, kMinMeasured);
   s += d.n ? fmt::format(" (fitted to {} stored trials)", d.n) : " (built-in)";
   return s;
 }

@@ -10,8 +10,13 @@
 // boundaries; the riverbed and simple shear are separate models, as their step counts grow
 // differently with L):
 // per stored Sigma a least-squares line of log(mean steps) against log L, linear interpolation
-// in Sigma between stored values and the nearest outside them. Without calibration data the
-// model is the built-in one measured on this project's reference machine (cost_model.cpp).
+// in Sigma between stored values and the nearest outside them. Where a (Sigma, L) point (or,
+// for the preparation, a size) has at least kMinMeasured stored trials, their mean steps are
+// used instead of the line: above Sigma_c the steps grow faster than a power law (the largest
+// stored size sat 1.6x above the line fitted over L = 4-8 in 3D at Sigma = 0.2), and a campaign
+// resumed at a size it has begun should be predicted from what that size measured. The line is
+// for sizes not run yet. Without calibration data the model is the built-in one measured on
+// this project's reference machine (cost_model.cpp).
 #pragma once
 #include <map>
 #include <string>
@@ -29,6 +34,9 @@ struct CostSample {  // one stored trial, as the model reads it
   long particles = 0, prep_steps = 0, shear_steps = 0;
   double cpu_s = 0.0;  // the trial's wall time on one thread
 };
+
+// Stored trials a (Sigma, L) point needs before its own mean steps replace the power law.
+inline constexpr long kMinMeasured = 5;
 
 struct PowerLaw {
   double log_a = 0.0, exponent = 2.0;
@@ -58,6 +66,9 @@ class CostModel {
     double sec_per_particle_step = 2e-8;
     PowerLaw prep;
     std::map<double, PowerLaw> shear;  // by Sigma (built-in: one law, the riverbed three)
+    // Mean steps where measured (>= kMinMeasured trials): preparation by L, shear by (Sigma, L).
+    std::map<int, double> prep_measured;
+    std::map<double, std::map<int, double>> shear_measured;
     long n = 0;
   };
   using Kind = std::pair<bool, int>;  // (riverbed, dim)

@@ -18,6 +18,8 @@ import sys
 import time
 from concurrent.futures import ThreadPoolExecutor
 
+from mle_errors import sem_mle_fisher, sem_mle_robust
+
 
 def run_one(ys, dim, L, sigma, trial, f_tol, dt_frac, seed):
     cmd = [ys, "trial", "--quiet", "--dim", str(dim), "--L", str(L), "--sigma", str(sigma),
@@ -27,19 +29,6 @@ def run_one(ys, dim, L, sigma, trial, f_tol, dt_frac, seed):
     if out.returncode not in (0, 1):
         raise RuntimeError(f"{' '.join(cmd)} failed: {out.stderr.strip()}")
     return json.loads(out.stdout)
-
-
-def sem_mle_robust(g, cens, mle):
-    """The robust (sandwich) standard error of the censored exponential MLE mean, as the analysis
-    computes it (analysis/ensemble_stats exponential_mle_robust): sum_i (g_i - d_i mean)^2 / n_ms^2
-    times N/(N-1), d_i = 1 for an MS trial. Without censoring it is the sample sd over sqrt(N),
-    the paper's e_i; the exponential (Fisher) error mean/sqrt(n_ms) is right only for exponential
-    strains."""
-    n_ms = sum(1 for c in cens if not c)
-    if n_ms == 0 or len(g) < 2:
-        return float("nan")
-    ss = sum((x - (0.0 if c else mle)) ** 2 for x, c in zip(g, cens))
-    return math.sqrt(ss / n_ms ** 2 * len(g) / (len(g) - 1))
 
 
 def summarize(results):
@@ -55,7 +44,7 @@ def summarize(results):
     mle = sum(g) / n_ms if n_ms else float("nan")  # exponential ML mean with censoring
     return {"n": n, "n_ms": n_ms, "n_censored": n_c, "n_failed": n_f, "mean": mean,
             "sem": sd / math.sqrt(n), "mean_mle": mle, "sem_mle": sem_mle_robust(g, cens, mle),
-            "sem_mle_fisher": mle / math.sqrt(max(n_ms, 1)),
+            "sem_mle_fisher": sem_mle_fisher(mle, n_ms),
             "wall_s_per_trial": sum(r["wall_s"] for r in results) / len(results),
             "steps_per_trial": sum(r["prepare"]["steps"] + r["shear"]["steps"] for r in results)
             / len(results)}

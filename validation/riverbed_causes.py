@@ -7,7 +7,8 @@ reference, base.toml) at the same (L, Sigma') points.
 
 Per point and campaign: n, censored at the cap, the exponential MLE mean <delta_ms> (sum of the
 displacements, censored ones at the cap, over the number of beds that stopped) and its standard
-error (MLE / sqrt(stopped)), and the ratio to the reference. Where two campaigns share their
+error (the analysis's robust error, validation/mle_errors.py; `sem_fisher` in the JSON is
+MLE / sqrt(stopped)), and the ratio to the reference. Where two campaigns share their
 packings (same trial, same sedimented bed), the paired column counts in how many trials the
 variant's bed moved farther.
 
@@ -23,6 +24,8 @@ import gzip
 import json
 import math
 import os
+
+from mle_errors import sem_mle_fisher, sem_mle_robust
 
 
 def load(path):
@@ -44,8 +47,10 @@ def mle(trials):
     stopped = sum(1 for _, c in vals if not c)
     total = sum(d for d, _ in vals)
     m = total / stopped if stopped else float("inf")
+    g, cens = [d for d, _ in vals], [c for _, c in vals]
     return {"n": len(vals), "censored": len(vals) - stopped, "mean": m,
-            "sem": m / math.sqrt(stopped) if stopped else float("inf")}
+            "sem": sem_mle_robust(g, cens, m) if stopped else float("inf"),
+            "sem_fisher": sem_mle_fisher(m, stopped) if stopped else float("inf")}
 
 
 def shift(ref_curve, sigma, value):

@@ -35,6 +35,8 @@ import sys
 import time
 from concurrent.futures import ThreadPoolExecutor
 
+from mle_errors import sem_mle_fisher, sem_mle_robust
+
 TABLES = {
     "dt": ("dt_frac", [0.025, 0.05, 0.1], 0.05),
     "damping": ("Gamma", [3, 5, 8], 5),
@@ -43,19 +45,6 @@ TABLES = {
     "cap": ("gamma_max", [1, 3, 10], 10),
     "protocol": ("sigma_step", [0, 0.01], 0),
 }
-
-
-def sem_mle_robust(g, cens, mle):
-    """The robust (sandwich) standard error of the censored exponential MLE mean, as the analysis
-    computes it (analysis/ensemble_stats exponential_mle_robust): sum_i (g_i - d_i mean)^2 / n_ms^2
-    times N/(N-1), d_i = 1 for an MS trial. Without censoring it is the sample sd over sqrt(N),
-    the paper's e_i; the exponential (Fisher) error mean/sqrt(n_ms) is right only for exponential
-    strains."""
-    n_ms = sum(1 for c in cens if not c)
-    if n_ms == 0 or len(g) < 2:
-        return float("nan")
-    ss = sum((x - (0.0 if c else mle)) ** 2 for x, c in zip(g, cens))
-    return math.sqrt(ss / n_ms ** 2 * len(g) / (len(g) - 1))
 
 
 def run_one(ys, base, key, value, trial):
@@ -127,7 +116,7 @@ def summarize(rows):
     return {"n": len(rows), "n_ms": n_ms, "n_censored": sum(cens),
             "n_failed": len(rows) - len(ok), "mean_mle": mle,
             "sem_mle": sem_mle_robust(g, cens, mle),
-            "sem_mle_fisher": mle / math.sqrt(n_ms) if n_ms else float("nan"),
+            "sem_mle_fisher": sem_mle_fisher(mle, n_ms),
             "km_median": med, "km_rmean": rmean,
             "mean_inertial": sum(r["mean_inertial"] for r in ok) / max(len(ok), 1),
             "max_inertial": max((r["max_inertial"] for r in ok), default=float("nan")),

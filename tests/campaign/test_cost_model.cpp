@@ -97,6 +97,29 @@ TEST(CostModel, RiverbedAndShearAreSeparateModels) {
   EXPECT_EQ(builtin.samples(river), 0);
 }
 
+// The strain to MS does not depend on the step (docs/validation.md), so the steps go as 1/dt:
+// trials stored at dt_frac 0.05 predict half the time at 0.1, and samples run at 0.1 count
+// twice their steps for a campaign at 0.05.
+TEST(CostModel, StepsScaleInverselyWithTheTimeStep) {
+  const std::vector<CostSample> at005 = samples(10.0, false);
+  const CostModel same(at005, 10.0, 0.05), coarse(at005, 10.0, 0.1);
+  for (int L : {8, 20}) {
+    const Params p = params(L, 0.15);
+    EXPECT_NEAR(coarse.trial_seconds(p), 0.5 * same.trial_seconds(p), 1e-9 * same.trial_seconds(p));
+  }
+  std::vector<CostSample> at01 = at005;
+  for (auto& c : at01) {
+    c.dt_frac = 0.1;
+    c.prep_steps /= 2;
+    c.shear_steps /= 2;
+    c.cpu_s /= 2.0;  // the same rate per step
+  }
+  const CostModel back(at01, 10.0, 0.05);
+  const Params p = params(12, 0.2);
+  EXPECT_NEAR(back.shear_seconds(p), same.shear_seconds(p), 1e-6 * same.shear_seconds(p));
+  EXPECT_NEAR(back.prep_seconds(p), same.prep_seconds(p), 1e-6 * same.prep_seconds(p));
+}
+
 // Where a (Sigma, L) point has kMinMeasured or more stored trials, their mean steps are the
 // prediction there (above Sigma_c the largest size grows faster than the power law fitted over
 // all sizes); with fewer, and at sizes not run, the law.

@@ -98,7 +98,8 @@ CostModel::CostModel() {
   dims_[{true, 2}] = rb;
 }
 
-CostModel::CostModel(const std::vector<CostSample>& samples, double gamma_max) : CostModel() {
+CostModel::CostModel(const std::vector<CostSample>& samples, double gamma_max, double dt_frac)
+    : CostModel() {
   std::map<Kind, std::vector<const CostSample*>> by_kind;
   for (const auto& s : samples) by_kind[{s.riverbed, s.dim}].push_back(&s);
   for (const auto& [kind, ss] : by_kind) {
@@ -112,11 +113,12 @@ CostModel::CostModel(const std::vector<CostSample>& samples, double gamma_max) :
         cpu += s->cpu_s;
         work += steps * static_cast<double>(s->particles);
       }
-      prep[s->L].first += static_cast<double>(s->prep_steps);
+      const double dt_scale = s->dt_frac > 0.0 && dt_frac > 0.0 ? s->dt_frac / dt_frac : 1.0;
+      prep[s->L].first += static_cast<double>(s->prep_steps) * dt_scale;
       ++prep[s->L].second;
       // Shear steps at the target cap: a censored trial keeps flowing (steps ~ strain); an MS
       // trial beyond the cap would have been stopped at it.
-      double sh = static_cast<double>(s->shear_steps);
+      double sh = static_cast<double>(s->shear_steps) * dt_scale;
       if (s->censored && s->gamma_max > 0) sh *= gamma_max / s->gamma_max;
       else if (!s->censored && std::abs(s->gamma) > gamma_max) sh *= gamma_max / std::abs(s->gamma);
       auto& cell = shear[s->sigma][s->L];
@@ -199,6 +201,7 @@ std::vector<CostSample> store_cost_samples(const Store& store) {
   q.plate_spacing = config.value("plate_spacing", 1.0);
   q.wall_spacing = config.value("wall_spacing", 1.0);
   const double gamma_max = config.value("gamma_max", 10.0);
+  const double dt_frac = config.value("dt_frac", 0.05);
   Stmt st(const_cast<Store&>(store).db(),
           "SELECT dim, L, sigma, censored, gamma_ms, prep_steps, shear_steps, wall_s FROM trials "
           "WHERE status != 'failed'");
@@ -213,6 +216,7 @@ std::vector<CostSample> store_cost_samples(const Store& store) {
     s.shear_steps = st.column_int(6);
     s.cpu_s = st.column_double(7);
     s.gamma_max = gamma_max;
+    s.dt_frac = dt_frac;
     s.riverbed = q.riverbed();
     q.L = s.L;
     q.dim = s.dim;
@@ -231,6 +235,7 @@ std::vector<CostSample> load_cost_samples(const std::string& path) {
     s.L = p.at("L").get<int>();
     s.sigma = p.at("sigma").get<double>();
     s.gamma_max = p.value("gamma_max", 10.0);
+    s.dt_frac = p.value("dt_frac", 0.05);
     s.censored = r.value("censored", false);
     const nlohmann::json g = protocol::strain_ms_of(r);  // gamma_ms or delta_ms
     s.gamma = g.is_number() ? g.get<double>() : 0.0;

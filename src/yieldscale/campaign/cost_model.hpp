@@ -32,7 +32,8 @@ struct CostSample {  // one stored trial, as the model reads it
   double sigma = 0.1, gamma = 0.0, gamma_max = 10.0;
   bool censored = false;
   long particles = 0, prep_steps = 0, shear_steps = 0;
-  double cpu_s = 0.0;  // the trial's wall time on one thread
+  double cpu_s = 0.0;     // the trial's wall time on one thread
+  double dt_frac = 0.05;  // the time step it ran with (steps scale as 1/dt_frac)
 };
 
 // Stored trials a (Sigma, L) point needs before its own mean steps replace the power law.
@@ -47,9 +48,10 @@ class CostModel {
  public:
   // The built-in model (no data): measured constants of docs/campaigns.md "Planning".
   CostModel();
-  // Fitted to stored trials, for trials censored at gamma_max (each sample's shear steps are
-  // rescaled to that cap before the fit).
-  CostModel(const std::vector<CostSample>& samples, double gamma_max);
+  // Fitted to stored trials, for trials censored at gamma_max and run at dt_frac (each sample's
+  // shear steps are rescaled to that cap, and all its steps by its dt_frac / dt_frac: the
+  // strain to MS does not depend on the step, docs/validation.md, so the steps go as 1/dt).
+  CostModel(const std::vector<CostSample>& samples, double gamma_max, double dt_frac = 0.05);
 
   // Predicted CPU seconds of one trial with these parameters (including its preparation, which a
   // campaign does once per (L, trial) and shares between the Sigma values: see prep_seconds).

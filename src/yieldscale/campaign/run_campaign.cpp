@@ -64,7 +64,8 @@ std::string summary_line(const RunSummary& s) {
 
 void set_predicted_cost(ProgressMeter& progress, const CampaignSpec& spec, const Store& store) {
   // Calibrated on this store's own trials (the built-in model until there are some).
-  auto model = std::make_shared<const CostModel>(store_cost_samples(store), spec.base.gamma_max);
+  auto model = std::make_shared<const CostModel>(store_cost_samples(store), spec.base.gamma_max,
+                                                 spec.base.dt_frac);
   const auto done = store.done_trials();
   double pending = 0.0;
   for (int L : spec.sizes)

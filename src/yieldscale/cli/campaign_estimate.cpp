@@ -73,14 +73,14 @@ int estimate_command(const std::vector<std::string>& args) {
   // dumps) counts once: equal in every field is the same stored result.
   const auto fields = [](const campaign::CostSample& c) {
     return std::tie(c.riverbed, c.dim, c.L, c.sigma, c.gamma, c.gamma_max, c.censored, c.particles,
-                    c.prep_steps, c.shear_steps, c.cpu_s);
+                    c.prep_steps, c.shear_steps, c.cpu_s, c.dt_frac);
   };
   std::sort(samples.begin(), samples.end(),
             [&](const auto& a, const auto& b) { return fields(a) < fields(b); });
   samples.erase(std::unique(samples.begin(), samples.end(),
                             [&](const auto& a, const auto& b) { return fields(a) == fields(b); }),
                 samples.end());
-  const campaign::CostModel model(samples, spec.base.gamma_max);
+  const campaign::CostModel model(samples, spec.base.gamma_max, spec.base.dt_frac);
   // Per size, from the grid and the stored rows (never trial by trial: a grid may hold 1e9).
   std::map<int, std::pair<long, double>> by_L;  // pending trials, CPU seconds
   double total = 0.0, longest = 0.0;

@@ -4,6 +4,7 @@
 
     validation/robustness_study.py [--ys build/yieldscale] [--dim 2] [--L 10] [--sigma 0.11]
         [--trials 100] [--jobs 2] [--tables dt,damping,stiffness,drag,cap,protocol]
+    validation/robustness_study.py --pool A.json B.json ...   (rows of several seeds together)
 
 Tables (each row one setting; the default setting is the reference row of every table):
   dt         dt_frac 0.025 / 0.05 / 0.1 (a larger step with the same ensemble halves the cost)
@@ -128,6 +129,31 @@ def fmt(x, spec=".4g"):
     return "–" if x is None or (isinstance(x, float) and math.isnan(x)) else format(x, spec)
 
 
+def pool_rows(paths):
+    """One table of the rows of several result files together (other seeds of the same point)."""
+    rows = {}
+    for path in paths:
+        for sid, res in json.load(open(path))["raw"].items():
+            rows.setdefault(sid, []).extend(res)
+    if "default" not in rows:
+        sys.exit("robustness_study: --pool: no default row in " + ", ".join(paths))
+    ref = summarize(rows["default"])
+    ref_g = [r["gamma_ms"] for r in rows["default"] if r["status"] != "failed"]
+    print(f"# Pooled: {', '.join(paths)}\n")
+    print("| setting | n | <gamma_ms> (MLE) | ratio to default | z vs default | KS p | steps/trial |")
+    print("|---|---|---|---|---|---|---|")
+    for sid in sorted(rows, key=lambda k: k != "default"):
+        s = summarize(rows[sid])
+        g = [r["gamma_ms"] for r in rows[sid] if r["status"] != "failed"]
+        z = p = float("nan")
+        if sid != "default":
+            z = (s["mean_mle"] - ref["mean_mle"]) / math.hypot(s["sem_mle"], ref["sem_mle"])
+            p = ks_p(g, ref_g)
+        print(f"| {sid} | {s['n']} | {fmt(s['mean_mle'])} ± {fmt(s['sem_mle'], '.2g')} | "
+              f"{fmt(s['mean_mle'] / ref['mean_mle'], '.3f')} | {fmt(z, '+.2f')} | {fmt(p, '.3f')} | "
+              f"{s['steps_per_trial']:.3g} |")
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
     ap.add_argument("--ys", default="build/yieldscale")
@@ -142,7 +168,13 @@ def main():
     ap.add_argument("--fresh", action="store_true")
     ap.add_argument("--cached-only", action="store_true",
                     help="run nothing: print the table of the stored rows, missing rows marked")
+    ap.add_argument("--pool", nargs="+", metavar="JSON",
+                    help="run nothing: pool the rows of these result files (e.g. the same point "
+                         "with other seeds) and print each setting against the pooled default")
     a = ap.parse_args()
+    if a.pool:
+        pool_rows(a.pool)
+        return
     tables = [t.strip() for t in a.tables.split(",") if t.strip()]
     for t in tables:
         if t not in TABLES:

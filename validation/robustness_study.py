@@ -16,7 +16,8 @@ Tables (each row one setting; the default setting is the reference row of every 
   protocol   Sigma applied at once / raised in steps of 0.01 (sigma_step, the paper's
              incremental protocol); same packings
 Every row gives n, MS / censored / failed counts, the exponential MLE mean with its robust
-standard error (the analysis's, sem_mle_robust; the JSON keeps the exponential Fisher error too), the Kaplan-Meier median, z of the MLE mean against the default row, the two-sample
+standard error (the analysis's, validation/mle_errors.py; the JSON keeps the exponential Fisher
+error too), the Kaplan-Meier median, z of the MLE mean against the default row, the two-sample
 Kolmogorov-Smirnov p against the default row (on gamma_ms, censored values as stored, so only
 where neither row is censored it is exact), how many trials give the default's gamma_ms for the
 same trial index (within 1e-6 relative), the shear stage's inertial number (mean over trials of
@@ -131,9 +132,16 @@ def fmt(x, spec=".4g"):
 
 def pool_rows(paths):
     """One table of the rows of several result files together (other seeds of the same point)."""
-    rows = {}
+    rows, point = {}, None
     for path in paths:
-        for sid, res in json.load(open(path))["raw"].items():
+        j = json.load(open(path))
+        # The same point (dim, L, Sigma) in every file; only the seed may differ.
+        b = j.get("base", [])
+        this = [v for k, v in zip(b[::2], b[1::2]) if k != "--seed"]
+        if point is not None and this != point:
+            sys.exit(f"robustness_study: --pool: {path} is another point ({' '.join(b)})")
+        point = this
+        for sid, res in j["raw"].items():
             rows.setdefault(sid, []).extend(res)
     if "default" not in rows:
         sys.exit("robustness_study: --pool: no default row in " + ", ".join(paths))

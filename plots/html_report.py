@@ -226,13 +226,28 @@ def gof_cell(p, floor):
     return f'<td class="flag">{text}</td>' if p < 0.05 else text
 
 
+def sources_table(analysis):
+    """The stores of a study analysed together (analysis.json "sources"), when there are several:
+    each with its time step, seed, trial count and sizes."""
+    sources = analysis.get("sources") or []
+    if len(sources) < 2:
+        return ""
+    rows = "".join(
+        f"<tr><td>{esc(s.get('path'))}</td><td>{esc(s.get('dt_frac'))}</td>"
+        f"<td>{esc(s.get('seed'))}</td><td>{esc(s.get('trials'))}</td>"
+        f"<td>{esc(', '.join(str(L) for L in sorted({p[1] for p in s.get('points', [])})))}</td></tr>"
+        for s in sources)
+    return ("<p>Stores analysed together (each point from one store):</p><table><tr><th>store</th>"
+            "<th>dt_frac</th><th>seed</th><th>trials</th><th>L</th></tr>" + rows + "</table>")
+
+
 def render(analysis, groups, drawn, skipped, out_dir):
     parts = [f"<!DOCTYPE html><html><head><meta charset='utf-8'><title>yieldscale report</title>"
              f"<style>{CSS}</style></head><body>",
              "<h1>yieldscale report</h1>",
              f"<p class='meta'>version: {esc(analysis.get('version'))}<br>source: "
              f"{esc(analysis.get('source'))}<br>observable: {esc(analysis.get('observable'))}</p>",
-             warnings_box(analysis, skipped)]
+             sources_table(analysis), warnings_box(analysis, skipped)]
     for group in groups:
         mine = [d for d in drawn if d["name"].endswith("_" + group.key)]
         parts += [f"<h2 id='{group.key}'>{esc(group.title)}</h2>", "<h3>Critical values</h3>",

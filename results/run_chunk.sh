@@ -2,16 +2,30 @@
 # One chunk of a reproduction campaign: run for at most SECONDS of wall time (then stop, as a job
 # time limit would), and write the compact dump that is committed.
 #   results/run_chunk.sh results/repro-2d SECONDS [JOBS]
+# The dump is one file per size (trials-L<L>.jsonl.gz, `campaign dump --size`) when the folder
+# already holds such files, else one trials.jsonl.gz: a finished size's file then stays the same
+# bytes from chunk to chunk, and each file stays small.
 set -uo pipefail
 dir=$1; secs=$2; jobs=${3:-2}
 ys=${YS:-build/yieldscale}
 name=$(basename "$dir")
 db=$dir/$name.db
-if [ ! -f "$db" ] && [ -f "$dir/trials.jsonl.gz" ]; then
-  $ys campaign import "$db" "$dir/trials.jsonl.gz" || exit 2
+shopt -s nullglob
+per_size=("$dir"/trials-L*.jsonl.gz)
+dumps=("$dir"/trials.jsonl.gz "${per_size[@]}")
+dumps=($(ls "${dumps[@]}" 2>/dev/null))
+if [ ! -f "$db" ] && [ ${#dumps[@]} -gt 0 ]; then
+  $ys campaign import "$db" "${dumps[@]}" || exit 2
 fi
 timeout --signal=INT "$secs" $ys campaign run "$dir/campaign.toml" --jobs "$jobs"
 rc=$?
 [ $rc -eq 124 ] && echo "run_chunk: stopped after $secs s (resume with the same command)" >&2
-$ys campaign dump "$db" -o "$dir/trials.jsonl.gz"
+if [ ${#per_size[@]} -gt 0 ]; then
+  # the sizes of the campaign file's `L = [...]` line
+  for L in $(sed -n 's/^L *= *\[\(.*\)\].*/\1/p' "$dir/campaign.toml" | tr ',' ' '); do
+    $ys campaign dump "$db" -o "$dir/trials-L$L.jsonl.gz" --size "$L" || true
+  done
+else
+  $ys campaign dump "$db" -o "$dir/trials.jsonl.gz"
+fi
 $ys campaign status "$db"

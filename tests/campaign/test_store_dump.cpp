@@ -38,6 +38,40 @@ TEST(StoreDump, RebuiltStoreResumesToTheUninterruptedResult) {
   EXPECT_EQ(comparable_rows(dir / "b.db"), comparable_rows(dir / "ref.db"));
 }
 
+// One dump per size (--size): together they rebuild the store; a size's file is the same bytes
+// when dumped again (so a finished size's committed file does not change from chunk to chunk).
+TEST(StoreDump, PerSizeDumpsRebuildTheStoreAndRepeatBytewise) {
+  const TempDir dir;
+  write_file(dir / "a.toml", campaign_toml("[3, 4]", "[0.1, 0.3]", 2));
+  run_ok(dir / "a.toml");
+  for (const char* L : {"3", "4"}) {
+    const RunResult d = yieldscale({"campaign", "dump", dir / "a.db", "-o",
+                                    dir / (std::string("L") + L + ".jsonl.gz"), "--size", L});
+    ASSERT_EQ(d.exit_code, 0) << d.err;
+    EXPECT_NE(d.err.find(std::string("4 trials of L = ") + L + " written"), std::string::npos)
+        << d.err;
+  }
+  const std::string first = read_file(dir / "L3.jsonl.gz");
+  ASSERT_EQ(yieldscale({"campaign", "dump", dir / "a.db", "-o", dir / "L3.jsonl.gz", "--size", "3"})
+                .exit_code,
+            0);
+  EXPECT_EQ(read_file(dir / "L3.jsonl.gz"), first);
+  const RunResult i =
+      yieldscale({"campaign", "import", dir / "b.db", dir / "L3.jsonl.gz", dir / "L4.jsonl.gz"});
+  ASSERT_EQ(i.exit_code, 0) << i.err;
+  EXPECT_EQ(comparable_rows(dir / "b.db"), comparable_rows(dir / "a.db"));
+  const RunResult none =
+      yieldscale({"campaign", "dump", dir / "a.db", "-o", dir / "L5.jsonl.gz", "--size", "5"});
+  EXPECT_EQ(none.exit_code, 2);
+  EXPECT_NE(none.err.find("has no trials of that size (it has L = 3, 4)"), std::string::npos)
+      << none.err;
+  EXPECT_TRUE(read_file(dir / "L5.jsonl.gz").empty());
+  const RunResult bad =
+      yieldscale({"campaign", "dump", dir / "a.db", "-o", dir / "x.jsonl.gz", "--size", "4x"});
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("--size '4x' is not allowed"), std::string::npos) << bad.err;
+}
+
 TEST(StoreDump, JobsOfOneCampaignMergeAndOverlapsMustAgree) {
   const TempDir dir;
   write_file(dir / "j1.toml", campaign_toml("[3]", "[0.1, 0.3]", 2));

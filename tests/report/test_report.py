@@ -105,6 +105,23 @@ class ReportTest(unittest.TestCase):
         self.assertNotIn('src="figures/', html)
         self.assertNotIn("<link", html)
 
+    def test_several_stores_are_listed_with_their_time_steps(self):
+        analysis = copy.deepcopy(self.analysis)
+        analysis["sources"] = [
+            {"path": "small.db", "trials": 400, "dt_frac": 0.05, "seed": 2018,
+             "points": [[2, 7, 0.1], [2, 10, 0.1]]},
+            {"path": "large.db", "trials": 100, "dt_frac": 0.1, "seed": 7, "points": [[2, 28, 0.1]]}]
+        write_analysis(self.root / "two_stores", analysis)
+        result = run("make_report.py", self.root / "two_stores", "-o", self.root / "two_out")
+        self.assertEqual(result.returncode, 0, result.stderr)
+        html = (self.root / "two_out" / "index.html").read_text()
+        self.assertIn("Stores analysed together", html)
+        self.assertIn("<tr><td>small.db</td><td>0.05</td><td>2018</td><td>400</td><td>7, 10</td></tr>",
+                      html)
+        self.assertIn("<tr><td>large.db</td><td>0.1</td><td>7</td><td>100</td><td>28</td></tr>", html)
+        # One store (or CSV input): no table.
+        self.assertNotIn("Stores analysed together", (self.root / "full" / "index.html").read_text())
+
     def test_headline_block(self):
         html = (self.root / "full" / "index.html").read_text()
         self.assertIn('class="headline"', html)

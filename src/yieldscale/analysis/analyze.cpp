@@ -81,6 +81,7 @@ nlohmann::json analyze(const std::vector<TrialRecord>& records, const AnalysisOp
   nlohmann::json out = {{"schema", 1},
                         {"version", version_string()},
                         {"source", opt.source},
+                        {"sources", opt.sources},
                         {"observable", observable(groups)},
                         {"points", nlohmann::json::array()},
                         {"fss", nlohmann::json::array()},

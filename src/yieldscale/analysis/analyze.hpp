@@ -12,7 +12,10 @@
 namespace ys::analysis {
 
 struct AnalysisOptions {
-  std::string source = "<memory>";     // written to "source" and used in error messages
+  std::string source = "<memory>";  // written to "source" and used in error messages
+  // Written to "sources": one entry per campaign database analysed (campaign/store_union.hpp);
+  // null for a CSV file or trials given in memory.
+  nlohmann::json sources;
   std::string estimator = "mean_mle";  // "mean_mle" | "mean" | "rmean_km"
   std::vector<double> x_max{0.1, 0.15, 0.2, 0.3};
   int min_trials = 2;  // fewer trials: warning, excluded from fits

@@ -10,6 +10,7 @@ add_library(ys_campaign STATIC
   sqlite_db.cpp
   store.cpp
   store_dump.cpp
+  store_union.cpp
   thread_runner.cpp
   trial_records.cpp
   work_plan.cpp)

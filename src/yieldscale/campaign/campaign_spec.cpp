@@ -148,7 +148,8 @@ CampaignSpec load_campaign(const std::string& path) {
   return s;
 }
 
-std::string config_difference(const nlohmann::json& stored, const nlohmann::json& requested) {
+std::string config_difference(const nlohmann::json& stored, const nlohmann::json& requested,
+                              const std::string& stored_label, const std::string& requested_label) {
   // Key-table order first, so the message names the key the user wrote (not a derived one).
   std::vector<std::string> keys = io::param_key_names();
   for (const auto* j : {&stored, &requested})
@@ -167,14 +168,13 @@ std::string config_difference(const nlohmann::json& stored, const nlohmann::json
                              io::find_param_key(k) && defaults.contains(k);
     if (added_later && b == defaults[k]) continue;
     if (added_later)
-      return fmt::format(
-          "key '{}': the database predates the key (it ran with {}{}), "
-          "the campaign file has {}",
-          k, io::find_param_key(k)->legacy ? "" : "the default ", show(defaults[k]), show(b));
+      return fmt::format("key '{}': {} predates the key (it ran with {}{}), {} has {}", k,
+                         stored_label, io::find_param_key(k)->legacy ? "" : "the default ",
+                         show(defaults[k]), requested_label, show(b));
     const nlohmann::json a = stored.contains(k) ? stored[k] : nlohmann::json();
     if (a != b)
-      return fmt::format("key '{}': the database has {}, the campaign file has {}", k, show(a),
-                         show(b));
+      return fmt::format("key '{}': {} has {}, {} has {}", k, stored_label, show(a),
+                         requested_label, show(b));
   }
   return {};
 }

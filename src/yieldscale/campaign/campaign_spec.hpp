@@ -34,7 +34,9 @@ struct CampaignSpec {
 CampaignSpec load_campaign(const std::string& path);
 
 // Names the first key whose value differs ("key 'f_tol': the database has 1e-06, the campaign
-// file has 1e-05"); empty when equal.
-std::string config_difference(const nlohmann::json& stored, const nlohmann::json& requested);
+// file has 1e-05"); empty when equal. The labels name the two sides in the message.
+std::string config_difference(const nlohmann::json& stored, const nlohmann::json& requested,
+                              const std::string& stored_label = "the database",
+                              const std::string& requested_label = "the campaign file");
 
 }  // namespace ys::campaign

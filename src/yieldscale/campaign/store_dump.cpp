@@ -104,15 +104,24 @@ TrialKey key_of(const nlohmann::json& r) {
 
 }  // namespace
 
-long dump_store(const std::string& db_path, const std::string& out_path) {
+long dump_store(const std::string& db_path, const std::string& out_path, std::optional<int> size) {
   const auto store = Store::open(db_path, true);
   if (std::filesystem::exists(out_path) &&
       std::filesystem::equivalent(std::filesystem::path(out_path), std::filesystem::path(db_path)))
     throw ConfigError(fmt::format("-o '{}' is the database itself", out_path));
   std::vector<std::string> rows;
   {
-    Stmt q(store->db(), "SELECT result FROM trials ORDER BY L, sigma, trial");
+    Stmt q(store->db(), size ? "SELECT result FROM trials WHERE L = ? ORDER BY L, sigma, trial"
+                             : "SELECT result FROM trials ORDER BY L, sigma, trial");
+    if (size) q.bind(1, static_cast<long long>(*size));
     while (q.step()) rows.push_back(q.column_text(0));
+  }
+  if (size && rows.empty()) {
+    std::string sizes;
+    Stmt q(store->db(), "SELECT DISTINCT L FROM trials ORDER BY L");
+    while (q.step()) sizes += (sizes.empty() ? "" : ", ") + std::to_string(q.column_int(0));
+    throw ConfigError(fmt::format("--size {}: {} has no trials of that size (it has L = {})", *size,
+                                  db_path, sizes.empty() ? "none" : sizes));
   }
   nlohmann::json head = {{"format", kDumpFormat},
                          {"dump_version", kDumpVersion},

@@ -7,6 +7,7 @@
 // Packings are not in it: they are deterministic from (seed, dim, L, trial) and `campaign run`
 // prepares the missing ones again, bitwise the same (the store's packings are a cache).
 #pragma once
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -19,9 +20,12 @@ struct ImportSummary {
   bool created = false;
 };
 
-// Writes every trial of db_path to out_path (".gz" suffix: gzip; else plain JSONL), through a
-// temporary file renamed into place only when complete. Returns the number of trials.
-long dump_store(const std::string& db_path, const std::string& out_path);
+// Writes every trial of db_path (only those of size L = *size when given) to out_path (".gz"
+// suffix: gzip; else plain JSONL), through a temporary file renamed into place only when
+// complete. Returns the number of trials. One file per size keeps a growing campaign's files
+// small and leaves the finished sizes' files byte-identical from chunk to chunk.
+long dump_store(const std::string& db_path, const std::string& out_path,
+                std::optional<int> size = std::nullopt);
 
 // Reads dumps into db_path: creates the database from the first dump's configuration when it
 // does not exist; otherwise (and for every further dump) the physics must be the database's

@@ -8,10 +8,11 @@
 
 namespace ys::cli {
 
-// Analyses the database (or a .csv file of trials) into out_dir (ConfigError for a missing/empty
-// input, a bad CSV row or a bad fit input; nothing is written then), then prints every warning
-// and the headline sentences on stderr.
-std::string run_analysis(const std::string& db, const std::string& out_dir,
+// Analyses the databases (several as one study, campaign/store_union.hpp; or one .csv file of
+// trials) into out_dir (ConfigError for a missing/empty input, stores that cannot be combined,
+// a bad CSV row or a bad fit input; nothing is written then), then prints every warning and the
+// headline sentences on stderr.
+std::string run_analysis(const std::vector<std::string>& inputs, const std::string& out_dir,
                          const analysis::AnalysisOptions& opt);
 // Refuses (ConfigError) an output directory whose files would overwrite the database: the
 // directory itself, its analysis files, index.html, analysis/ and its files.
@@ -26,7 +27,8 @@ std::vector<std::string> headline_sentences(const nlohmann::json& analysis);
 
 analysis::AnalysisOptions analysis_options(
     const std::vector<std::pair<std::string, std::string>>& opts);
-std::pair<std::string, std::vector<std::pair<std::string, std::string>>> parse_db_args(
+// The positional inputs (one or more) and the options of `analyze` and `report`.
+std::pair<std::vector<std::string>, std::vector<std::pair<std::string, std::string>>> parse_db_args(
     const std::vector<std::string>& args, const std::string& usage);
 std::string option_or(const std::vector<std::pair<std::string, std::string>>& opts,
                       const std::string& key, const std::string& fallback);

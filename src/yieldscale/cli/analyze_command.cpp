@@ -1,6 +1,7 @@
-// yieldscale analyze campaign.db|data.csv [-o DIR] [--estimator E] [--bootstrap N] [--seed N]:
-// ensemble statistics and scaling fits of a campaign database, or of trials in a CSV file
-// (analysis/csv_input.hpp), into DIR (analysis.json, points.csv, fss_scan.csv).
+// yieldscale analyze campaign.db [more.db ...]|data.csv [-o DIR] [--estimator E] [--bootstrap N]
+// [--seed N]: ensemble statistics and scaling fits of a campaign database (or of several, as one
+// study: campaign/store_union.hpp), or of trials in a CSV file (analysis/csv_input.hpp), into DIR
+// (analysis.json, points.csv, fss_scan.csv).
 #include <algorithm>
 #include <cctype>
 #include <cstdio>
@@ -14,6 +15,7 @@
 #include "yieldscale/analysis/analyze.hpp"
 #include "yieldscale/analysis/csv_input.hpp"
 #include "yieldscale/campaign/store.hpp"
+#include "yieldscale/campaign/store_union.hpp"
 #include "yieldscale/cli/analysis_steps.hpp"
 #include "yieldscale/cli/command_registry.hpp"
 #include "yieldscale/io/atomic_file.hpp"
@@ -106,27 +108,37 @@ void refuse_outputs_onto_db(const std::string& db, const std::string& out_dir) {
     io::refuse_output_onto_input((o / "analysis" / f).string(), {db}, "-o");
 }
 
-std::string run_analysis(const std::string& db, const std::string& out_dir,
+std::string run_analysis(const std::vector<std::string>& inputs, const std::string& out_dir,
                          const analysis::AnalysisOptions& base) {
-  if (std::filesystem::is_directory(db))
-    throw io::ConfigError(db + ": is a directory, not a campaign database file");
+  for (const auto& in : inputs) {
+    if (std::filesystem::is_directory(in))
+      throw io::ConfigError(in + ": is a directory, not a campaign database file");
+    if (is_csv(in) && inputs.size() > 1)
+      throw io::ConfigError(in + ": a CSV file is analysed on its own, not with other inputs");
+  }
+  analysis::AnalysisOptions opt = base;
   std::vector<analysis::TrialRecord> records;
-  if (is_csv(db)) {
-    if (!std::filesystem::exists(db)) throw io::ConfigError(db + ": no such CSV file");
-    refuse_outputs_onto_db(db, out_dir);
+  const std::string& first = inputs.at(0);
+  if (is_csv(first)) {
+    if (!std::filesystem::exists(first)) throw io::ConfigError(first + ": no such CSV file");
+    refuse_outputs_onto_db(first, out_dir);
     try {
-      records = analysis::read_trials_csv(db);
+      records = analysis::read_trials_csv(first);
     } catch (const analysis::CsvError& e) {
       throw io::ConfigError(e.what());
     }
+    opt.source = first;
   } else {
-    if (!std::filesystem::exists(db)) throw io::ConfigError(db + ": no such campaign database");
-    refuse_outputs_onto_db(db, out_dir);
-    records = campaign::load_trial_records(db);
-    if (records.empty()) throw io::ConfigError(db + ": the campaign database holds no trials yet");
+    opt.source.clear();
+    for (const auto& db : inputs) {
+      if (!std::filesystem::exists(db)) throw io::ConfigError(db + ": no such campaign database");
+      refuse_outputs_onto_db(db, out_dir);
+      opt.source += (opt.source.empty() ? "" : " + ") + db;
+    }
+    campaign::StoreUnion u = campaign::load_store_union(inputs);
+    records = std::move(u.records);
+    opt.sources = std::move(u.sources);
   }
-  analysis::AnalysisOptions opt = base;
-  opt.source = db;
   nlohmann::json result;
   try {
     result = analysis::analyze(records, opt);
@@ -171,9 +183,9 @@ analysis::AnalysisOptions analysis_options(
   return o;
 }
 
-std::pair<std::string, std::vector<std::pair<std::string, std::string>>> parse_db_args(
+std::pair<std::vector<std::string>, std::vector<std::pair<std::string, std::string>>> parse_db_args(
     const std::vector<std::string>& args, const std::string& usage) {
-  std::string db;
+  std::vector<std::string> inputs;
   std::vector<std::pair<std::string, std::string>> opts;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
@@ -187,15 +199,13 @@ std::pair<std::string, std::vector<std::pair<std::string, std::string>>> parse_d
       opts.emplace_back(key, args[++i]);
     } else if (a.rfind("-", 0) == 0) {
       throw io::ConfigError("unknown option '" + a + "' (usage: " + usage + ")");
-    } else if (db.empty()) {
-      db = a;
     } else {
-      throw io::ConfigError("more than one input given ('" + db + "', '" + a + "')");
+      inputs.push_back(a);
     }
   }
-  if (db.empty())
+  if (inputs.empty())
     throw io::ConfigError("no campaign database given (nor a CSV file; usage: " + usage + ")");
-  return {db, opts};
+  return {inputs, opts};
 }
 
 std::string option_or(const std::vector<std::pair<std::string, std::string>>& opts,
@@ -209,12 +219,13 @@ namespace {
 
 int analyze_command(const std::vector<std::string>& args) {
   const std::string usage =
-      "yieldscale analyze campaign.db|data.csv [-o DIR] [--estimator mean_mle|mean|rmean_km] "
-      "[--bootstrap N] [--seed N]";
-  const auto [db, opts] = parse_db_args(args, usage);
-  const std::string out = option_or(
-      opts, "output", std::filesystem::path(db).replace_extension("").string() + "_analysis");
-  run_analysis(db, out, analysis_options(opts));
+      "yieldscale analyze campaign.db [more.db ...]|data.csv [-o DIR] "
+      "[--estimator mean_mle|mean|rmean_km] [--bootstrap N] [--seed N]";
+  const auto [inputs, opts] = parse_db_args(args, usage);
+  const std::string out =
+      option_or(opts, "output",
+                std::filesystem::path(inputs[0]).replace_extension("").string() + "_analysis");
+  run_analysis(inputs, out, analysis_options(opts));
   std::cerr << "analysis written to " << out << "/analysis.json (points.csv, fss_scan.csv)\n";
   return 0;
 }

@@ -2,6 +2,7 @@
 // (campaign/run_campaign.hpp, docs/campaigns.md).
 #include <algorithm>
 #include <iostream>
+#include <optional>
 #include <thread>
 
 #include <fmt/format.h>
@@ -100,12 +101,29 @@ int export_(const std::vector<std::string>& args) {
 
 // The compact text form of a store (campaign/store_dump.hpp).
 int dump(const std::vector<std::string>& args) {
-  const KeyArgs ka = parse(args, {"output"}, {}, "dump");
+  const KeyArgs ka = parse(args, {"output", "size"}, {}, "dump");
   std::string output;
-  for (const auto& [k, v] : ka.options) output = v;
+  std::optional<int> size;
+  for (const auto& [k, v] : ka.options) {
+    if (k == "output") output = v;
+    if (k == "size") {
+      std::size_t used = 0;
+      long long L = 0;
+      try {
+        L = std::stoll(v, &used);
+      } catch (const std::exception&) {
+        used = 0;
+      }
+      if (used != v.size() || L < 2 || L > 1000000)
+        throw io::ConfigError(fmt::format(
+            "command line: --size '{}' is not allowed (allowed: integer, 2 <= L <= 1000000)", v));
+      size = static_cast<int>(L);
+    }
+  }
   if (output.empty()) throw io::ConfigError("command line: 'campaign dump' needs -o FILE.jsonl.gz");
-  const long n = campaign::dump_store(ka.config_file, output);
-  std::cerr << fmt::format("campaign dump: {} trials written to {}\n", n, output);
+  const long n = campaign::dump_store(ka.config_file, output, size);
+  std::cerr << fmt::format("campaign dump: {} trials{} written to {}\n", n,
+                           size ? fmt::format(" of L = {}", *size) : "", output);
   return 0;
 }
 

@@ -73,7 +73,7 @@ int demo_command(const std::vector<std::string>& args) {
   ro.jobs = jobs;
   campaign::run_campaign(toml, ro);
   std::cerr << "[2/3] analysis -> " << out << "/report/analysis\n";
-  run_analysis(out + "/campaign.db", out + "/report/analysis", analysis::AnalysisOptions{});
+  run_analysis({out + "/campaign.db"}, out + "/report/analysis", analysis::AnalysisOptions{});
   std::cerr << "[3/3] report -> " << out << "/report/index.html\n";
   const int rc = run_report(out + "/report/analysis", out + "/report");
   // The result, stated: the headline estimate with its interval, or why there is none.

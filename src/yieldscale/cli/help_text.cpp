@@ -35,7 +35,8 @@ const std::vector<CommandHelp>& command_help() {
       {"campaign",
        {"campaign run campaign.toml [--jobs N] [--quiet]", "campaign status campaign.toml|file.db",
         "campaign export file.db --format csv|json [-o FILE]",
-        "campaign dump file.db -o FILE.jsonl.gz", "campaign import file.db DUMP [DUMP ...]",
+        "campaign dump file.db -o FILE.jsonl.gz [--size L]",
+        "campaign import file.db DUMP [DUMP ...]",
         "campaign estimate campaign.toml [--jobs N] [--from DB_OR_DUMP ...]"},
        "Runs a grid of trials (sizes L x stresses Sigma x trials) into one SQLite database, "
        "resumable and exact under any number of threads; `status` counts what is done, `export` "
@@ -47,19 +48,22 @@ const std::vector<CommandHelp>& command_help() {
         {"--format csv|json", "export: the output format"},
         {"-o, --output FILE",
          "export: write to FILE instead of stdout; dump: the file (.gz: gzip)"},
+        {"--size L", "dump: only the trials of size L (one file per size)"},
         {"--from DB_OR_DUMP", "estimate: stored trials to calibrate the cost model with"},
         {"--help", "print this help"}}},
       {"analyze",
-       {"analyze campaign.db [-o DIR] [--estimator mean_mle|mean|rmean_km] [--bootstrap N]"},
+       {"analyze campaign.db [more.db ...] [-o DIR] [--estimator mean_mle|mean|rmean_km] "
+        "[--bootstrap N]"},
        "Ensemble statistics (with censoring) and finite-size-scaling fits of a campaign database, "
        "written to DIR (default: the database name + _analysis): analysis.json, points.csv, "
-       "fss_scan.csv (docs/analysis-json.md).",
+       "fss_scan.csv (docs/analysis-json.md). Several databases are analysed as one study when "
+       "they differ only in dt_frac and seed and no (L, Sigma) point is in two of them.",
        {{"-o, --output DIR", "where to write"},
         {"--estimator E", "mean_mle (default), mean or rmean_km"},
         {"--bootstrap N", "bootstrap resamples of the fits (0..100000)"},
         {"--help", "print this help"}}},
       {"report",
-       {"report campaign.db [-o DIR] [--estimator E] [--bootstrap N]"},
+       {"report campaign.db [more.db ...] [-o DIR] [--estimator E] [--bootstrap N]"},
        "The analysis plus the paper's figures and a self-contained HTML page, DIR/index.html "
        "(matplotlib; default DIR: the database name + _report).",
        {{"-o, --output DIR", "where to write"},

@@ -1,4 +1,4 @@
-// yieldscale report campaign.db -o DIR: analysis plus the figures of docs/protocol.md and a
+// yieldscale report campaign.db [more.db ...] -o DIR: analysis plus the figures of docs/protocol.md and a
 // self-contained HTML page (DIR/index.html), drawn by plots/make_report.py with matplotlib.
 #include <cstdlib>
 #include <filesystem>
@@ -37,13 +37,14 @@ int run_report(const std::string& analysis_dir, const std::string& report_dir) {
 namespace {
 
 int report_command(const std::vector<std::string>& args) {
-  const std::string usage = "yieldscale report campaign.db -o DIR [--estimator E] [--bootstrap N]";
-  const auto [db, opts] = parse_db_args(args, usage);
+  const std::string usage =
+      "yieldscale report campaign.db [more.db ...] -o DIR [--estimator E] [--bootstrap N]";
+  const auto [inputs, opts] = parse_db_args(args, usage);
   const std::string out = option_or(
-      opts, "output", std::filesystem::path(db).replace_extension("").string() + "_report");
+      opts, "output", std::filesystem::path(inputs[0]).replace_extension("").string() + "_report");
   const std::string ana = out + "/analysis";
-  refuse_outputs_onto_db(db, out);
-  run_analysis(db, ana, analysis_options(opts));
+  for (const auto& db : inputs) refuse_outputs_onto_db(db, out);
+  run_analysis(inputs, ana, analysis_options(opts));
   std::cerr << "analysis written to " << ana << "/analysis.json\n";
   const int rc = run_report(ana, out);
   if (rc == 0)

@@ -1,0 +1,88 @@
+// load_store_union (store_union.hpp): several campaign databases as one set of trial records.
+#include "yieldscale/campaign/store_union.hpp"
+
+#include <algorithm>
+#include <filesystem>
+#include <map>
+#include <set>
+#include <tuple>
+
+#include <fmt/format.h>
+
+#include "yieldscale/campaign/campaign_spec.hpp"
+#include "yieldscale/campaign/store.hpp"
+#include "yieldscale/io/key_table.hpp"
+
+namespace ys::campaign {
+namespace {
+
+nlohmann::json without_mixable(nlohmann::json config) {
+  for (const auto& k : kMixableKeys) config.erase(k);
+  return config;
+}
+
+// The first key other than the mixable ones in which the two configurations differ ("" when
+// none). A key one store predates counts as equal when the other has it at its default (or
+// legacy value), in whichever order the stores were given.
+std::string physics_difference(const nlohmann::json& a, const std::string& a_path,
+                               const nlohmann::json& b, const std::string& b_path) {
+  const nlohmann::json x = without_mixable(a), y = without_mixable(b);
+  const std::string ab = config_difference(x, y, a_path, b_path);
+  if (ab.empty() || config_difference(y, x, b_path, a_path).empty()) return {};
+  return ab;
+}
+
+using Point = std::tuple<std::string, int, int, double>;  // geometry, dim, L, sigma
+
+}  // namespace
+
+StoreUnion load_store_union(const std::vector<std::string>& paths) {
+  namespace fs = std::filesystem;
+  if (paths.empty()) throw io::ConfigError("no campaign database given");
+  StoreUnion out;
+  std::vector<nlohmann::json> configs;
+  std::map<Point, std::string> owner;
+  std::set<std::string> seen;
+  for (const auto& path : paths) {
+    std::error_code ec;
+    const fs::path canon = fs::weakly_canonical(path, ec);
+    if (!seen.insert(ec ? path : canon.string()).second)
+      throw io::ConfigError(fmt::format("{}: the database is given twice", path));
+    std::vector<analysis::TrialRecord> recs = load_trial_records(path);
+    if (recs.empty())
+      throw io::ConfigError(fmt::format("{}: the campaign database holds no trials yet", path));
+    const nlohmann::json config = Store::open(path, true)->config();
+    if (!configs.empty()) {
+      const std::string diff = physics_difference(configs[0], paths[0], config, path);
+      if (!diff.empty())
+        throw io::ConfigError(fmt::format(
+            "{} cannot be analysed with {}: {}. Stores analysed together may differ only in "
+            "dt_frac and seed (the time step is validated in docs/validation.md)",
+            path, paths[0], diff));
+    }
+    configs.push_back(config);
+    std::set<Point> mine;
+    for (const auto& r : recs) mine.insert({r.geometry, r.dim, r.L, r.sigma});
+    nlohmann::json points = nlohmann::json::array();
+    for (const auto& p : mine) {
+      const auto [it, fresh] = owner.emplace(p, path);
+      if (!fresh)
+        throw io::ConfigError(fmt::format(
+            "the point ({}, dim {}, L {}, Sigma {}) is in both {} and {}: each point's trials "
+            "must come from one store (stores of one configuration merge with `yieldscale "
+            "campaign import` of their dumps)",
+            std::get<0>(p), std::get<1>(p), std::get<2>(p), std::get<3>(p), it->second, path));
+      points.push_back({std::get<1>(p), std::get<2>(p), std::get<3>(p)});
+    }
+    out.sources.push_back({{"path", path},
+                           {"trials", recs.size()},
+                           {"dt_frac", config.value("dt_frac", nlohmann::json())},
+                           {"seed", config.value("seed", nlohmann::json())},
+                           {"points", points}});
+    out.records.insert(out.records.end(), std::make_move_iterator(recs.begin()),
+                       std::make_move_iterator(recs.end()));
+  }
+  return out;
+}
+
+}  // namespace ys::campaign

@@ -3,9 +3,12 @@
 (Sigma, L) near Sigma_c at f_tol = 1e-5 .. 1e-8 and at dt and dt/2.
 
     validation/convergence_study.py [--ys build/yieldscale] [--trials 60] [--jobs 2]
+    validation/convergence_study.py --rerender validation/results/convergence_2d_L10_S0.1.json
 
 Prints a markdown table and writes it with the raw results to --out (default
-validation/results/convergence_<dim>d_L<L>_S<sigma>.{md,json}). Trials are independent, so they
+validation/results/convergence_<dim>d_L<L>_S<sigma>.{md,json}). --rerender FILE.json recomputes
+the table from the raw results stored there (nothing runs; the header line is kept from the .md
+beside it), e.g. after a change of the error estimate. Trials are independent, so they
 run in parallel with --jobs; each setting uses the same trial indices (packings differ between
 settings because the preparation's MS tolerance and dt differ too: compare ensembles, not trials).
 """
@@ -64,7 +67,12 @@ def main():
     ap.add_argument("--half-dt-ftol", type=float, default=1e-6,
                     help="f_tol at which the dt/2 ensemble is run")
     ap.add_argument("--out", default=None)
+    ap.add_argument("--rerender", default=None, metavar="FILE.json",
+                    help="recompute the table of a stored study from its raw results")
     a = ap.parse_args()
+    if a.rerender:
+        rerender(a.rerender)
+        return
     settings = [(float(f), a.dt_frac) for f in a.ftols.split(",")]
     settings.append((a.half_dt_ftol, a.dt_frac / 2))
     rows, raw = [], {}
@@ -87,23 +95,45 @@ def main():
             rows.append(s)
             raw[f"{f_tol:g}_{dt_frac:g}"] = res
     print(file=sys.stderr)
-    lines = [f"Convergence study: dim {a.dim}, L {a.L}, Sigma {a.sigma}, {a.trials} trials per "
-             f"setting, seed {a.seed} ({time.time() - t0:.0f} s wall, {a.jobs} jobs)", "",
-             "| f_tol | dt/t_c | n (MS, censored, failed) | mean gamma_ms +- se | MLE mean +- se | "
-             "steps/trial | wall s/trial |", "|---|---|---|---|---|---|---|"]
+    header = (f"Convergence study: dim {a.dim}, L {a.L}, Sigma {a.sigma}, {a.trials} trials per "
+              f"setting, seed {a.seed} ({time.time() - t0:.0f} s wall, {a.jobs} jobs)")
+    out = a.out or f"validation/results/convergence_{a.dim}d_L{a.L}_S{a.sigma:g}"
+    write_table(out, header, rows, raw)
+
+
+def write_table(out, header, rows, raw):
+    lines = [header, "",
+             "| f_tol | dt/t_c | n (MS, censored, failed) | mean gamma_ms +- se | MLE mean +- "
+             "robust se (Fisher se) | steps/trial | wall s/trial |", "|---|---|---|---|---|---|---|"]
     for s in rows:
         lines.append(f"| {s['f_tol']:g} | {s['dt_frac']:g} | {s['n']} ({s['n_ms']}, "
                      f"{s['n_censored']}, {s['n_failed']}) | {s['mean']:.4f} +- {s['sem']:.4f} | "
-                     f"{s['mean_mle']:.4f} +- {s['sem_mle']:.4f} | {s['steps_per_trial']:.3g} | "
-                     f"{s['wall_s_per_trial']:.2f} |")
+                     f"{s['mean_mle']:.4f} +- {s['sem_mle']:.4f} ({s['sem_mle_fisher']:.4f}) | "
+                     f"{s['steps_per_trial']:.3g} | {s['wall_s_per_trial']:.2f} |")
     text = "\n".join(lines)
     print(text)
-    out = a.out or f"validation/results/convergence_{a.dim}d_L{a.L}_S{a.sigma:g}"
-    os.makedirs(os.path.dirname(out), exist_ok=True)
+    os.makedirs(os.path.dirname(out) or ".", exist_ok=True)
     with open(out + ".md", "w") as fh:
         fh.write(text + "\n")
     with open(out + ".json", "w") as fh:
         json.dump({"rows": rows, "raw": raw}, fh)
+
+
+def rerender(path):
+    """The table of a stored study recomputed from its raw trial results."""
+    with open(path) as fh:
+        stored = json.load(fh)
+    out = path[:-len(".json")] if path.endswith(".json") else path
+    header = "Convergence study (recomputed from the stored trials)"
+    if os.path.exists(out + ".md"):
+        with open(out + ".md") as fh:
+            header = fh.readline().rstrip("\n")
+    rows = []
+    for old in stored["rows"]:
+        s = summarize(stored["raw"][f"{old['f_tol']:g}_{old['dt_frac']:g}"])
+        s.update({"f_tol": old["f_tol"], "dt_frac": old["dt_frac"]})
+        rows.append(s)
+    write_table(out, header, rows, stored["raw"])
 
 
 if __name__ == "__main__":

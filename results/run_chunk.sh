@@ -2,12 +2,15 @@
 # One chunk of a reproduction campaign: run for at most SECONDS of wall time (then stop, as a job
 # time limit would), and write the compact dump that is committed.
 #   results/run_chunk.sh results/repro-2d SECONDS [JOBS]
+# (YS: the yieldscale that runs, default build/yieldscale; YS_DUMP: the one that dumps. Run a copy
+# of this script if you may edit it meanwhile: bash reads a running script as it goes.)
 # The dump is one file per size (trials-L<L>.jsonl.gz, `campaign dump --size`) when the folder
 # already holds such files, else one trials.jsonl.gz: a finished size's file then stays the same
 # bytes from chunk to chunk, and each file stays small.
 set -uo pipefail
 dir=$1; secs=$2; jobs=${3:-2}
 ys=${YS:-build/yieldscale}
+ysd=${YS_DUMP:-$ys}  # the build that dumps (--size needs one from 2026-12-17 on)
 name=$(basename "$dir")
 db=$dir/$name.db
 shopt -s nullglob
@@ -23,9 +26,9 @@ rc=$?
 if [ ${#per_size[@]} -gt 0 ]; then
   # the sizes of the campaign file's `L = [...]` line
   for L in $(sed -n 's/^L *= *\[\(.*\)\].*/\1/p' "$dir/campaign.toml" | tr ',' ' '); do
-    $ys campaign dump "$db" -o "$dir/trials-L$L.jsonl.gz" --size "$L" || true
+    $ysd campaign dump "$db" -o "$dir/trials-L$L.jsonl.gz" --size "$L" || true
   done
 else
-  $ys campaign dump "$db" -o "$dir/trials.jsonl.gz"
+  $ysd campaign dump "$db" -o "$dir/trials.jsonl.gz"
 fi
 $ys campaign status "$db"

@@ -59,4 +59,15 @@ a = ys.analyze(work / "nb.db", work / "nb_analysis")
 pts = a["points"]
 print(pts.head())
 assert len(pts) == 6 and "mean_mle" in pts.columns
+
+# %% A larger size at twice the time step, in a store of its own, analysed with the first
+toml2 = work / "nb_L8.toml"
+toml2.write_text('name = "notebook-L8"\ndim = 2\nL = [8]\nsigma = [0.05, 0.3]\ntrials = 3\n'
+                 'seed = 8\ngamma_max = 2.0\ndt_frac = 0.1\n')
+for old in work.glob("nb_L8.db*"):
+    old.unlink()
+assert ys.run_campaign(toml2, jobs=1) == 6
+both = ys.analyze([work / "nb.db", work / "nb_L8.db"], work / "nb_both")
+assert len(both["points"]) == 8 and set(both["points"].L) == {4, 5, 6, 8}
+assert [s["dt_frac"] for s in both["json"]["sources"]] == [0.05, 0.1]
 print(f"example done in {time.time() - t_start:.1f} s")

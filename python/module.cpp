@@ -12,6 +12,7 @@
 #include "yieldscale/campaign/report.hpp"
 #include "yieldscale/campaign/run_campaign.hpp"
 #include "yieldscale/campaign/store.hpp"
+#include "yieldscale/campaign/store_union.hpp"
 #include "yieldscale/io/key_table.hpp"
 #include "yieldscale/protocol/trial.hpp"
 #include "yieldscale/snapshot/trial_files.hpp"
@@ -116,22 +117,23 @@ PYBIND11_MODULE(_yieldscale, m) {
   });
   m.def(
       "analyze",
-      [](const std::string& db, const std::string& out_dir, const std::string& estimator,
-         int bootstrap) {
+      [](const std::vector<std::string>& dbs, const std::string& out_dir,
+         const std::string& estimator, int bootstrap) {
         return checked([&] {
           ys::analysis::AnalysisOptions o;
-          o.source = db;
           if (estimator != "mean_mle" && estimator != "mean" && estimator != "rmean_km")
             throw ys::io::ConfigError("estimator '" + estimator +
                                       "' is not allowed (allowed: mean_mle, mean, rmean_km)");
           o.estimator = estimator;
           o.bootstrap_resamples = bootstrap;
-          const auto records = ys::campaign::load_trial_records(db);
-          if (records.empty())
-            throw ys::io::ConfigError(db + ": the campaign database holds no trials yet");
+          o.source.clear();
+          for (const auto& db : dbs) o.source += (o.source.empty() ? "" : " + ") + db;
+          // One store or several as one study (campaign/store_union.hpp), as `yieldscale analyze`.
+          ys::campaign::StoreUnion u = ys::campaign::load_store_union(dbs);
+          o.sources = std::move(u.sources);
           nlohmann::json a;
           try {
-            a = ys::analysis::analyze(records, o);
+            a = ys::analysis::analyze(u.records, o);
           } catch (const std::runtime_error& e) {
             throw ys::io::ConfigError(std::string("analyze: ") + e.what());
           }
@@ -139,6 +141,6 @@ PYBIND11_MODULE(_yieldscale, m) {
           return a.dump();
         });
       },
-      py::arg("db"), py::arg("out_dir"), py::arg("estimator") = "mean_mle",
+      py::arg("dbs"), py::arg("out_dir"), py::arg("estimator") = "mean_mle",
       py::arg("bootstrap") = 0);
 }

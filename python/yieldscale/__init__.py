@@ -63,6 +63,9 @@ def load_analysis(folder):
 
 
 def analyze(db, out_dir, estimator="mean_mle", bootstrap=0):
-    """Analyses a campaign database into out_dir (as `yieldscale analyze`), then loads it."""
-    _core.analyze(os.fspath(db), os.fspath(out_dir), estimator, bootstrap)
+    """Analyses a campaign database, or a list of them as one study (they may differ only in
+    dt_frac and seed, each (L, Sigma) point from one store), into out_dir (as
+    `yieldscale analyze`), then loads it."""
+    dbs = [os.fspath(d) for d in db] if isinstance(db, (list, tuple)) else [os.fspath(db)]
+    _core.analyze(dbs, os.fspath(out_dir), estimator, bootstrap)
     return load_analysis(out_dir)

@@ -30,8 +30,8 @@ const nlohmann::json& template_result() {
 }
 
 nlohmann::json config(double dt_frac, int seed, double kappa = 1000.0) {
-  return {{"geometry", "shear"}, {"dim", 2},          {"kappa", kappa},
-          {"dt_frac", dt_frac},  {"dt", 0.07 * dt_frac}, {"seed", seed}};
+  return {{"geometry", "shear"},  {"dim", 2},    {"kappa", kappa}, {"dt_frac", dt_frac},
+          {"dt", 0.07 * dt_frac}, {"seed", seed}};
 }
 
 // A store holding 3 MS trials at each (L, sigma), gamma_ms = 0.1 (trial + 1) * L.
@@ -118,9 +118,9 @@ TEST(StoreUnion, RefusesAPointInTwoStoresATwiceGivenStoreAndAnEmptyOne) {
   make_store(dir / "a.db", config(0.05, 1), {{4, 0.1}, {4, 0.2}});
   make_store(dir / "b.db", config(0.1, 2), {{4, 0.2}, {6, 0.2}});
   const std::string e = union_error({dir / "a.db", dir / "b.db"});
-  EXPECT_NE(e.find("(shear, dim 2, L 4, Sigma 0.2) is in both " + dir / "a.db" + " and " +
-                   dir / "b.db"),
-            std::string::npos)
+  EXPECT_NE(
+      e.find("(shear, dim 2, L 4, Sigma 0.2) is in both " + dir / "a.db" + " and " + dir / "b.db"),
+      std::string::npos)
       << e;
   EXPECT_NE(union_error({dir / "a.db", dir / "a.db"}).find("given twice"), std::string::npos);
   Store::create(dir / "empty.db", config(0.1, 3), "e");

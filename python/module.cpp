@@ -126,11 +126,10 @@ PYBIND11_MODULE(_yieldscale, m) {
                                       "' is not allowed (allowed: mean_mle, mean, rmean_km)");
           o.estimator = estimator;
           o.bootstrap_resamples = bootstrap;
-          o.source.clear();
-          for (const auto& db : dbs) o.source += (o.source.empty() ? "" : " + ") + db;
           // One store or several as one study (campaign/store_union.hpp), as `yieldscale analyze`.
           ys::campaign::StoreUnion u = ys::campaign::load_store_union(dbs);
           o.sources = std::move(u.sources);
+          o.source = std::move(u.source);
           nlohmann::json a;
           try {
             a = ys::analysis::analyze(u.records, o);

@@ -82,6 +82,7 @@ TEST(StoreUnion, CombinesStoresThatDifferOnlyInTheTimeStepAndTheSeed) {
   EXPECT_EQ(u.sources[1]["seed"], 2);
   EXPECT_EQ(u.sources[0]["points"], nlohmann::json::parse("[[2, 4, 0.1], [2, 4, 0.2]]"));
   EXPECT_EQ(u.sources[1]["points"], nlohmann::json::parse("[[2, 6, 0.1]]"));
+  EXPECT_EQ(u.source, dir / "a.db" + " + " + dir / "b.db");
 }
 
 TEST(StoreUnion, RefusesAnotherPhysicsKeyNamingItAndBothValues) {

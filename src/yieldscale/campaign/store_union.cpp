@@ -79,6 +79,7 @@ StoreUnion load_store_union(const std::vector<std::string>& paths) {
                            {"dt_frac", config.value("dt_frac", nlohmann::json())},
                            {"seed", config.value("seed", nlohmann::json())},
                            {"points", points}});
+    out.source += (out.source.empty() ? "" : " + ") + path;
     out.records.insert(out.records.end(), std::make_move_iterator(recs.begin()),
                        std::make_move_iterator(recs.end()));
   }

@@ -26,6 +26,7 @@ struct StoreUnion {
   // One entry per store, for analysis.json "sources": {path, trials, dt_frac, seed, points:
   // [[dim, L, sigma], ...]} (each store's values of the mixable keys and what it supplies).
   nlohmann::json sources = nlohmann::json::array();
+  std::string source;  // analysis.json "source": the paths joined with " + "
 };
 
 // The trials of the stores at paths (each opened read-only, as load_trial_records). Throws

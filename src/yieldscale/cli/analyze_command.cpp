@@ -129,15 +129,14 @@ std::string run_analysis(const std::vector<std::string>& inputs, const std::stri
     }
     opt.source = first;
   } else {
-    opt.source.clear();
     for (const auto& db : inputs) {
       if (!std::filesystem::exists(db)) throw io::ConfigError(db + ": no such campaign database");
       refuse_outputs_onto_db(db, out_dir);
-      opt.source += (opt.source.empty() ? "" : " + ") + db;
     }
     campaign::StoreUnion u = campaign::load_store_union(inputs);
     records = std::move(u.records);
     opt.sources = std::move(u.sources);
+    opt.source = std::move(u.source);
   }
   nlohmann::json result;
   try {

@@ -94,5 +94,7 @@ class Store {
 // For the analysis: every trial of a campaign database (opened read-only). fields = the numeric
 // scalars of the result's "micro_final" object, and of "micro_initial" with suffix "_initial".
 std::vector<analysis::TrialRecord> load_trial_records(const std::string& db_path);
+// The same from a store already open (db_path names it in errors).
+std::vector<analysis::TrialRecord> load_trial_records(Store& store, const std::string& db_path);
 
 }  // namespace ys::campaign

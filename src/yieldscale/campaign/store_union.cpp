@@ -48,10 +48,11 @@ StoreUnion load_store_union(const std::vector<std::string>& paths) {
     const fs::path canon = fs::weakly_canonical(path, ec);
     if (!seen.insert(ec ? path : canon.string()).second)
       throw io::ConfigError(fmt::format("{}: the database is given twice", path));
-    std::vector<analysis::TrialRecord> recs = load_trial_records(path);
+    const auto store = Store::open(path, true);
+    std::vector<analysis::TrialRecord> recs = load_trial_records(*store, path);
     if (recs.empty())
       throw io::ConfigError(fmt::format("{}: the campaign database holds no trials yet", path));
-    const nlohmann::json config = Store::open(path, true)->config();
+    const nlohmann::json config = store->config();
     if (!configs.empty()) {
       const std::string diff = physics_difference(configs[0], paths[0], config, path);
       if (!diff.empty())

@@ -24,10 +24,14 @@ analysis::TrialStatus status_of(const std::string& s) {
 
 std::vector<analysis::TrialRecord> load_trial_records(const std::string& db_path) {
   const auto store = Store::open(db_path, true);
-  const nlohmann::json config = store->config();
+  return load_trial_records(*store, db_path);
+}
+
+std::vector<analysis::TrialRecord> load_trial_records(Store& store, const std::string& db_path) {
+  const nlohmann::json config = store.config();
   const std::string geometry = config.value("geometry", std::string("shear"));
   std::vector<analysis::TrialRecord> out;
-  Stmt q(store->db(),
+  Stmt q(store.db(),
          "SELECT dim, L, sigma, trial, status, gamma_ms, result FROM trials "
          "ORDER BY L, sigma, trial");
   while (q.step()) {

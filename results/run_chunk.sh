@@ -25,8 +25,20 @@ rc=$?
 [ $rc -eq 124 ] && echo "run_chunk: stopped after $secs s (resume with the same command)" >&2
 if [ ${#per_size[@]} -gt 0 ]; then
   # the sizes of the campaign file's `L = [...]` line
+  # A size whose trial lines did not change keeps its file: the header names the build that
+  # dumps (code_version), so a new build would otherwise rewrite every finished size's bytes.
   for L in $(sed -n 's/^L *= *\[\(.*\)\].*/\1/p' "$dir/campaign.toml" | tr ',' ' '); do
-    $ysd campaign dump "$db" -o "$dir/trials-L$L.jsonl.gz" --size "$L" || true
+    out=$dir/trials-L$L.jsonl.gz
+    tmp=$(mktemp "$dir/.trials-L$L.XXXXXX.jsonl.gz")
+    if $ysd campaign dump "$db" -o "$tmp" --size "$L"; then
+      if [ -f "$out" ] && cmp -s <(zcat "$out" | tail -n +2) <(zcat "$tmp" | tail -n +2); then
+        rm -f "$tmp"
+      else
+        mv -f "$tmp" "$out"
+      fi
+    else
+      rm -f "$tmp"
+    fi
   done
 else
   $ysd campaign dump "$db" -o "$dir/trials.jsonl.gz"

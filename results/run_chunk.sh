@@ -34,7 +34,7 @@ if [ ${#per_size[@]} -gt 0 ]; then
       if [ -f "$out" ] && cmp -s <(zcat "$out" | tail -n +2) <(zcat "$tmp" | tail -n +2); then
         rm -f "$tmp"
       else
-        mv -f "$tmp" "$out"
+        chmod a+r "$tmp" && mv -f "$tmp" "$out"  # mktemp makes it 0600
       fi
     else
       rm -f "$tmp"

@@ -76,7 +76,34 @@ TEST(Headline, ExactModelCoveredOnThreeSeeds) {
     EXPECT_LT(cs.at("delta_chi2").get<double>(), 3.84);
     EXPECT_FALSE(cs.at("significant").get<bool>());
     EXPECT_FALSE(has_code(f, "correction_to_scaling")) << f.at("warnings").dump();
+    EXPECT_FALSE(has_code(f, "nu_below_bound")) << f.at("warnings").dump();  // 1.8 > 2/d = 1
   }
+}
+
+// The exact model with nu = 0.45 in 3D: the headline finds it (the fit has no bound built in),
+// and the check nu >= 2/d = 0.667 flags it as a model warning. The same data as the riverbed's
+// (whose L is a bed length, not a d-dimensional size) are not checked.
+TEST(Headline, NuBelowTheDisorderBoundIsFlagged) {
+  const testing::Truth t{0.14, 0.45, 2.5};
+  const nlohmann::json a = analyze(testing::synth_records(t, 21, "shear", 3), fast());
+  const auto& f = a.at("fss")[0];
+  const auto& h = f.at("headline");
+  ASSERT_TRUE(h.at("nu").is_object()) << h.dump();
+  const double nu = h.at("nu").at("value").get<double>();
+  const double err = h.at("nu").at("err").get<double>();
+  EXPECT_NEAR(nu, t.nu, 3.0 * err);
+  ASSERT_LT(nu + 2.0 * err, 2.0 / 3.0);
+  bool found = false;
+  for (const auto& w : f.at("warnings")) {
+    if (w.at("code") != "nu_below_bound") continue;
+    found = true;
+    EXPECT_TRUE(w.at("model").get<bool>());
+    EXPECT_NE(w.at("message").get<std::string>().find("2/d = 0.667"), std::string::npos)
+        << w.dump();
+  }
+  EXPECT_TRUE(found) << f.at("warnings").dump();
+  const nlohmann::json r = analyze(testing::synth_records(t, 21, "riverbed", 2), fast());
+  EXPECT_FALSE(has_code(r.at("fss")[0], "nu_below_bound")) << r.at("fss")[0].at("warnings").dump();
 }
 
 // Which corrected fits are used: converged, inside the rule's ranges, and a correction no larger

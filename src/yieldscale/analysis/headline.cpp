@@ -238,6 +238,21 @@ nlohmann::json headline_json(const HeadlineInputs& in, std::vector<Warning>& war
                      "its value)",
                      label, v[1], e_nu));
   }
+  // The Chayes-Chayes-Fisher-Spencer bound: where quenched disorder drives the transition (the
+  // packing is the disorder), the finite-size correlation-length exponent obeys nu >= 2/d. A
+  // headline nu more than two errors below 2/d is not that exponent: the window measures a
+  // crossover (for example the onset of flow of the largest sizes), or sizes short of the
+  // asymptotic regime. Only where the sizes are d-dimensional (bound_dim > 0).
+  if (in.bound_dim > 0 && std::isfinite(e_nu)) {
+    const double bound = 2.0 / in.bound_dim;
+    if (v[1] + 2.0 * e_nu < bound) {
+      warn(warnings, "nu_below_bound", true,
+           fmt::format("{}: nu = {:.3g} +- {:.2g} lies more than two errors below the bound "
+                       "nu >= 2/d = {:.3g} for transitions in disordered systems (Chayes et al. "
+                       "1986): the headline window is not the critical scaling regime",
+                       label, v[1], e_nu, bound));
+    }
+  }
   if (!(e_b <= 0.5 * std::max(std::abs(v[2]), 0.5))) {
     warn(warnings, "beta_over_nu_undetermined", false,
          fmt::format("{}: beta/nu = {:.3g} +- {:.2g}: the data do not determine beta/nu", label,

@@ -49,6 +49,9 @@ struct HeadlineInputs {
   std::optional<std::array<double, 3>> reference;  // the paper's values, when there are any
   const HHResult* hh = nullptr;
   std::array<double, 3> hh_err{kNaN, kNaN, kNaN};  // bootstrap errors of the HH minimum
+  // The dimension of the nu >= 2/d check (nu_below_bound): the shear cell's d; 0 (no check) for
+  // the riverbed, whose size L is the bed's length at a fixed depth.
+  int bound_dim = 0;
 };
 
 // The "headline" block; appends its warnings to `warnings`.

@@ -8,6 +8,11 @@ Generators (2D "shear", exponential arrest strains, censored at gamma_max):
   correction  the exact model times (1 + c L^-omega), a correction to scaling (c = 2, omega = 1)
   correction_w05  the same with omega = 0.5 (c = 2): the headline's correction-to-scaling check
               assumes omega = 1, so it does not match this generator (an honesty check)
+  exact_paired  the exact model with trial i of size L correlated across Sigma, as a campaign's
+              trials are (packing (L, i) is sheared at every Sigma): a Gaussian copula with
+              correlation RHO_PAIRED = 0.7 between any two Sigma of one trial (the stored
+              reproductions' rank correlations between neighbouring Sigma are 0.2-0.9); the CSV
+              carries the trial column, so the bootstrap can pair
 with x = (Sigma - Sigma_c) L^(1/nu), Sigma_c = 0.12, nu = 1.6, beta/nu = 0.5 (not the paper's
 values), L = 8, 12, 16, 24, 32, 48, ten Sigma values 0.09 .. 0.15, 150 trials per point,
 gamma_max = 50. Every seed draws a fresh ensemble, writes it as CSV and runs
@@ -18,7 +23,7 @@ median |error| / sigma (sigma = headline.*.err), how often any warning flagged t
 not describe the data ("model": true), how often the correction_to_scaling warning alone fired,
 and how often there was no headline at all.
 
-usage: coverage_study.py [--seeds 20] [--shapes exact,smooth,correction,correction_w05]
+usage: coverage_study.py [--seeds 20] [--shapes exact,smooth,correction,correction_w05,exact_paired]
                          [--jobs 1] [--build build] [--out validation/results/coverage]
        coverage_study.py --from-runs A/runs.json,B/runs.json [--out OUT]
        (merge earlier runs, e.g. shapes run separately, into one OUT/runs.json and table)
@@ -29,6 +34,7 @@ Writes OUT/runs.json (every run) and OUT/table.md (the table of docs/validation.
 import argparse
 import concurrent.futures as cf
 import json
+import math
 import os
 import subprocess
 import sys
@@ -43,7 +49,9 @@ SIGMAS = np.linspace(0.09, 0.15, 10)
 TRIALS = 150
 GAMMA_MAX = 50.0
 TRUTH = {"sigma_c": SIGMA_C, "nu": NU, "beta_over_nu": BN}
-ALL_SHAPES = ["exact", "smooth", "correction", "correction_w05"]  # seeds 1000 s + seed, in order
+ALL_SHAPES = ["exact", "smooth", "correction", "correction_w05",
+              "exact_paired"]  # seeds 1000 s + seed, in order
+RHO_PAIRED = 0.7
 SPAN = max(abs(SIGMAS - SIGMA_C)) * max(SIZES) ** (1 / NU)  # largest |x| of the grid
 
 
@@ -61,20 +69,34 @@ def log_g(shape, x, L):
 
 def true_mean(shape, L, sigma):
     x = (sigma - SIGMA_C) * L ** (1 / NU)
+    if shape == "exact_paired":
+        shape = "exact"
     return np.exp(BN * np.log(L) - log_g(shape, x, L))
+
+
+def normal_cdf(z):
+    return 0.5 * (1.0 + np.vectorize(math.erf)(z / math.sqrt(2.0)))
 
 
 def write_csv(path, shape, seed, trials=TRIALS):
     rng = np.random.default_rng(seed)
+    paired = shape == "exact_paired"
     with open(path, "w") as f:
         f.write(f"# coverage_study.py shape={shape} seed={seed}\n")
-        f.write("dim,L,sigma,gamma_ms,censored\n")
+        f.write("dim,L,sigma,gamma_ms,censored" + (",trial\n" if paired else "\n"))
         for L in SIZES:
+            shared = rng.standard_normal(trials) if paired else None  # one per trial (packing)
             for s in SIGMAS:
-                g = rng.exponential(true_mean(shape, L, s), trials)
-                for v in g:
+                if paired:
+                    z = math.sqrt(RHO_PAIRED) * shared + \
+                        math.sqrt(1.0 - RHO_PAIRED) * rng.standard_normal(trials)
+                    g = -true_mean(shape, L, s) * np.log1p(-normal_cdf(z))  # exponential marginal
+                else:
+                    g = rng.exponential(true_mean(shape, L, s), trials)
+                for i, v in enumerate(g):
                     cens = v > GAMMA_MAX
-                    f.write(f"2,{L},{s:.6f},{min(v, GAMMA_MAX):.6g},{int(cens)}\n")
+                    f.write(f"2,{L},{s:.6f},{min(v, GAMMA_MAX):.6g},{int(cens)}"
+                            + (f",{i}\n" if paired else "\n"))
 
 
 def run_one(args, shape, seed):

@@ -1,6 +1,7 @@
 include(GoogleTest)
 add_executable(test_analysis
   test_analyze.cpp
+  test_bootstrap.cpp
   test_collapse_quality.cpp
   test_ensemble_stats.cpp
   test_flow_profile.cpp

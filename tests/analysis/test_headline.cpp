@@ -33,9 +33,12 @@ TEST(Headline, CombineUncertainty) {
 }
 
 // The exact cubic-log model, three seeds: a headline from a window of >= 3 sizes and dof >= 7
-// whose 95 % interval holds the truth, nothing in the summary ran away, HH inside the data.
+// whose 95 % intervals hold the truth (at most one of the nine may miss, and by little: a correct
+// procedure misses more than one in 7 % of seed triples; the coverage itself is measured over
+// 20 seeds in docs/validation.md), nothing in the summary ran away, HH inside the data.
 TEST(Headline, ExactModelCoveredOnThreeSeeds) {
   const testing::Truth t{0.11, 1.8, 0.57};
+  int misses = 0;
   for (std::uint64_t seed : {11u, 12u, 13u}) {
     const nlohmann::json a = analyze(testing::synth_records(t, seed), fast());
     const auto& f = a.at("fss")[0];
@@ -49,8 +52,13 @@ TEST(Headline, ExactModelCoveredOnThreeSeeds) {
       const auto& u = h.at(keys[k]);
       const auto iv = u.at("interval_95");
       ASSERT_TRUE(iv.is_array()) << keys[k];
-      EXPECT_LE(iv[0].get<double>(), truth[k]) << "seed " << seed << " " << keys[k];
-      EXPECT_GE(iv[1].get<double>(), truth[k]) << "seed " << seed << " " << keys[k];
+      const double lo = iv[0].get<double>(), hi = iv[1].get<double>();
+      if (truth[k] < lo || truth[k] > hi) {
+        ++misses;
+        // A miss by little: within a quarter of the interval's width of its edge.
+        EXPECT_LT(std::max(lo - truth[k], truth[k] - hi), 0.25 * (hi - lo))
+            << "seed " << seed << " " << keys[k] << " [" << lo << ", " << hi << "]";
+      }
       EXPECT_NEAR(u.at("err").get<double>(),
                   std::hypot(u.at("stat").get<double>(), u.at("sys").get<double>()), 1e-12);
     }
@@ -78,6 +86,7 @@ TEST(Headline, ExactModelCoveredOnThreeSeeds) {
     EXPECT_FALSE(has_code(f, "correction_to_scaling")) << f.at("warnings").dump();
     EXPECT_FALSE(has_code(f, "nu_below_bound")) << f.at("warnings").dump();  // 1.8 > 2/d = 1
   }
+  EXPECT_LE(misses, 1);
 }
 
 // The exact model with nu = 0.45 in 3D: the headline finds it (the fit has no bound built in),

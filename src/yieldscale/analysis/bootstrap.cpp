@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <set>
 #include <thread>
 
@@ -27,20 +28,14 @@ OneResample resample_once(const ProcedureInputs& in, std::uint64_t seed) {
   OneResample out;
   Rng rng(seed);
   std::vector<ScalingPoint> pts;
-  std::vector<double> g;
-  std::vector<bool> c;
-  for (const PointTrials& p : in.points) {
-    const std::size_t n = p.gammas.size();
-    g.resize(n);
-    c.resize(n);
-    for (std::size_t i = 0; i < n; ++i) {
-      const std::size_t j = rng.index(n);
-      g[i] = p.gammas[j];
-      c[i] = p.censored[j];
-    }
+  std::vector<PointTrials> drawn;
+  resample_paired(in.points, rng, drawn);
+  for (const PointTrials& p : drawn) {
     ScalingPoint q;
     // A resampled point without a usable mean is left out, as the data's would have been.
-    if (make_scaling_point(p.L, p.sigma, estimate(in.est, g, c), q)) pts.push_back(q);
+    if (!p.gammas.empty() &&
+        make_scaling_point(p.L, p.sigma, estimate(in.est, p.gammas, p.censored), q))
+      pts.push_back(q);
   }
   if (pts.empty()) return out;
   std::vector<ScanEntry> scan = rescan(pts, in.scan_options, in.candidates, in.centre);
@@ -81,6 +76,52 @@ OneResample resample_once(const ProcedureInputs& in, std::uint64_t seed) {
 }
 
 }  // namespace
+
+void resample_paired(const std::vector<PointTrials>& points, Rng& rng,
+                     std::vector<PointTrials>& out) {
+  out.assign(points.size(), {});
+  // Per size, in increasing L: the sorted union of the trial indices, drawn once.
+  std::map<int, std::vector<int>> ids_by_size;
+  for (const PointTrials& p : points) {
+    if (p.trial_ids.size() != p.gammas.size()) continue;
+    auto& u = ids_by_size[p.L];
+    u.insert(u.end(), p.trial_ids.begin(), p.trial_ids.end());
+  }
+  std::map<int, std::vector<int>> draws;
+  for (auto& [L, u] : ids_by_size) {
+    std::sort(u.begin(), u.end());
+    u.erase(std::unique(u.begin(), u.end()), u.end());
+    auto& d = draws[L];
+    d.resize(u.size());
+    for (auto& id : d) id = u[rng.index(u.size())];
+  }
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    const PointTrials& p = points[k];
+    PointTrials& r = out[k];
+    r.L = p.L;
+    r.sigma = p.sigma;
+    const std::size_t n = p.gammas.size();
+    if (p.trial_ids.size() != n) {  // unpaired: its own draw
+      r.gammas.resize(n);
+      r.censored.resize(n);
+      for (std::size_t i = 0; i < n; ++i) {
+        const std::size_t j = rng.index(n);
+        r.gammas[i] = p.gammas[j];
+        r.censored[i] = p.censored[j];
+      }
+      continue;
+    }
+    std::map<int, std::size_t> where;
+    for (std::size_t i = 0; i < n; ++i) where.emplace(p.trial_ids[i], i);
+    for (int id : draws[p.L]) {
+      const auto it = where.find(id);
+      if (it == where.end()) continue;
+      r.gammas.push_back(p.gammas[it->second]);
+      r.censored.push_back(p.censored[it->second]);
+      r.trial_ids.push_back(id);
+    }
+  }
+}
 
 double quantile(std::vector<double> v, double q) {
   if (v.empty()) return kNaN;

@@ -1,5 +1,5 @@
-// Bootstrap of the whole finite-size-scaling procedure (issue #13): resample the trials within
-// every point with replacement, recompute each point's mean and error with the same estimator,
+// Bootstrap of the whole finite-size-scaling procedure (issue #13): resample the trials with
+// replacement, paired by packing across the Sigma of each size (resample_paired), recompute each point's mean and error with the same estimator,
 // rerun the X_max / L_min scan (every window refitted, its point selection iterated, each LM
 // fit started from the data's fit of that window) and the window rule (window_rule.hpp), and
 // record the headline (Sigma_c, nu, beta/nu) it picks, so the window choice is part of the
@@ -15,6 +15,7 @@
 #include "yieldscale/analysis/collapse_quality.hpp"
 #include "yieldscale/analysis/estimator.hpp"
 #include "yieldscale/analysis/fss_scan.hpp"
+#include "yieldscale/analysis/rng.hpp"
 #include "yieldscale/analysis/window_rule.hpp"
 
 namespace ys::analysis {
@@ -24,7 +25,18 @@ struct PointTrials {
   double sigma;
   std::vector<double> gammas;
   std::vector<bool> censored;
+  // The trial index of each entry (the packing: a campaign shears packing (L, trial) at every
+  // Sigma, so the gammas of one trial at neighbouring Sigma are correlated). Empty: unpaired.
+  std::vector<int> trial_ids;
 };
+
+// One bootstrap resample of the points' trials, paired by packing: for each size L, the trial
+// indices present at that L are drawn with replacement once, and every point of that L takes
+// the draws it has (a point lacking a drawn trial skips it), so the resample keeps the
+// correlation between points sheared from the same packings. Points without trial_ids (or with
+// as many as gammas missing) are resampled on their own. `out` gets one entry per point.
+void resample_paired(const std::vector<PointTrials>& points, Rng& rng,
+                     std::vector<PointTrials>& out);
 
 struct ProcedureInputs {
   std::vector<PointTrials> points;  // the usable points of the data, as fitted

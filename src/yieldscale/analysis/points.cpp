@@ -27,6 +27,7 @@ std::vector<PointGroup> group_points(const std::vector<TrialRecord>& records) {
     }
     g.trials.gammas.push_back(r.gamma);
     g.trials.censored.push_back(r.status == TrialStatus::censored);
+    g.trials.trial_ids.push_back(r.trial);
     if (r.status == TrialStatus::ms) g.ms_fields.push_back(&r.fields);
     if (!r.flow.disp.empty()) g.flows.push_back(&r.flow);
   }

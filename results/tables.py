@@ -58,6 +58,8 @@ def means_table(points, key, sizes):
 def value_cell(q):
     if not isinstance(q, dict) or q.get("value") is None:
         return "not determined"
+    if q.get("err") is None:  # no bootstrap interval (headline.reason says why)
+        return f"{q['value']:.3g} (no error: too few bootstrap resamples gave a headline)"
     s = f"{q['value']:.3g} +- {q['err']:.2g}"
     if q.get("stat") is not None and q.get("sys") is not None:
         s += f" (stat {q['stat']:.2g}, sys {q['sys']:.2g})"

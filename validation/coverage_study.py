@@ -11,7 +11,7 @@ Generators (2D "shear", exponential arrest strains, censored at gamma_max):
   exact_paired  the exact model with trial i of size L correlated across Sigma, as a campaign's
               trials are (packing (L, i) is sheared at every Sigma): a Gaussian copula with
               correlation RHO_PAIRED = 0.7 between any two Sigma of one trial (the stored
-              reproductions' rank correlations between neighbouring Sigma are 0.2-0.9); the CSV
+              reproductions' rank correlations between neighbouring Sigma are 0.15-0.99); the CSV
               carries the trial column, so the bootstrap can pair
 with x = (Sigma - Sigma_c) L^(1/nu), Sigma_c = 0.12, nu = 1.6, beta/nu = 0.5 (not the paper's
 values), L = 8, 12, 16, 24, 32, 48, ten Sigma values 0.09 .. 0.15, 150 trials per point,

@@ -35,7 +35,7 @@ TEST(Headline, CombineUncertainty) {
 // The exact cubic-log model, three seeds: a headline from a window of >= 3 sizes and dof >= 7
 // whose 95 % intervals hold the truth (at most one of the nine may miss, and by little: a correct
 // procedure misses more than one in 7 % of seed triples; the coverage itself is measured over
-// 20 seeds in docs/validation.md), nothing in the summary ran away, HH inside the data.
+// 40 seeds in docs/validation.md), nothing in the summary ran away, HH inside the data.
 TEST(Headline, ExactModelCoveredOnThreeSeeds) {
   const testing::Truth t{0.11, 1.8, 0.57};
   int misses = 0;

@@ -1,11 +1,11 @@
 // Bootstrap of the whole finite-size-scaling procedure (issue #13): resample the trials with
-// replacement, paired by packing across the Sigma of each size (resample_paired), recompute each point's mean and error with the same estimator,
-// rerun the X_max / L_min scan (every window refitted, its point selection iterated, each LM
-// fit started from the data's fit of that window) and the window rule (window_rule.hpp), and
-// record the headline (Sigma_c, nu, beta/nu) it picks, so the window choice is part of the
-// spread. The Houdayer-Hartmann minimum is rerun on each resample's headline window too.
-// Resample b draws from its own stream derive_seed(seed, b), so the result depends only on
-// the seed, not on the number of threads.
+// replacement, paired by packing across the Sigma of each size (resample_paired), recompute
+// each point's mean and error with the same estimator, rerun the X_max / L_min scan (every
+// window refitted, its point selection iterated, each LM fit started from the data's fit of
+// that window) and the window rule (window_rule.hpp), and record the headline (Sigma_c, nu,
+// beta/nu) it picks, so the window choice is part of the spread. The Houdayer-Hartmann minimum
+// is rerun on each resample's headline window too. Resample b draws from its own stream
+// derive_seed(seed, b), so the result depends only on the seed, not on the number of threads.
 #pragma once
 #include <array>
 #include <cstdint>
@@ -33,8 +33,8 @@ struct PointTrials {
 // One bootstrap resample of the points' trials, paired by packing: for each size L, the trial
 // indices present at that L are drawn with replacement once, and every point of that L takes
 // the draws it has (a point lacking a drawn trial skips it), so the resample keeps the
-// correlation between points sheared from the same packings. Points without trial_ids (or with
-// as many as gammas missing) are resampled on their own. `out` gets one entry per point.
+// correlation between points sheared from the same packings. Points whose trial_ids do not
+// match their gammas (none given) are resampled on their own. `out` gets one entry per point.
 void resample_paired(const std::vector<PointTrials>& points, Rng& rng,
                      std::vector<PointTrials>& out);
 

@@ -118,7 +118,7 @@ PYBIND11_MODULE(_yieldscale, m) {
   m.def(
       "analyze",
       [](const std::vector<std::string>& dbs, const std::string& out_dir,
-         const std::string& estimator, int bootstrap) {
+         const std::string& estimator, int bootstrap, const std::string& covariance) {
         return checked([&] {
           ys::analysis::AnalysisOptions o;
           if (estimator != "mean_mle" && estimator != "mean" && estimator != "rmean_km")
@@ -126,6 +126,10 @@ PYBIND11_MODULE(_yieldscale, m) {
                                       "' is not allowed (allowed: mean_mle, mean, rmean_km)");
           o.estimator = estimator;
           o.bootstrap_resamples = bootstrap;
+          if (covariance != "paired" && covariance != "diagonal")
+            throw ys::io::ConfigError("covariance '" + covariance +
+                                      "' is not allowed (allowed: paired, diagonal)");
+          o.correlated_points = covariance == "paired";
           // One store or several as one study (campaign/store_union.hpp), as `yieldscale analyze`.
           ys::campaign::StoreUnion u = ys::campaign::load_store_union(dbs);
           o.sources = std::move(u.sources);
@@ -141,5 +145,5 @@ PYBIND11_MODULE(_yieldscale, m) {
         });
       },
       py::arg("dbs"), py::arg("out_dir"), py::arg("estimator") = "mean_mle",
-      py::arg("bootstrap") = 0);
+      py::arg("bootstrap") = 0, py::arg("covariance") = "paired");
 }

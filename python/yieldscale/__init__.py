@@ -62,10 +62,11 @@ def load_analysis(folder):
     return out
 
 
-def analyze(db, out_dir, estimator="mean_mle", bootstrap=0):
+def analyze(db, out_dir, estimator="mean_mle", bootstrap=0, covariance="paired"):
     """Analyses a campaign database, or a list of them as one study (they may differ only in
     dt_frac and seed, each (L, Sigma) point from one store), into out_dir (as
-    `yieldscale analyze`), then loads it."""
+    `yieldscale analyze`; covariance="diagonal" fits every point as independent, as
+    `--covariance diagonal`), then loads it."""
     dbs = [os.fspath(d) for d in db] if isinstance(db, (list, tuple)) else [os.fspath(db)]
-    _core.analyze(dbs, os.fspath(out_dir), estimator, bootstrap)
+    _core.analyze(dbs, os.fspath(out_dir), estimator, bootstrap, covariance)
     return load_analysis(out_dir)

@@ -2,6 +2,7 @@ include(GoogleTest)
 add_executable(test_analysis
   test_analyze.cpp
   test_bootstrap.cpp
+  test_point_correlation.cpp
   test_collapse_quality.cpp
   test_ensemble_stats.cpp
   test_flow_profile.cpp

@@ -10,7 +10,7 @@ namespace ys::analysis {
 namespace {
 
 PointTrials point(int L, double sigma, std::vector<int> ids, double offset) {
-  PointTrials p{L, sigma, {}, {}, {}};
+  PointTrials p{L, sigma, {}, {}, {}, {}};
   for (int id : ids) {
     p.gammas.push_back(offset + id);
     p.censored.push_back(id % 7 == 0);

@@ -20,6 +20,7 @@ add_library(ys_analysis STATIC
   nu_profile.cpp
   nu_profile_json.cpp
   points.cpp
+  point_correlation.cpp
   scaling_fit.cpp
   reference_check.cpp
   weighted_lsq.cpp

@@ -20,8 +20,11 @@ struct AnalysisOptions {
   std::vector<double> x_max{0.1, 0.15, 0.2, 0.3};
   int min_trials = 2;  // fewer trials: warning, excluded from fits
   int bootstrap_resamples = 200;
-  int gof_resamples = 200;        // parametric bootstrap of the exponential KS test
-  double good_chi2_max = 2.5;     // a "good" fit has chi2/n below this (paper App. B)
+  int gof_resamples = 200;     // parametric bootstrap of the exponential KS test
+  double good_chi2_max = 2.5;  // a "good" fit has chi2/n below this (paper App. B)
+  // Fit the points of one size with their correlation (they are sheared from the same
+  // packings; point_correlation.hpp); false: every point independent (--covariance diagonal).
+  bool correlated_points = true;
   std::uint64_t seed = 20240601;  // every resampling stream derives from it
   // phi_J for the nu_J fit, keyed by geometry + dim ("shear3"); a key not here is fitted.
   std::map<std::string, double> phi_J{{"shear3", 0.643}};

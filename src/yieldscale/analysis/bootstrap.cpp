@@ -34,8 +34,10 @@ OneResample resample_once(const ProcedureInputs& in, std::uint64_t seed) {
     ScalingPoint q;
     // A resampled point without a usable mean is left out, as the data's would have been.
     if (!p.gammas.empty() &&
-        make_scaling_point(p.L, p.sigma, estimate(in.est, p.gammas, p.censored), q))
+        make_scaling_point(p.L, p.sigma, estimate(in.est, p.gammas, p.censored), q)) {
+      if (in.correlated) q.infl = point_influence(in.est, p.gammas, p.censored, p.draw_slots);
       pts.push_back(q);
+    }
   }
   if (pts.empty()) return out;
   std::vector<ScanEntry> scan = rescan(pts, in.scan_options, in.candidates, in.centre);
@@ -113,12 +115,14 @@ void resample_paired(const std::vector<PointTrials>& points, Rng& rng,
     }
     std::map<int, std::size_t> where;
     for (std::size_t i = 0; i < n; ++i) where.emplace(p.trial_ids[i], i);
-    for (int id : draws[p.L]) {
-      const auto it = where.find(id);
+    const std::vector<int>& d = draws[p.L];
+    for (std::size_t s = 0; s < d.size(); ++s) {
+      const auto it = where.find(d[s]);
       if (it == where.end()) continue;
       r.gammas.push_back(p.gammas[it->second]);
       r.censored.push_back(p.censored[it->second]);
-      r.trial_ids.push_back(id);
+      r.trial_ids.push_back(d[s]);
+      r.draw_slots.push_back(static_cast<int>(s));
     }
   }
 }

@@ -28,6 +28,10 @@ struct PointTrials {
   // The trial index of each entry (the packing: a campaign shears packing (L, trial) at every
   // Sigma, so the gammas of one trial at neighbouring Sigma are correlated). Empty: unpaired.
   std::vector<int> trial_ids;
+  // In a resample (resample_paired): each entry's position in its size's draw, unique, the same
+  // for the entries of one draw at every Sigma, so it pairs the points' influences
+  // (point_correlation.hpp) where trial_ids repeat. Empty otherwise.
+  std::vector<int> draw_slots;
 };
 
 // One bootstrap resample of the points' trials, paired by packing: for each size L, the trial
@@ -41,6 +45,7 @@ void resample_paired(const std::vector<PointTrials>& points, Rng& rng,
 struct ProcedureInputs {
   std::vector<PointTrials> points;  // the usable points of the data, as fitted
   Estimator est = Estimator::mean_mle;
+  bool correlated = true;  // each resample's points carry their influences (as the data's)
   ScanOptions scan_options;
   WindowRule rule;
   std::vector<ScanEntry> scan;               // the data's scan (starting values of every window)

@@ -11,6 +11,7 @@
 #include "yieldscale/analysis/headline.hpp"
 #include "yieldscale/analysis/json_util.hpp"
 #include "yieldscale/analysis/nu_profile.hpp"
+#include "yieldscale/analysis/point_correlation.hpp"
 #include "yieldscale/analysis/reference_check.hpp"
 #include "yieldscale/analysis/window_rule.hpp"
 
@@ -98,6 +99,9 @@ nlohmann::json fss_entry(const std::string& geometry, int dim,
                             estimate(est, p->trials.gammas, p->trials.censored), q)) {
       continue;
     }
+    if (opt.correlated_points) {
+      q.infl = point_influence(est, p->trials.gammas, p->trials.censored, p->trials.trial_ids);
+    }
     pts.push_back(q);
     trials.push_back(p->trials);
     PointFlags f;
@@ -114,6 +118,7 @@ nlohmann::json fss_entry(const std::string& geometry, int dim,
   nlohmann::json out = {{"geometry", geometry},
                         {"dim", dim},
                         {"estimator", opt.estimator},
+                        {"point_correlation", point_correlation_json(pts, opt.correlated_points)},
                         {"headline", nullptr},
                         {"scan", nlohmann::json::array()},
                         {"best", nullptr},
@@ -218,6 +223,7 @@ nlohmann::json fss_entry(const std::string& geometry, int dim,
   ProcedureInputs in;
   in.points = trials;
   in.est = est;
+  in.correlated = opt.correlated_points;
   in.scan_options = so;
   in.rule = rule;
   in.scan = scan;

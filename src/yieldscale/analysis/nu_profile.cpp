@@ -13,13 +13,14 @@ struct Node {
   int edge = 0;  // -1 / +1: the minimum is at the first / last Sigma_c node
 };
 
-Node profile_at(const std::vector<ScalingPoint>& pts, double nu, double lo, double hi, int n) {
+Node profile_at(const std::vector<ScalingPoint>& pts, const Whitening& wh, double nu, double lo,
+                double hi, int n) {
   Node best;
   for (int i = 0; i < n; ++i) {
     const double sc = n > 1 ? lo + (hi - lo) * i / (n - 1) : 0.5 * (lo + hi);
     ScalingParams p;
     double chi2 = kNaN;
-    if (!fit_fixed_sigma_c_nu(pts, sc, nu, p, chi2) || !std::isfinite(chi2)) continue;
+    if (!fit_fixed_sigma_c_nu(pts, wh, sc, nu, p, chi2) || !std::isfinite(chi2)) continue;
     if (!(chi2 >= best.chi2)) {  // also when best.chi2 is NaN
       best = {chi2, sc, p.beta_over_nu, n > 1 && i == 0 ? -1 : (n > 1 && i == n - 1 ? 1 : 0)};
     }
@@ -57,8 +58,9 @@ NuProfile nu_profile(const std::vector<ScalingPoint>& pts, const NuProfileOption
   }
   std::size_t best = 0;
   int best_edge = 0;
+  const Whitening wh(pts);
   for (const double nu : nu_grid(opt)) {
-    const Node n = profile_at(pts, nu, r.sigma_c_lo, r.sigma_c_hi, opt.n_sigma_c);
+    const Node n = profile_at(pts, wh, nu, r.sigma_c_lo, r.sigma_c_hi, opt.n_sigma_c);
     r.nu.push_back(nu);
     r.chi2.push_back(n.chi2);
     r.sigma_c.push_back(n.sigma_c);
@@ -94,7 +96,8 @@ NuProfile nu_profile(const std::vector<ScalingPoint>& pts, const NuProfileOption
 NuProfileAt nu_profile_at(const std::vector<ScalingPoint>& pts, const NuProfile& prof, double nu,
                           const NuProfileOptions& opt) {
   if (!prof.ok) return {};
-  const Node n = profile_at(pts, nu, prof.sigma_c_lo, prof.sigma_c_hi, opt.n_sigma_c);
+  const Node n =
+      profile_at(pts, Whitening(pts), nu, prof.sigma_c_lo, prof.sigma_c_hi, opt.n_sigma_c);
   return {std::max(0.0, (n.chi2 - prof.chi2_min) / prof.scale), n.sigma_c, n.edge};
 }
 

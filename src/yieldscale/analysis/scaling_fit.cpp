@@ -26,9 +26,15 @@ std::size_t n_sizes(const std::vector<ScalingPoint>& pts) {
 
 }  // namespace
 
-// Weighted linear fit of y_i against (-log L, 1, x, x^2, x^3) for fixed (Sigma_c, nu).
 bool fit_fixed_sigma_c_nu(const std::vector<ScalingPoint>& pts, double sigma_c, double nu,
                           ScalingParams& out, double& chi2) {
+  return fit_fixed_sigma_c_nu(pts, Whitening(pts), sigma_c, nu, out, chi2);
+}
+
+// Weighted linear fit of y_i against (-log L, 1, x, x^2, x^3) for fixed (Sigma_c, nu); with
+// correlated points, the rows scaled by 1/e_i and whitened, at unit weights.
+bool fit_fixed_sigma_c_nu(const std::vector<ScalingPoint>& pts, const Whitening& wh, double sigma_c,
+                          double nu, ScalingParams& out, double& chi2) {
   const std::size_t n = pts.size();
   std::vector<double> X(n * 5), y(n), w(n), c;
   for (std::size_t i = 0; i < n; ++i) {
@@ -41,6 +47,15 @@ bool fit_fixed_sigma_c_nu(const std::vector<ScalingPoint>& pts, double sigma_c, 
     row[4] = x * x * x;
     y[i] = pts[i].y;
     w[i] = 1.0 / (pts[i].e * pts[i].e);
+  }
+  if (!wh.identity()) {
+    for (std::size_t i = 0; i < n; ++i) {
+      for (std::size_t k = 0; k < 5; ++k) X[i * 5 + k] /= pts[i].e;
+      y[i] /= pts[i].e;
+      w[i] = 1.0;
+    }
+    wh.apply_columns(X, 5);
+    wh.apply(y);
   }
   const bool ok = weighted_lsq(X, 5, y, w, c, chi2);
   out.sigma_c = sigma_c;
@@ -90,11 +105,12 @@ double scaling_model(const ScalingParams& p, int L, double sigma) {
 }
 
 double scaling_chi2(const std::vector<ScalingPoint>& pts, const ScalingParams& p) {
+  std::vector<double> u(pts.size());
+  for (std::size_t i = 0; i < pts.size(); ++i)
+    u[i] = (pts[i].y - scaling_model(p, pts[i].L, pts[i].sigma)) / pts[i].e;
+  Whitening(pts).apply(u);
   double chi2 = 0.0;
-  for (const auto& q : pts) {
-    const double r = (q.y - scaling_model(p, q.L, q.sigma)) / q.e;
-    chi2 += r * r;
-  }
+  for (double r : u) chi2 += r * r;
   return chi2;
 }
 
@@ -113,13 +129,14 @@ ScalingParams grid_start(const std::vector<ScalingPoint>& pts, const GridOptions
     hi = std::max(hi, q.sigma);
   }
   double best_chi2 = INFINITY;
+  const Whitening wh(pts);
   for (int i = 0; i < g.n_sigma_c; ++i) {
     const double sc = g.n_sigma_c > 1 ? lo + (hi - lo) * i / (g.n_sigma_c - 1) : 0.5 * (lo + hi);
     for (int j = 0; j < g.n_nu; ++j) {
       const double nu = g.nu_min * std::pow(g.nu_max / g.nu_min, j / std::max(1.0, g.n_nu - 1.0));
       ScalingParams p;
       double chi2 = 0.0;
-      if (fit_fixed_sigma_c_nu(pts, sc, nu, p, chi2) && chi2 < best_chi2) {
+      if (fit_fixed_sigma_c_nu(pts, wh, sc, nu, p, chi2) && chi2 < best_chi2) {
         best_chi2 = chi2;
         best = p;
       }
@@ -138,16 +155,20 @@ ScalingFit fit_scaling(const std::vector<ScalingPoint>& pts, const ScalingParams
   auto unpack = [](const std::vector<double>& v) {
     return ScalingParams{v[0], v[1], v[2], {v[3], v[4], v[5], v[6]}};
   };
+  const Whitening wh(pts);
   const ResidualFn residuals = [&](const std::vector<double>& v, std::vector<double>& r) {
     const ScalingParams p = unpack(v);
     for (std::size_t i = 0; i < pts.size(); ++i) {
       r[i] = (pts[i].y - scaling_model(p, pts[i].L, pts[i].sigma)) / pts[i].e;
     }
+    wh.apply(r);
   };
-  // Analytic Jacobian of r_i = (y_i - m_i)/e_i, m = -b log L + P(x), x = (Sigma - Sigma_c) L^(1/nu).
+  // Analytic Jacobian of r_i = (y_i - m_i)/e_i, m = -b log L + P(x), x = (Sigma - Sigma_c) L^(1/nu)
+  // (then whitened, as the residuals).
   const JacobianFn jacobian = [&](const std::vector<double>& v, std::vector<double>& J) {
     const ScalingParams p = unpack(v);
     for (std::size_t i = 0; i < pts.size(); ++i) scaling_row(p, pts[i], &J[i * kScalingParams]);
+    wh.apply_columns(J, kScalingParams);
   };
   const LmResult lm = lm_fit(pts.size(), p0, residuals, 500, jacobian);
   fit.p = unpack(lm.p);
@@ -177,11 +198,13 @@ CorrectionFit fit_scaling_correction(const std::vector<ScalingPoint>& pts,
   auto unpack = [](const std::vector<double>& v) {
     return ScalingParams{v[0], v[1], v[2], {v[3], v[4], v[5], v[6]}};
   };
+  const Whitening wh(pts);
   const ResidualFn residuals = [&](const std::vector<double>& v, std::vector<double>& r) {
     const ScalingParams p = unpack(v);
     for (std::size_t i = 0; i < pts.size(); ++i) {
       r[i] = (pts[i].y - correction_model(p, v[7], omega, pts[i].L, pts[i].sigma)) / pts[i].e;
     }
+    wh.apply(r);
   };
   // As fit_scaling's Jacobian, plus d/dc log(1 + c L^-omega) = L^-omega / (1 + c L^-omega)
   // (zero where the term is held at the floor).
@@ -195,6 +218,7 @@ CorrectionFit fit_scaling_correction(const std::vector<ScalingPoint>& pts,
       const double s = -1.0 / pts[i].e;  // dr/dm
       row[7] = q > kCorrectionFloor ? s * Lw / q : 0.0;
     }
+    wh.apply_columns(J, kCorrectionParams);
   };
   const LmResult lm = lm_fit(pts.size(), p0, residuals, 500, jacobian);
   fit.p = unpack(lm.p);

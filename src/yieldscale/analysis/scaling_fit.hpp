@@ -2,13 +2,18 @@
 // App. B): <g>^-1 = L^(-beta/nu) G(x), x = (Sigma - Sigma_c) L^(1/nu), with
 // log(<g>^-1 L^(beta/nu)) = a0 + a1 x + a2 x^2 + a3 x^3. (The appendix prints L^(-1/nu) in
 // x; the main-text form (1) and docs/analysis-json.md give L^(+1/nu), which is used here.)
-// Data y_i = log(<g>_i^-1), error e_i = sem_i/mean_i (propagated to the log).
+// Data y_i = log(<g>_i^-1), error e_i = sem_i/mean_i (propagated to the log). Points of one
+// size that carry their trials' influence (`infl`) are fitted with their correlation: every
+// chi2 below is then the generalised r^T C^-1 r (point_correlation.hpp); points without it
+// are independent, and the fits are bitwise those of a plain weighted chi2.
 #pragma once
 #include <array>
 #include <cstddef>
+#include <memory>
 #include <vector>
 
 #include "yieldscale/analysis/ensemble_stats.hpp"
+#include "yieldscale/analysis/point_correlation.hpp"
 
 namespace ys::analysis {
 
@@ -17,6 +22,8 @@ struct ScalingPoint {
   double sigma;
   double y;  // log(1/mean)
   double e;  // sem/mean
+  // The trials' influence on y, keyed by packing; null: independent of every other point.
+  std::shared_ptr<const PointInfluence> infl = nullptr;
 };
 
 // From a per-point mean and its standard error; false when the mean or sem is unusable.
@@ -46,7 +53,8 @@ double scaled_x(double sigma_c, double nu, int L, double sigma);
 // Model value log(<g>^-1) = -beta/nu log L + poly(x).
 double scaling_model(const ScalingParams& p, int L, double sigma);
 
-// chi2 = sum ((y_i - model_i)/e_i)^2.
+// chi2 = sum u_i^2, u = L_R^-1 ((y - model)/e) (the plain sum ((y_i - model_i)/e_i)^2 for
+// independent points).
 double scaling_chi2(const std::vector<ScalingPoint>& pts, const ScalingParams& p);
 
 // chi2/n with n = n_points - n_params; NaN when n < 1.
@@ -56,6 +64,9 @@ double reduced_chi2(double chi2, int n_points, int n_params);
 // least-squares solution and its chi2. False when the normal equations are singular.
 bool fit_fixed_sigma_c_nu(const std::vector<ScalingPoint>& pts, double sigma_c, double nu,
                           ScalingParams& out, double& chi2);
+// The same with the points' whitening made once (grids and profiles call it many times).
+bool fit_fixed_sigma_c_nu(const std::vector<ScalingPoint>& pts, const Whitening& w, double sigma_c,
+                          double nu, ScalingParams& out, double& chi2);
 
 // Start values: for fixed (Sigma_c, nu) the model is linear in (beta/nu, a0..a3), so every grid
 // node is solved exactly by weighted linear least squares; this is the paper's cubic fit with a

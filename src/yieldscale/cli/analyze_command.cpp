@@ -1,4 +1,5 @@
 // yieldscale analyze campaign.db [more.db ...]|data.csv [-o DIR] [--estimator E] [--bootstrap N]
+//   [--seed N] [--covariance paired|diagonal]
 // [--seed N]: ensemble statistics and scaling fits of a campaign database (or of several, as one
 // study: campaign/store_union.hpp), or of trials in a CSV file (analysis/csv_input.hpp), into DIR
 // (analysis.json, points.csv, fss_scan.csv).
@@ -169,6 +170,11 @@ analysis::AnalysisOptions analysis_options(
       if (o.bootstrap_resamples < 0 || o.bootstrap_resamples > 100000)
         throw io::ConfigError("--bootstrap '" + v +
                               "' is not allowed (allowed: integer 0..100000)");
+    } else if (k == "covariance") {
+      if (v != "paired" && v != "diagonal")
+        throw io::ConfigError("--covariance '" + v +
+                              "' is not allowed (allowed: paired, diagonal)");
+      o.correlated_points = v == "paired";
     } else if (k == "seed") {
       try {
         std::size_t used = 0;
@@ -188,7 +194,8 @@ std::pair<std::vector<std::string>, std::vector<std::pair<std::string, std::stri
   std::vector<std::pair<std::string, std::string>> opts;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
-    if (a == "-o" || a == "--output" || a == "--estimator" || a == "--bootstrap" || a == "--seed") {
+    if (a == "-o" || a == "--output" || a == "--estimator" || a == "--bootstrap" || a == "--seed" ||
+        a == "--covariance") {
       if (i + 1 >= args.size()) throw io::ConfigError("option '" + a + "' needs a value");
       const std::string key = a == "-o" || a == "--output" ? "output" : a.substr(2);
       for (const auto& [k, v] : opts)
@@ -219,7 +226,8 @@ namespace {
 int analyze_command(const std::vector<std::string>& args) {
   const std::string usage =
       "yieldscale analyze campaign.db [more.db ...]|data.csv [-o DIR] "
-      "[--estimator mean_mle|mean|rmean_km] [--bootstrap N] [--seed N]";
+      "[--estimator mean_mle|mean|rmean_km] [--bootstrap N] [--seed N] "
+      "[--covariance paired|diagonal]";
   const auto [inputs, opts] = parse_db_args(args, usage);
   const std::string out =
       option_or(opts, "output",

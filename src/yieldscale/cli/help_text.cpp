@@ -61,14 +61,19 @@ const std::vector<CommandHelp>& command_help() {
        {{"-o, --output DIR", "where to write"},
         {"--estimator E", "mean_mle (default), mean or rmean_km"},
         {"--bootstrap N", "bootstrap resamples of the fits (0..100000)"},
+        {"--covariance C",
+         "paired (default): the fits use the correlation of the points of one size, which are "
+         "sheared from the same packings; diagonal: every point independent"},
         {"--help", "print this help"}}},
       {"report",
-       {"report campaign.db [more.db ...] [-o DIR] [--estimator E] [--bootstrap N]"},
+       {"report campaign.db [more.db ...] [-o DIR] [--estimator E] [--bootstrap N] "
+        "[--covariance C]"},
        "The analysis plus the paper's figures and a self-contained HTML page, DIR/index.html "
        "(matplotlib; default DIR: the database name + _report).",
        {{"-o, --output DIR", "where to write"},
         {"--estimator E", "as for analyze"},
         {"--bootstrap N", "as for analyze"},
+        {"--covariance C", "as for analyze"},
         {"--help", "print this help"}}},
       {"demo",
        {"demo [-o DIR] [--jobs N] [--print-config]"},

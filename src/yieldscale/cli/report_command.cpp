@@ -38,7 +38,8 @@ namespace {
 
 int report_command(const std::vector<std::string>& args) {
   const std::string usage =
-      "yieldscale report campaign.db [more.db ...] -o DIR [--estimator E] [--bootstrap N]";
+      "yieldscale report campaign.db [more.db ...] -o DIR [--estimator E] [--bootstrap N] "
+      "[--covariance paired|diagonal]";
   const auto [inputs, opts] = parse_db_args(args, usage);
   const std::string out = option_or(
       opts, "output", std::filesystem::path(inputs[0]).replace_extension("").string() + "_report");

@@ -110,14 +110,13 @@ TEST(PointCorrelation, PairsOnlySharedPackings) {
   const PointInfluence a{{0, 1, 2, 3}, {0.3, -0.1, -0.4, 0.2}};
   const PointInfluence b{{2, 3, 4}, {0.5, -0.2, -0.3}};
   const PointInfluence c{{7, 8}, {0.5, -0.5}};
-  const double expect = (-0.4 * 0.5 + 0.2 * -0.2) / std::sqrt((0.09 + 0.01 + 0.16 + 0.04) *
-                                                             (0.25 + 0.04 + 0.09));
+  const double expect =
+      (-0.4 * 0.5 + 0.2 * -0.2) / std::sqrt((0.09 + 0.01 + 0.16 + 0.04) * (0.25 + 0.04 + 0.09));
   EXPECT_NEAR(influence_correlation(a, b), expect, 1e-15);
   EXPECT_EQ(influence_correlation(a, c), 0.0);
   // the censored MLE's influences sum to zero (the mean is their own fixed point)
-  const auto i = point_influence(Estimator::mean_mle, {1.0, 2.0, 5.0, 0.5}, {false, false, true,
-                                                                           false},
-                                 {3, 1, 2, 0});
+  const auto i = point_influence(Estimator::mean_mle, {1.0, 2.0, 5.0, 0.5},
+                                 {false, false, true, false}, {3, 1, 2, 0});
   ASSERT_TRUE(i);
   EXPECT_EQ(i->keys, (std::vector<int>{0, 1, 2, 3}));
   double s = 0.0;
@@ -142,8 +141,8 @@ TEST(PointCorrelation, Chi2IsTheGeneralisedChi2) {
     for (int k = 0; k < 3; ++k) {
       const std::vector<bool> cens(n, false);
       ScalingPoint q;
-      ASSERT_TRUE(make_scaling_point(L, 0.1 + 0.01 * k, estimate(Estimator::mean_mle, g[k], cens),
-                                     q));
+      ASSERT_TRUE(
+          make_scaling_point(L, 0.1 + 0.01 * k, estimate(Estimator::mean_mle, g[k], cens), q));
       q.infl = point_influence(Estimator::mean_mle, g[k], cens, iota_ids(n));
       pts.push_back(q);
     }
@@ -243,4 +242,41 @@ TEST(PointCorrelation, ResampleDrawSlotsPairTheSameTrial) {
       }
     }
   }
+}
+
+// Shrinkage: scale s multiplies every correlation; s = 0 is the independent fit exactly.
+TEST(PointCorrelation, ScaleShrinksTheCorrelations) {
+  Rng rng(11);
+  const int n = 80;
+  std::vector<std::vector<double>> g(2);
+  for (int t = 0; t < n; ++t) {
+    const double x = rng.exponential(1.0);
+    for (int k = 0; k < 2; ++k) g[k].push_back(0.8 * x + 0.2 * rng.exponential(1.0));
+  }
+  const std::vector<bool> cens(n, false);
+  auto points = [&](double scale) {
+    std::vector<ScalingPoint> pts;
+    for (int k = 0; k < 2; ++k) {
+      ScalingPoint q;
+      EXPECT_TRUE(
+          make_scaling_point(8, 0.1 + 0.02 * k, estimate(Estimator::mean_mle, g[k], cens), q));
+      q.infl = point_influence(Estimator::mean_mle, g[k], cens, iota_ids(n), scale);
+      pts.push_back(q);
+    }
+    return pts;
+  };
+  const ScalingParams p{0.11, 1.5, 0.4, {0.2, -3.0, 1.0, 0.5}};
+  const auto full = points(1.0);
+  const double rho = influence_correlation(*full[0].infl, *full[1].infl);
+  ASSERT_GT(rho, 0.5);
+  std::vector<double> u(2);
+  for (std::size_t i = 0; i < 2; ++i)
+    u[i] = (full[i].y - scaling_model(p, full[i].L, full[i].sigma)) / full[i].e;
+  for (const double s : {0.0, 0.5, 1.0}) {
+    const double r = s * rho;  // the 2 x 2 inverse: (u0^2 + u1^2 - 2 r u0 u1) / (1 - r^2)
+    const double expect = (u[0] * u[0] + u[1] * u[1] - 2.0 * r * u[0] * u[1]) / (1.0 - r * r);
+    EXPECT_NEAR(scaling_chi2(points(s), p), expect, 1e-10 * expect) << s;
+  }
+  EXPECT_TRUE(Whitening(points(0.0)).identity());
+  EXPECT_EQ(scaling_chi2(points(0.0), p), u[0] * u[0] + u[1] * u[1]);
 }

@@ -52,6 +52,7 @@ printf 'dim,L,sigma,gama_ms,censored\n' > "$tmp/typo.csv"
 check "typo.csv:1: unknown column 'gama_ms'" analyze "$tmp/typo.csv"
 check "$tmp/none.csv: no such CSV file" analyze "$tmp/none.csv"
 check "--seed 'x' is not allowed" analyze "$tmp/bad.csv" --seed x
-check "--covariance 'full' is not allowed (allowed: paired, diagonal)" analyze "$tmp/bad.csv" --covariance full
-echo "$(( 24 - fails )) passed, $fails failed"
+check "--covariance 'full' is not allowed (allowed: paired, diagonal, or paired:SCALE" analyze "$tmp/bad.csv" --covariance full
+check "--covariance 'paired:2' is not allowed (allowed: paired, diagonal, or paired:SCALE with 0 <= SCALE <= 1)" analyze "$tmp/bad.csv" --covariance paired:2
+echo "$(( 25 - fails )) passed, $fails failed"
 [ $fails -eq 0 ]

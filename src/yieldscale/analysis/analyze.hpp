@@ -25,6 +25,9 @@ struct AnalysisOptions {
   // Fit the points of one size with their correlation (they are sheared from the same
   // packings; point_correlation.hpp); false: every point independent (--covariance diagonal).
   bool correlated_points = true;
+  // The fits' correlations are this times the estimated ones (shrinkage toward independence,
+  // 0..1; `--covariance paired:SCALE`). Only with correlated_points.
+  double correlation_scale = 1.0;
   std::uint64_t seed = 20240601;  // every resampling stream derives from it
   // phi_J for the nu_J fit, keyed by geometry + dim ("shear3"); a key not here is fitted.
   std::map<std::string, double> phi_J{{"shear3", 0.643}};

@@ -46,6 +46,7 @@ struct ProcedureInputs {
   std::vector<PointTrials> points;  // the usable points of the data, as fitted
   Estimator est = Estimator::mean_mle;
   bool correlated = true;  // each resample's points carry their influences (as the data's)
+  double correlation_scale = 1.0;  // ... with this shrinkage (AnalysisOptions)
   ScanOptions scan_options;
   WindowRule rule;
   std::vector<ScanEntry> scan;               // the data's scan (starting values of every window)

@@ -100,7 +100,8 @@ nlohmann::json fss_entry(const std::string& geometry, int dim,
       continue;
     }
     if (opt.correlated_points) {
-      q.infl = point_influence(est, p->trials.gammas, p->trials.censored, p->trials.trial_ids);
+      q.infl = point_influence(est, p->trials.gammas, p->trials.censored, p->trials.trial_ids,
+                               opt.correlation_scale);
     }
     pts.push_back(q);
     trials.push_back(p->trials);
@@ -118,7 +119,7 @@ nlohmann::json fss_entry(const std::string& geometry, int dim,
   nlohmann::json out = {{"geometry", geometry},
                         {"dim", dim},
                         {"estimator", opt.estimator},
-                        {"point_correlation", point_correlation_json(pts, opt.correlated_points)},
+                        {"point_correlation", point_correlation_json(pts, opt.correlated_points, opt.correlation_scale)},
                         {"headline", nullptr},
                         {"scan", nlohmann::json::array()},
                         {"best", nullptr},
@@ -224,6 +225,7 @@ nlohmann::json fss_entry(const std::string& geometry, int dim,
   in.points = trials;
   in.est = est;
   in.correlated = opt.correlated_points;
+  in.correlation_scale = opt.correlation_scale;
   in.scan_options = so;
   in.rule = rule;
   in.scan = scan;

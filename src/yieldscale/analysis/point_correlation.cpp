@@ -14,7 +14,7 @@ namespace ys::analysis {
 std::shared_ptr<const PointInfluence> point_influence(Estimator est,
                                                       const std::vector<double>& values,
                                                       const std::vector<bool>& censored,
-                                                      const std::vector<int>& keys) {
+                                                      const std::vector<int>& keys, double scale) {
   const std::size_t n = values.size();
   if (n < 2 || keys.size() != n || censored.size() != n) return nullptr;
   double sum = 0.0;
@@ -32,6 +32,7 @@ std::shared_ptr<const PointInfluence> point_influence(Estimator est,
     by_key[keys[i]] += (values[i] - d * m) / sum;
   }
   auto out = std::make_shared<PointInfluence>();
+  out->scale = scale;
   for (const auto& [k, v] : by_key) {
     out->keys.push_back(k);
     out->psi.push_back(v);
@@ -70,7 +71,10 @@ Whitening::Whitening(const std::vector<ScalingPoint>& pts) {
     for (std::size_t a = 0; a < m; ++a) {
       gsl_matrix_set(R, a, a, 1.0);
       for (std::size_t b = 0; b < a; ++b) {
-        const double r = influence_correlation(*pts[idx[a]].infl, *pts[idx[b]].infl);
+        const PointInfluence& ia = *pts[idx[a]].infl;
+        const PointInfluence& ib = *pts[idx[b]].infl;
+        const double s = ia.scale == ib.scale ? ia.scale : std::sqrt(ia.scale * ib.scale);
+        const double r = s * influence_correlation(ia, ib);
         correlated = correlated || r != 0.0;
         gsl_matrix_set(R, a, b, r);
         gsl_matrix_set(R, b, a, r);
@@ -116,9 +120,11 @@ void Whitening::apply_columns(std::vector<double>& J, std::size_t p) const {
   }
 }
 
-nlohmann::json point_correlation_json(const std::vector<ScalingPoint>& pts, bool used) {
+nlohmann::json point_correlation_json(const std::vector<ScalingPoint>& pts, bool used,
+                                      double scale) {
   nlohmann::json out = {
       {"model", used ? "paired" : "diagonal"},
+      {"scale", used ? scale : 0.0},
       {"description",
        used ? "generalised chi2 with the correlation of the points of one size (the same "
               "packings), from the trials' influence on each log-mean"

@@ -31,6 +31,10 @@ struct ScalingPoint;
 struct PointInfluence {
   std::vector<int> keys;
   std::vector<double> psi;
+  // Shrinkage toward independence: the fits use R_ab = scale * (the influence correlation)
+  // between two points (the geometric mean of their scales), so 1 is the estimated correlation
+  // and 0 independent points (`--covariance paired:SCALE`, a robustness check).
+  double scale = 1.0;
 };
 
 // keys: the packing of each value (trial index, or a resample's draw slot); the values with
@@ -39,7 +43,8 @@ struct PointInfluence {
 std::shared_ptr<const PointInfluence> point_influence(Estimator est,
                                                       const std::vector<double>& values,
                                                       const std::vector<bool>& censored,
-                                                      const std::vector<int>& keys);
+                                                      const std::vector<int>& keys,
+                                                      double scale = 1.0);
 
 // R_ab of two points (0 when either has no spread).
 double influence_correlation(const PointInfluence& a, const PointInfluence& b);
@@ -67,6 +72,7 @@ class Whitening {
 
 // The fss entry's "point_correlation" block (docs/analysis-json.md): the model, and per size the
 // correlation of each point with the next Sigma's.
-nlohmann::json point_correlation_json(const std::vector<ScalingPoint>& pts, bool used);
+nlohmann::json point_correlation_json(const std::vector<ScalingPoint>& pts, bool used,
+                                      double scale = 1.0);
 
 }  // namespace ys::analysis

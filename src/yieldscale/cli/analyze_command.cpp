@@ -1,5 +1,5 @@
 // yieldscale analyze campaign.db [more.db ...]|data.csv [-o DIR] [--estimator E] [--bootstrap N]
-//   [--seed N] [--covariance paired|diagonal]
+//   [--seed N] [--covariance paired|diagonal|paired:SCALE]
 // [--seed N]: ensemble statistics and scaling fits of a campaign database (or of several, as one
 // study: campaign/store_union.hpp), or of trials in a CSV file (analysis/csv_input.hpp), into DIR
 // (analysis.json, points.csv, fss_scan.csv).
@@ -171,10 +171,24 @@ analysis::AnalysisOptions analysis_options(
         throw io::ConfigError("--bootstrap '" + v +
                               "' is not allowed (allowed: integer 0..100000)");
     } else if (k == "covariance") {
-      if (v != "paired" && v != "diagonal")
-        throw io::ConfigError("--covariance '" + v +
-                              "' is not allowed (allowed: paired, diagonal)");
-      o.correlated_points = v == "paired";
+      const std::string bad = "--covariance '" + v +
+                              "' is not allowed (allowed: paired, diagonal, or paired:SCALE with "
+                              "0 <= SCALE <= 1)";
+      if (v == "paired" || v == "diagonal") {
+        o.correlated_points = v == "paired";
+      } else if (v.rfind("paired:", 0) == 0) {
+        const std::string num = v.substr(7);
+        try {
+          std::size_t used = 0;
+          o.correlation_scale = std::stod(num, &used);
+          if (used != num.size()) throw std::invalid_argument(num);
+        } catch (const std::exception&) {
+          throw io::ConfigError(bad);
+        }
+        if (!(o.correlation_scale >= 0.0 && o.correlation_scale <= 1.0)) throw io::ConfigError(bad);
+      } else {
+        throw io::ConfigError(bad);
+      }
     } else if (k == "seed") {
       try {
         std::size_t used = 0;
@@ -227,7 +241,7 @@ int analyze_command(const std::vector<std::string>& args) {
   const std::string usage =
       "yieldscale analyze campaign.db [more.db ...]|data.csv [-o DIR] "
       "[--estimator mean_mle|mean|rmean_km] [--bootstrap N] [--seed N] "
-      "[--covariance paired|diagonal]";
+      "[--covariance paired|diagonal|paired:SCALE]";
   const auto [inputs, opts] = parse_db_args(args, usage);
   const std::string out =
       option_or(opts, "output",

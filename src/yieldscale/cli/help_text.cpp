@@ -63,7 +63,8 @@ const std::vector<CommandHelp>& command_help() {
         {"--bootstrap N", "bootstrap resamples of the fits (0..100000)"},
         {"--covariance C",
          "paired (default): the fits use the correlation of the points of one size, which are "
-         "sheared from the same packings; diagonal: every point independent"},
+         "sheared from the same packings; diagonal: every point independent; paired:SCALE "
+         "(0..1): the correlations times SCALE, a robustness check"},
         {"--help", "print this help"}}},
       {"report",
        {"report campaign.db [more.db ...] [-o DIR] [--estimator E] [--bootstrap N] "

@@ -45,7 +45,7 @@ void resample_paired(const std::vector<PointTrials>& points, Rng& rng,
 struct ProcedureInputs {
   std::vector<PointTrials> points;  // the usable points of the data, as fitted
   Estimator est = Estimator::mean_mle;
-  bool correlated = true;  // each resample's points carry their influences (as the data's)
+  bool correlated = true;          // each resample's points carry their influences (as the data's)
   double correlation_scale = 1.0;  // ... with this shrinkage (AnalysisOptions)
   ScanOptions scan_options;
   WindowRule rule;

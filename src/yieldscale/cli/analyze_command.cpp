@@ -1,6 +1,6 @@
 // yieldscale analyze campaign.db [more.db ...]|data.csv [-o DIR] [--estimator E] [--bootstrap N]
 //   [--seed N] [--covariance paired|diagonal|paired:SCALE]
-// [--seed N]: ensemble statistics and scaling fits of a campaign database (or of several, as one
+// : ensemble statistics and scaling fits of a campaign database (or of several, as one
 // study: campaign/store_union.hpp), or of trials in a CSV file (analysis/csv_input.hpp), into DIR
 // (analysis.json, points.csv, fss_scan.csv).
 #include <algorithm>

@@ -36,8 +36,7 @@ OneResample resample_once(const ProcedureInputs& in, std::uint64_t seed) {
     if (!p.gammas.empty() &&
         make_scaling_point(p.L, p.sigma, estimate(in.est, p.gammas, p.censored), q)) {
       if (in.correlated) {
-        q.infl = point_influence(in.est, p.gammas, p.censored, p.draw_slots,
-                                 in.correlation_scale);
+        q.infl = point_influence(in.est, p.gammas, p.censored, p.draw_slots, in.correlation_scale);
       }
       pts.push_back(q);
     }

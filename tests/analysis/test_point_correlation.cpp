@@ -280,3 +280,32 @@ TEST(PointCorrelation, ScaleShrinksTheCorrelations) {
   EXPECT_TRUE(Whitening(points(0.0)).identity());
   EXPECT_EQ(scaling_chi2(points(0.0), p), u[0] * u[0] + u[1] * u[1]);
 }
+
+// Two stores in one study may hold the same size with other seeds or time steps: the same trial
+// index is then another packing. Points of different packing sets are neither correlated nor
+// paired by the bootstrap.
+TEST(PointCorrelation, PackingSetsDoNotPair) {
+  const std::vector<double> g{1.0, 2.0, 0.5, 3.0, 1.5, 0.7};
+  const std::vector<bool> c(6, false);
+  const auto a = point_influence(Estimator::mean_mle, g, c, iota_ids(6), 1.0, 0);
+  const auto b = point_influence(Estimator::mean_mle, g, c, iota_ids(6), 1.0, 1);
+  ASSERT_TRUE(a && b);
+  EXPECT_EQ(influence_correlation(*a, *a), 1.0);
+  EXPECT_EQ(influence_correlation(*a, *b), 0.0);
+  std::vector<PointTrials> pts;
+  for (int set : {0, 1}) {
+    PointTrials p{8, 0.1 + 0.01 * set, {}, {}, {}, {}};
+    for (int t = 0; t < 40; ++t) {
+      p.gammas.push_back(1.0 + t);
+      p.censored.push_back(false);
+      p.trial_ids.push_back(t);
+    }
+    p.packing_set = set;
+    pts.push_back(p);
+  }
+  Rng rng(5);
+  std::vector<PointTrials> out;
+  resample_paired(pts, rng, out);
+  EXPECT_EQ(out[1].packing_set, 1);
+  EXPECT_NE(out[0].trial_ids, out[1].trial_ids);  // each set draws on its own
+}

@@ -69,10 +69,15 @@ TEST(StoreUnion, CombinesStoresThatDifferOnlyInTheTimeStepAndTheSeed) {
   // The stores' records in the order given, each as load_trial_records reads it.
   const auto a = load_trial_records(dir / "a.db");
   const auto b = load_trial_records(dir / "b.db");
-  for (std::size_t i = 0; i < 6; ++i) EXPECT_EQ(u.records[i].gamma, a[i].gamma);
+  // Each store's packings are their own set (other seed or time step: other packings).
+  for (std::size_t i = 0; i < 6; ++i) {
+    EXPECT_EQ(u.records[i].gamma, a[i].gamma);
+    EXPECT_EQ(u.records[i].packing_set, 0);
+  }
   for (std::size_t i = 0; i < 3; ++i) {
     EXPECT_EQ(u.records[6 + i].L, 6);
     EXPECT_EQ(u.records[6 + i].gamma, b[i].gamma);
+    EXPECT_EQ(u.records[6 + i].packing_set, 1);
   }
   ASSERT_EQ(u.sources.size(), 2u);
   EXPECT_EQ(u.sources[0]["path"], dir / "a.db");

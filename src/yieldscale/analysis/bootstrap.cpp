@@ -36,7 +36,8 @@ OneResample resample_once(const ProcedureInputs& in, std::uint64_t seed) {
     if (!p.gammas.empty() &&
         make_scaling_point(p.L, p.sigma, estimate(in.est, p.gammas, p.censored), q)) {
       if (in.correlated) {
-        q.infl = point_influence(in.est, p.gammas, p.censored, p.draw_slots, in.correlation_scale);
+        q.infl = point_influence(in.est, p.gammas, p.censored, p.draw_slots, in.correlation_scale,
+                                 p.packing_set);
       }
       pts.push_back(q);
     }
@@ -84,18 +85,20 @@ OneResample resample_once(const ProcedureInputs& in, std::uint64_t seed) {
 void resample_paired(const std::vector<PointTrials>& points, Rng& rng,
                      std::vector<PointTrials>& out) {
   out.assign(points.size(), {});
-  // Per size, in increasing L: the sorted union of the trial indices, drawn once.
-  std::map<int, std::vector<int>> ids_by_size;
+  // Per size and packing set, in increasing (L, set): the sorted union of the trial indices,
+  // drawn once.
+  using SetKey = std::pair<int, int>;
+  std::map<SetKey, std::vector<int>> ids_by_size;
   for (const PointTrials& p : points) {
     if (p.trial_ids.size() != p.gammas.size()) continue;
-    auto& u = ids_by_size[p.L];
+    auto& u = ids_by_size[{p.L, p.packing_set}];
     u.insert(u.end(), p.trial_ids.begin(), p.trial_ids.end());
   }
-  std::map<int, std::vector<int>> draws;
-  for (auto& [L, u] : ids_by_size) {
+  std::map<SetKey, std::vector<int>> draws;
+  for (auto& [key, u] : ids_by_size) {
     std::sort(u.begin(), u.end());
     u.erase(std::unique(u.begin(), u.end()), u.end());
-    auto& d = draws[L];
+    auto& d = draws[key];
     d.resize(u.size());
     for (auto& id : d) id = u[rng.index(u.size())];
   }
@@ -104,6 +107,7 @@ void resample_paired(const std::vector<PointTrials>& points, Rng& rng,
     PointTrials& r = out[k];
     r.L = p.L;
     r.sigma = p.sigma;
+    r.packing_set = p.packing_set;
     const std::size_t n = p.gammas.size();
     if (p.trial_ids.size() != n) {  // unpaired: its own draw
       r.gammas.resize(n);
@@ -117,7 +121,7 @@ void resample_paired(const std::vector<PointTrials>& points, Rng& rng,
     }
     std::map<int, std::size_t> where;
     for (std::size_t i = 0; i < n; ++i) where.emplace(p.trial_ids[i], i);
-    const std::vector<int>& d = draws[p.L];
+    const std::vector<int>& d = draws[{p.L, p.packing_set}];
     for (std::size_t s = 0; s < d.size(); ++s) {
       const auto it = where.find(d[s]);
       if (it == where.end()) continue;

@@ -32,10 +32,14 @@ struct PointTrials {
   // for the entries of one draw at every Sigma, so it pairs the points' influences
   // (point_correlation.hpp) where trial_ids repeat. Empty otherwise.
   std::vector<int> draw_slots;
+  // Whose packings trial_ids name (TrialRecord::packing_set): points of one size pair only when
+  // it is the same.
+  int packing_set = 0;
 };
 
-// One bootstrap resample of the points' trials, paired by packing: for each size L, the trial
-// indices present at that L are drawn with replacement once, and every point of that L takes
+// One bootstrap resample of the points' trials, paired by packing: for each size L (and packing
+// set), the trial indices present at that L are drawn with replacement once, and every point of
+// that L takes
 // the draws it has (a point lacking a drawn trial skips it), so the resample keeps the
 // correlation between points sheared from the same packings. Points whose trial_ids do not
 // match their gammas (none given) are resampled on their own. `out` gets one entry per point.

@@ -101,7 +101,7 @@ nlohmann::json fss_entry(const std::string& geometry, int dim,
     }
     if (opt.correlated_points) {
       q.infl = point_influence(est, p->trials.gammas, p->trials.censored, p->trials.trial_ids,
-                               opt.correlation_scale);
+                               opt.correlation_scale, p->trials.packing_set);
     }
     pts.push_back(q);
     trials.push_back(p->trials);

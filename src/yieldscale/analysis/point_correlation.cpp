@@ -14,7 +14,8 @@ namespace ys::analysis {
 std::shared_ptr<const PointInfluence> point_influence(Estimator est,
                                                       const std::vector<double>& values,
                                                       const std::vector<bool>& censored,
-                                                      const std::vector<int>& keys, double scale) {
+                                                      const std::vector<int>& keys, double scale,
+                                                      int set) {
   const std::size_t n = values.size();
   if (n < 2 || keys.size() != n || censored.size() != n) return nullptr;
   double sum = 0.0;
@@ -33,6 +34,7 @@ std::shared_ptr<const PointInfluence> point_influence(Estimator est,
   }
   auto out = std::make_shared<PointInfluence>();
   out->scale = scale;
+  out->set = set;
   for (const auto& [k, v] : by_key) {
     out->keys.push_back(k);
     out->psi.push_back(v);
@@ -41,6 +43,7 @@ std::shared_ptr<const PointInfluence> point_influence(Estimator est,
 }
 
 double influence_correlation(const PointInfluence& a, const PointInfluence& b) {
+  if (a.set != b.set) return 0.0;
   double saa = 0.0, sbb = 0.0, sab = 0.0;
   for (double v : a.psi) saa += v * v;
   for (double v : b.psi) sbb += v * v;

@@ -35,6 +35,8 @@ struct PointInfluence {
   // between two points (the geometric mean of their scales), so 1 is the estimated correlation
   // and 0 independent points (`--covariance paired:SCALE`, a robustness check).
   double scale = 1.0;
+  // The packing set (TrialRecord::packing_set): points of different sets share no packings.
+  int set = 0;
 };
 
 // keys: the packing of each value (trial index, or a resample's draw slot); the values with
@@ -44,9 +46,9 @@ std::shared_ptr<const PointInfluence> point_influence(Estimator est,
                                                       const std::vector<double>& values,
                                                       const std::vector<bool>& censored,
                                                       const std::vector<int>& keys,
-                                                      double scale = 1.0);
+                                                      double scale = 1.0, int set = 0);
 
-// R_ab of two points (0 when either has no spread).
+// R_ab of two points (0 when either has no spread or their packing sets differ).
 double influence_correlation(const PointInfluence& a, const PointInfluence& b);
 
 // L_R^-1 of the points' correlation, block by size. Default: the identity.

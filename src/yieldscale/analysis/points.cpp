@@ -28,6 +28,7 @@ std::vector<PointGroup> group_points(const std::vector<TrialRecord>& records) {
     g.trials.gammas.push_back(r.gamma);
     g.trials.censored.push_back(r.status == TrialStatus::censored);
     g.trials.trial_ids.push_back(r.trial);
+    g.trials.packing_set = r.packing_set;  // one store per point (campaign/store_union.hpp)
     if (r.status == TrialStatus::ms) g.ms_fields.push_back(&r.fields);
     if (!r.flow.disp.empty()) g.flows.push_back(&r.flow);
   }

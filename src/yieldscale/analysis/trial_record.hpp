@@ -16,6 +16,11 @@ struct TrialRecord {
   int L = 10;
   double sigma = 0.1;  // Sigma = tau/p (riverbed: Sigma')
   int trial = 0;       // trial index within the point
+  // Which packings the trial index refers to: the store's position in a union of stores
+  // (campaign/store_union.hpp), 0 for one store or a CSV file. Trial i of size L is the same
+  // packing at every Sigma only within one set (two stores differ in seed or time step), so the
+  // bootstrap pairs and the fits correlate only within a set.
+  int packing_set = 0;
   TrialStatus status = TrialStatus::ms;
   // gamma_ms at MS; for a censored trial the strain reached when it was stopped (a lower bound).
   // Riverbed: delta_ms. Failed trials carry no usable value and are only counted.

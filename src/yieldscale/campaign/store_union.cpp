@@ -50,6 +50,7 @@ StoreUnion load_store_union(const std::vector<std::string>& paths) {
       throw io::ConfigError(fmt::format("{}: the database is given twice", path));
     const auto store = Store::open(path, true);
     std::vector<analysis::TrialRecord> recs = load_trial_records(*store, path);
+    for (auto& r : recs) r.packing_set = static_cast<int>(configs.size());
     if (recs.empty())
       throw io::ConfigError(fmt::format("{}: the campaign database holds no trials yet", path));
     const nlohmann::json config = store->config();

@@ -123,6 +123,18 @@ void Whitening::apply_columns(std::vector<double>& J, std::size_t p) const {
   }
 }
 
+void Whitening::whiten_lsq(std::vector<double>& X, std::size_t p, std::vector<double>& y,
+                           std::vector<double>& w, const std::vector<double>& e) const {
+  if (identity()) return;
+  for (std::size_t i = 0; i < y.size(); ++i) {
+    for (std::size_t k = 0; k < p; ++k) X[i * p + k] /= e[i];
+    y[i] /= e[i];
+    w[i] = 1.0;
+  }
+  apply_columns(X, p);
+  apply(y);
+}
+
 nlohmann::json point_correlation_json(const std::vector<ScalingPoint>& pts, bool used,
                                       double scale) {
   nlohmann::json out = {

@@ -62,6 +62,11 @@ class Whitening {
   // The same on each of the p columns of the row-major n x p matrix J.
   void apply_columns(std::vector<double>& J, std::size_t p) const;
   int not_positive_definite() const { return n_not_pd_; }
+  // A weighted linear least-squares problem (row-major X, n x p; y; weights w = 1/e^2) turned
+  // into its generalised one: rows and y divided by e_i, whitened, weights 1. Nothing changes
+  // for the identity.
+  void whiten_lsq(std::vector<double>& X, std::size_t p, std::vector<double>& y,
+                  std::vector<double>& w, const std::vector<double>& e) const;
 
  private:
   struct Block {

@@ -44,16 +44,9 @@ std::optional<ReferenceCheck> fixed_fit(const std::vector<const ScalingPoint*>& 
   // Correlated points (scaling_fit.hpp): rows scaled by 1/e_i and whitened, at unit weights.
   std::vector<ScalingPoint> copy;
   for (const ScalingPoint* q : sel) copy.push_back(*q);
-  const Whitening wh(copy);
-  if (!wh.identity()) {
-    for (std::size_t i = 0; i < n; ++i) {
-      for (std::size_t k = 0; k < 4; ++k) X[i * 4 + k] /= sel[i]->e;
-      y[i] /= sel[i]->e;
-      w[i] = 1.0;
-    }
-    wh.apply_columns(X, 4);
-    wh.apply(y);
-  }
+  std::vector<double> e(n);
+  for (std::size_t i = 0; i < n; ++i) e[i] = sel[i]->e;
+  Whitening(copy).whiten_lsq(X, 4, y, w, e);
   ReferenceCheck r;
   const bool ok = weighted_lsq(X, 4, y, w, c, r.chi2);
   r.p.sigma_c = sc;

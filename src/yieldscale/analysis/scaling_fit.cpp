@@ -49,13 +49,9 @@ bool fit_fixed_sigma_c_nu(const std::vector<ScalingPoint>& pts, const Whitening&
     w[i] = 1.0 / (pts[i].e * pts[i].e);
   }
   if (!wh.identity()) {
-    for (std::size_t i = 0; i < n; ++i) {
-      for (std::size_t k = 0; k < 5; ++k) X[i * 5 + k] /= pts[i].e;
-      y[i] /= pts[i].e;
-      w[i] = 1.0;
-    }
-    wh.apply_columns(X, 5);
-    wh.apply(y);
+    std::vector<double> e(n);
+    for (std::size_t i = 0; i < n; ++i) e[i] = pts[i].e;
+    wh.whiten_lsq(X, 5, y, w, e);
   }
   const bool ok = weighted_lsq(X, 5, y, w, c, chi2);
   out.sigma_c = sigma_c;

@@ -60,6 +60,76 @@ def interval(iv):
     return f"[{num(iv[0], 4)}, {num(iv[1], 4)}]" if iv else "&mdash;"
 
 
+def na(v, digits=3):
+    """A number, or n/a where it could not be estimated (never 0)."""
+    return "n/a" if v is None else f"{v:.{digits}g}"
+
+
+def bound_interval(iv, open_sides):
+    """[lo, hi] with the open side written as a one-sided bound; n/a without an interval."""
+    if not iv or iv[0] is None or iv[1] is None:
+        return "n/a"
+    lo_open, hi_open = (open_sides or [False, False])
+    if lo_open and hi_open:
+        return "n/a (open on both sides)"
+    if lo_open:
+        return f"&le; {num(iv[1], 4)}"
+    if hi_open:
+        return f"&ge; {num(iv[0], 4)}"
+    return f"[{num(iv[0], 4)}, {num(iv[1], 4)}]"
+
+
+def headline_value(u):
+    """What a reader may quote: value +- half the 68 % interval, or the bound, or n/a."""
+    status = u.get("status")
+    iv = u.get("interval_68")
+    if status == "not determined" or u.get("value") is None:
+        return "not determined"
+    if status == "bounded":
+        return bound_interval(iv, u.get("open_68"))
+    if status == "interval":
+        return bound_interval(iv, u.get("open_68"))
+    half = 0.5 * (iv[1] - iv[0])
+    return f"{num(u.get('value'), 4)} &plusmn; {num(half, 2)}"
+
+
+def other_estimates(group):
+    """The folded block: the fit's own error, the bootstrap's and the profile's intervals, the
+    model-light Sigma_c, the paper's rule, Houdayer-Hartmann."""
+    h = group.headline or {}
+    fss = group.fss or {}
+    summary, hh = group.summary or {}, fss.get("hh_quality") or {}
+    head = ["quantity", "headline fit &plusmn; fit error", "bootstrap 68 %", "profile 68 %",
+            "profile 95 %", "paper's rule", "Houdayer-Hartmann"]
+    rows = []
+    for key, name in PARAMS:
+        u = h.get(key) or {}
+        rows.append([f'<td class="l">{name}</td>', pm(u.get("value"), u.get("fit_err"), 4),
+                     interval(u.get("bootstrap_interval_68")), interval(u.get("profile_interval_68")),
+                     interval(u.get("profile_interval_95")),
+                     pm(summary.get(key), summary.get(key + "_err")), pm(hh.get(key), hh.get(key + "_err"))])
+    ml = fss.get("model_light") or {}
+    notes = []
+    if ml:
+        L = ml.get("L") or []
+        notes.append(f"model-light {group.S_text}_c (curvature of ln &lt;{group.obs_text}&gt; in ln L changes sign, "
+                     f"L = {', '.join(str(x) for x in L)}): {na(ml.get('sigma_c'), 4)}, 68 % "
+                     f"{interval(ml.get('interval_68'))}, 95 % {interval(ml.get('interval_95'))} "
+                     f"({esc(ml.get('n_ok'))} of {esc(ml.get('n_resamples'))} resamples gave a sign change)")
+    pc = h.get("parameter_correlation") or {}
+    m = pc.get("matrix")
+    if m and all(x is not None for x in m):
+        notes.append(f"correlation of the headline fit's parameters: corr({group.S_text}_c, nu) = {m[1]:.2f}, "
+                     f"corr({group.S_text}_c, beta/nu) = {m[2]:.2f}, corr(nu, beta/nu) = {m[5]:.2f}")
+    fp = h.get("other_fixed_points") or []
+    if fp:
+        notes.append(f"other fixed points of the headline window: "
+                     + "; ".join(f"{group.S_text}_c = {na(e.get('sigma_c'), 4)} ({e.get('n_points')} points, "
+                                 f"{'acceptable' if e.get('acceptable') else 'not acceptable'})" for e in fp))
+    return ("<details><summary>Other estimates (not the headline)</summary>" + table(head, rows)
+            + "<p>" + "<br>".join(notes) + "</p></details>")
+
+
 def headline_section(group):
     """The headline block: what a reader should quote, or why there is nothing to quote."""
     h = group.headline
@@ -68,21 +138,23 @@ def headline_section(group):
     ws = (group.fss or {}).get("warnings") or []
     warn_html = ""
     if ws:
-        warn_html = ("<p><b>Warnings on this estimate:</b></p><ul>"
+        warn_html = ("<details><summary><b>" + (f"{len(ws)} warning" + ("s" if len(ws) != 1 else ""))
+                     + " on this estimate</b></summary><ul>"
                      + "".join(f"<li>{'<b>model</b>: ' if w.get('model') else ''}{esc(w.get('message'))} "
-                               f"<code>{esc(w.get('code'))}</code></li>" for w in ws) + "</ul>")
+                               f"<code>{esc(w.get('code'))}</code></li>" for w in ws) + "</ul></details>")
     if not group.has_estimate():
         return (f'<div class="headline none"><p><b>No headline estimate.</b> {esc(h.get("reason"))}</p>'
                 f"{warn_html}</div>")
     ref = group.reference or {}
-    head = ["quantity", "headline", "stat", "sys", "68 % interval", "95 % interval", "paper (reference)"]
+    head = ["quantity", "result", "status", "68 % interval", "95 % interval", "stat", "sys", "paper"]
     rows = []
     for key, name in PARAMS:
         u = h.get(key) or {}
         r = ref.get(key)
-        rows.append([f'<td class="l"><b>{name}</b></td>', f"<b>{pm(u.get('value'), u.get('err'), 4)}</b>",
-                     num(u.get("stat"), 2), num(u.get("sys"), 2), interval(u.get("interval_68")),
-                     interval(u.get("interval_95")), pm(*r) if r else "&mdash;"])
+        rows.append([f'<td class="l"><b>{name}</b></td>', f"<b>{headline_value(u)}</b>", esc(u.get("status", "")),
+                     bound_interval(u.get("interval_68"), u.get("open_68")),
+                     bound_interval(u.get("interval_95"), u.get("open_95")),
+                     na(u.get("stat"), 2), na(u.get("sys"), 2), pm(*r) if r else "n/a"])
     w = h.get("window") or {}
     boot = h.get("bootstrap") or {}
     notes = [f"window: X_max = {num(w.get('x_max'))}, L_min = {esc(w.get('L_min'))}, {esc(w.get('n_points'))} "
@@ -91,12 +163,12 @@ def headline_section(group):
              + ("agrees with its acceptable neighbours" if h.get("consistent")
                 else "<b>does not agree with its neighbours</b>")]
     if boot:
-        frac = boot.get("same_window_fraction")
         notes.append(f"statistical part: bootstrap over trials of the whole procedure, {esc(boot.get('n_ok'))} of "
-                     f"{esc(boot.get('n_resamples'))} resamples gave a headline"
-                     + (f", {100 * frac:.0f} % of them in the same window" if frac is not None else ""))
-    notes.append("systematic part: spread of the other acceptable windows beyond statistics; "
-                 "err = sqrt(stat^2 + sys^2); 68 % interval = value &plusmn; err")
+                     f"{esc(boot.get('n_resamples'))} resamples gave a headline; the others count as outside "
+                     f"every interval (docs/analysis-plan.md)")
+    notes.append("intervals: the hull of value &plusmn; sqrt(stat^2 + sys^2), the bootstrap's own interval and "
+                 "the profile likelihood's, so never narrower than the profile; "
+                 "status: measured, interval (closed but wide), bounded (one-sided) or not determined")
     rc = h.get("reference_comparison")
     if rc:
         notes.append(f"the paper's values on the same points: delta chi2 = {num(rc.get('delta_chi2'))} for 3 "
@@ -115,7 +187,8 @@ def headline_section(group):
     if h.get("reason"):
         notes.append(f"<b>{esc(h['reason'])}</b>")
     notes.append(f"rule: {esc(h.get('rule'))}")
-    return (f'<div class="headline">{table(head, rows)}<p>' + "<br>".join(notes) + f"</p>{warn_html}</div>")
+    return (f'<div class="headline">{table(head, rows)}<p>' + "<br>".join(notes) + f"</p>{warn_html}"
+            + other_estimates(group) + "</div>")
 
 
 def summary_section(group):

@@ -20,6 +20,7 @@ import fig_anisotropy
 import fig_collapse
 import fig_constant_Ltilde
 import fig_critical_values
+import fig_degeneracy
 import fig_distributions
 import fig_mean_vs_N
 import fig_nu_profile
@@ -30,7 +31,7 @@ import html_report
 from common import DPI, Skip, group_analysis, plt
 
 FAMILIES = [fig_distributions, fig_survival, fig_mean_vs_N, fig_collapse, fig_critical_values,
-            fig_nu_profile,
+            fig_nu_profile, fig_degeneracy,
             fig_constant_Ltilde, fig_phi, fig_anisotropy, fig_profile]
 POINT_KEYS = {"geometry": str, "dim": int, "L": int, "sigma": (int, float)}
 

@@ -12,6 +12,7 @@ add_executable(test_analysis
   test_scaling_fit.cpp
   test_window_rule.cpp
   test_headline.cpp
-  test_csv_input.cpp)
+  test_csv_input.cpp
+  test_intervals.cpp)
 target_link_libraries(test_analysis PRIVATE ys_analysis GTest::gtest_main ys_warnings)
 gtest_discover_tests(test_analysis PROPERTIES LABELS analysis)

@@ -38,7 +38,7 @@ TEST(Headline, CombineUncertainty) {
 // 40 seeds in docs/validation.md), nothing in the summary ran away, HH inside the data.
 TEST(Headline, ExactModelCoveredOnThreeSeeds) {
   const testing::Truth t{0.11, 1.8, 0.57};
-  int misses = 0;
+  int misses = 0, undetermined95 = 0;
   for (std::uint64_t seed : {11u, 12u, 13u}) {
     const nlohmann::json a = analyze(testing::synth_records(t, seed), fast());
     const auto& f = a.at("fss")[0];
@@ -50,8 +50,15 @@ TEST(Headline, ExactModelCoveredOnThreeSeeds) {
     const char* keys[3] = {"sigma_c", "nu", "beta_over_nu"};
     for (int k = 0; k < 3; ++k) {
       const auto& u = h.at(keys[k]);
+      // No selection in the bootstrap (issue #32): a 95 % interval needs 95 % of all resamples
+      // to give a headline; with fewer there is none, and the 68 % one must still be there.
+      ASSERT_TRUE(u.at("interval_68").is_array()) << keys[k] << ": " << h.at("bootstrap").dump();
       const auto iv = u.at("interval_95");
-      ASSERT_TRUE(iv.is_array()) << keys[k];
+      if (!iv.is_array()) {
+        EXPECT_LT(h.at("bootstrap").at("n_ok").get<int>(), 57) << keys[k];  // ceil(0.95 * 60)
+        ++undetermined95;
+        continue;
+      }
       const double lo = iv[0].get<double>(), hi = iv[1].get<double>();
       if (truth[k] < lo || truth[k] > hi) {
         ++misses;
@@ -87,6 +94,9 @@ TEST(Headline, ExactModelCoveredOnThreeSeeds) {
     EXPECT_FALSE(has_code(f, "nu_below_bound")) << f.at("warnings").dump();  // 1.8 > 2/d = 1
   }
   EXPECT_LE(misses, 1);
+  // The exact model at these sizes gives a headline in nearly every resample: a 95 % interval
+  // for at least two of the three seeds.
+  EXPECT_LE(undetermined95, 3);
 }
 
 // The exact model with nu = 0.45 in 3D: the headline finds it (the fit has no bound built in),

@@ -21,6 +21,8 @@ add_library(ys_analysis STATIC
   nu_profile_json.cpp
   points.cpp
   point_correlation.cpp
+  profile_likelihood.cpp
+  curvature_sigma_c.cpp
   scaling_fit.cpp
   reference_check.cpp
   weighted_lsq.cpp

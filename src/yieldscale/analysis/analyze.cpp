@@ -11,6 +11,7 @@
 #include "yieldscale/analysis/fss_entry.hpp"
 #include "yieldscale/analysis/json_util.hpp"
 #include "yieldscale/analysis/nu_j.hpp"
+#include "yieldscale/analysis/plan.hpp"
 #include "yieldscale/analysis/points.hpp"
 #include "yieldscale/analysis/rng.hpp"
 #include "yieldscale/core/version.hpp"
@@ -79,6 +80,7 @@ nlohmann::json analyze(const std::vector<TrialRecord>& records, const AnalysisOp
   const std::vector<PointGroup> groups = group_points(records);
 
   nlohmann::json out = {{"schema", 1},
+                        {"analysis_plan", kAnalysisPlanVersion},
                         {"version", version_string()},
                         {"source", opt.source},
                         {"sources", opt.sources},

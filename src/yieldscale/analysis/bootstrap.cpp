@@ -151,6 +151,25 @@ Spread central(const std::vector<double>& v, double level) {
   return s;
 }
 
+SelectionFree selection_free_interval(std::vector<double> ok, int n_total, double level) {
+  SelectionFree s;
+  ok.erase(std::remove_if(ok.begin(), ok.end(), [](double x) { return !std::isfinite(x); }),
+           ok.end());
+  s.n_ok = static_cast<int>(ok.size());
+  s.n_total = std::max(n_total, s.n_ok);
+  if (s.n_total < 2) return s;
+  const auto need = static_cast<std::size_t>(std::ceil(level * s.n_total - 1e-9));
+  if (need < 2 || ok.size() < need) return s;
+  std::sort(ok.begin(), ok.end());
+  const std::size_t excess = ok.size() - need;
+  const std::size_t drop_lo = excess / 2;
+  s.lo = ok[drop_lo];
+  s.hi = ok[drop_lo + need - 1];
+  s.half = 0.5 * (s.hi - s.lo);
+  s.determined = true;
+  return s;
+}
+
 ProcedureBootstrap bootstrap_procedure(const ProcedureInputs& in, int n_resamples,
                                        std::uint64_t seed) {
   ProcedureBootstrap res;

@@ -86,4 +86,18 @@ struct Spread {
 };
 Spread central(const std::vector<double>& v, double level);
 
+// The central interval at `level` of a bootstrap in which `n_total` resamples were drawn and only
+// `ok` gave a value (issue #32: no selection in the uncertainty). A resample that gave no value
+// counts as lying outside every finite interval, so the interval must hold ceil(level n_total)
+// of the ok values: the excess n_ok - that is split between the two tails (the larger half on
+// the upper side when it is odd). `determined` is false, and the bounds NaN, when fewer than
+// ceil(level n_total) resamples gave a value: then no finite interval has the coverage. With
+// every resample ok this is the order-statistic central interval.
+struct SelectionFree {
+  double lo = kNaN, hi = kNaN, half = kNaN;
+  bool determined = false;
+  int n_ok = 0, n_total = 0;
+};
+SelectionFree selection_free_interval(std::vector<double> ok, int n_total, double level);
+
 }  // namespace ys::analysis

@@ -7,12 +7,15 @@
 
 #include "yieldscale/analysis/bootstrap.hpp"
 #include "yieldscale/analysis/collapse_quality.hpp"
+#include "yieldscale/analysis/curvature_sigma_c.hpp"
 #include "yieldscale/analysis/estimator.hpp"
 #include "yieldscale/analysis/headline.hpp"
 #include "yieldscale/analysis/json_util.hpp"
 #include "yieldscale/analysis/nu_profile.hpp"
 #include "yieldscale/analysis/point_correlation.hpp"
+#include "yieldscale/analysis/profile_likelihood.hpp"
 #include "yieldscale/analysis/reference_check.hpp"
+#include "yieldscale/analysis/rng.hpp"
 #include "yieldscale/analysis/window_rule.hpp"
 
 namespace ys::analysis {
@@ -122,6 +125,8 @@ nlohmann::json fss_entry(const std::string& geometry, int dim,
                         {"point_correlation",
                          point_correlation_json(pts, opt.correlated_points, opt.correlation_scale)},
                         {"headline", nullptr},
+                        {"profile", nullptr},
+                        {"model_light", nullptr},
                         {"scan", nlohmann::json::array()},
                         {"best", nullptr},
                         {"reference_fit", nullptr},
@@ -248,7 +253,33 @@ nlohmann::json fss_entry(const std::string& geometry, int dim,
       hh_err[k] = central(boot.hh[k], 0.68).half;
     }
   }
+  // The profile likelihood on the headline window's points, Sigma_c over the sampled range
+  // (issue #32: the headline interval is never narrower than it).
+  ProfileResult profile;
+  if (choice.headline) {
+    std::vector<ScalingPoint> sel;
+    for (std::size_t i : scan[*choice.headline].selected) sel.push_back(pts[i]);
+    profile = profile_likelihood(sel, range.lo, range.hi, scan[*choice.headline].fit.chi2);
+    out["profile"] = profile_json(profile);
+    if (profile.ok) {
+      out["profile"]["window"] = {{"x_max", scan[*choice.headline].x_max},
+                                  {"L_min", scan[*choice.headline].L_min}};
+    }
+  }
+  // The model-light Sigma_c (curvature sign change), with its own paired bootstrap.
+  const CurvatureEstimate curvature =
+      curvature_sigma_c(trials, est, opt.bootstrap_resamples, derive_seed(seed, 0x6375727675ull));
+  out["model_light"] = curvature_json(curvature);
+
   HeadlineInputs hi;
+  if (choice.headline) {
+    const ScanEntry& h = scan[*choice.headline];
+    for (ScanEntry& e : window_fixed_points(pts, h.x_max, h.L_min, so)) {
+      if (e.selected != h.selected) hi.other_fixed_points.push_back(std::move(e));
+    }
+  }
+  hi.profile = &profile;
+  hi.curvature = &curvature;
   hi.label = label;
   hi.pts = &pts;
   hi.flags = &flags;

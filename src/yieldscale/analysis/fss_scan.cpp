@@ -124,8 +124,10 @@ ScanEntry fit_configuration(const std::vector<ScalingPoint>& pts, double x_max, 
       }
       const ScalingFit f = fit(common);
       if (f.converged && f.p.sigma_c != 0.0) {
+        // A fixed point (issue #32): the window its own fit selects is exactly this set, so no
+        // point that belongs inside the window at the fitted Sigma_c is left out.
         const std::vector<std::size_t> own = select_points(pts, f.p.sigma_c, x_max, L_min);
-        if (std::includes(own.begin(), own.end(), common.begin(), common.end())) {
+        if (own == common) {
           e.selected = common;
           e.fit = f;
           e.stable = true;
@@ -138,6 +140,23 @@ ScanEntry fit_configuration(const std::vector<ScalingPoint>& pts, double x_max, 
     if (it + 1 < opt.max_iterations) e.selected = next;  // keep `selected` = the fitted set
   }
   return e;
+}
+
+std::vector<ScanEntry> window_fixed_points(const std::vector<ScalingPoint>& pts, double x_max,
+                                           int L_min, const ScanOptions& opt) {
+  std::vector<ScanEntry> out;
+  std::set<std::vector<std::size_t>> starts, found;
+  std::set<double> sigmas;
+  for (const auto& q : pts) sigmas.insert(q.sigma);
+  for (double s0 : sigmas) {
+    if (!starts.insert(select_points(pts, s0, x_max, L_min)).second) continue;
+    ScanEntry e = fit_configuration(pts, x_max, L_min, s0, opt);
+    if (!e.fit.converged || !e.stable || e.fit.dof < 1) continue;
+    if (!found.insert(e.selected).second) continue;
+    e.started_at = s0;
+    out.push_back(std::move(e));
+  }
+  return out;
 }
 
 double scan_centre(const std::vector<ScalingPoint>& pts, const ScanOptions& opt) {

@@ -54,6 +54,13 @@ ScanEntry fit_configuration(const std::vector<ScalingPoint>& pts, double x_max, 
 // range's edge (seen on results/repro-2d), where no window has enough points.
 std::vector<ScanEntry> fss_scan(const std::vector<ScalingPoint>& pts, const ScanOptions& opt);
 
+// Every fixed point of one window (issue #32): the configuration iterated from each sampled Sigma
+// (each distinct starting selection once); the settled fits with distinct point sets, in the
+// order of their starting Sigma. Distinct fixed points of one window are a systematic
+// uncertainty of it, not a choice (headline.hpp).
+std::vector<ScanEntry> window_fixed_points(const std::vector<ScalingPoint>& pts, double x_max,
+                                           int L_min, const ScanOptions& opt);
+
 // The initial Sigma_c of fss_scan: the fit to all points, or the grid start's when that fit
 // failed or left the sampled Sigma range.
 double scan_centre(const std::vector<ScalingPoint>& pts, const ScanOptions& opt);

@@ -13,6 +13,7 @@
 #include "yieldscale/analysis/fss_entry.hpp"
 #include "yieldscale/analysis/gsl_errors.hpp"
 #include "yieldscale/analysis/json_util.hpp"
+#include "yieldscale/analysis/profile_likelihood.hpp"
 #include "yieldscale/analysis/reference_check.hpp"
 
 namespace ys::analysis {
@@ -35,7 +36,12 @@ nlohmann::json uncertainty_json(const Uncertainty& u) {
           {"sys", num(u.sys)},
           {"err", num(u.err)},
           {"interval_68", pair_json(u.i68)},
-          {"interval_95", pair_json(u.i95)}};
+          {"interval_95", pair_json(u.i95)},
+          {"open_68", {u.open68[0], u.open68[1]}},
+          {"open_95", {u.open95[0], u.open95[1]}},
+          {"determined", std::isfinite(u.i68[0]) && !u.open68[0] && !u.open68[1]},
+          {"bootstrap_interval_68", pair_json(u.boot68)},
+          {"bootstrap_interval_95", pair_json(u.boot95)}};
 }
 
 // "3 did not converge, 2 ran away, ..." from the rejection reasons.
@@ -64,25 +70,77 @@ double std_dev(const std::vector<double>& v) {
   return std::sqrt(s / static_cast<double>(v.size() - 1));
 }
 
+// "[lo, hi]", with "<" / ">" for an open side, "not determined" without an interval.
+std::string interval_text(const std::array<double, 2>& i, const std::array<bool, 2>& open) {
+  if (!std::isfinite(i[0]) || !std::isfinite(i[1])) return "not determined";
+  return fmt::format("[{}{:.3g}, {:.3g}{}]", open[0] ? "<" : "", i[0], i[1], open[1] ? ">" : "");
+}
+
+// docs/analysis-plan.md step 5: "measured", "interval" (closed but wider than the exponent's
+// threshold), "bounded" (open on one side) or "not determined".
+std::string value_status(const Uncertainty& u, double v, std::size_t k) {
+  if (!std::isfinite(u.i68[0]) || !std::isfinite(u.i68[1])) return "not determined";
+  if (u.open68[0] && u.open68[1]) return "not determined";
+  if (u.open68[0] || u.open68[1]) return "bounded";
+  const double half = 0.5 * (u.i68[1] - u.i68[0]);
+  if (k == 1 && !(half <= 0.5 * v)) return "interval";
+  if (k == 2 && !(half <= 0.5 * std::max(std::abs(v), 0.5))) return "interval";
+  return "measured";
+}
+
 void warn(std::vector<Warning>& w, const std::string& code, bool model, std::string msg) {
   w.push_back({code, std::move(msg), model});
 }
 
 }  // namespace
 
-Uncertainty combine_uncertainty(double value, const std::vector<double>& boot, double sys) {
+Uncertainty combine_uncertainty(double value, const std::vector<double>& boot, double sys,
+                                int n_total) {
   Uncertainty u;
   u.value = value;
   u.sys = sys;
-  const Spread s68 = central(boot, 0.68), s95 = central(boot, 0.95);
+  const int n = n_total < 0 ? static_cast<int>(boot.size()) : n_total;
+  const SelectionFree s68 = selection_free_interval(boot, n, 0.68);
+  const SelectionFree s95 = selection_free_interval(boot, n, 0.95);
   u.stat = s68.half;
   u.stat95 = s95.half;
-  if (!std::isfinite(u.stat) || !std::isfinite(sys)) return u;
-  u.err = std::hypot(u.stat, sys);
-  const double e95 = std::hypot(u.stat95, 1.96 * sys);
-  u.i68 = {value - u.err, value + u.err};
-  u.i95 = {value - e95, value + e95};
+  if (s68.determined) u.boot68 = {s68.lo, s68.hi};
+  if (s95.determined) u.boot95 = {s95.lo, s95.hi};
+  if (!std::isfinite(sys)) return u;
+  if (std::isfinite(u.stat)) {
+    u.err = std::hypot(u.stat, sys);
+    u.i68 = {value - u.err, value + u.err};
+  }
+  if (std::isfinite(u.stat95)) {
+    const double e95 = std::hypot(u.stat95, 1.96 * sys);
+    u.i95 = {value - e95, value + e95};
+  }
   return u;
+}
+
+namespace {
+
+void widen_one(std::array<double, 2>& i, std::array<bool, 2>& open,
+               const std::array<double, 2>& boot, const std::array<double, 2>& prof,
+               bool prof_open_lo, bool prof_open_hi, double lower_bound) {
+  if (!std::isfinite(i[0]) || !std::isfinite(i[1])) return;  // not determined stays so
+  for (const auto& o : {boot, prof}) {
+    if (std::isfinite(o[0])) i[0] = std::min(i[0], o[0]);
+    if (std::isfinite(o[1])) i[1] = std::max(i[1], o[1]);
+  }
+  open[0] = open[0] || prof_open_lo;
+  open[1] = open[1] || prof_open_hi;
+  if (i[0] <= lower_bound) {
+    i[0] = lower_bound;
+    open[0] = true;
+  }
+}
+
+}  // namespace
+
+void widen_to_profile(Uncertainty& u, const Profile1D& p, double lower_bound) {
+  widen_one(u.i68, u.open68, u.boot68, p.i68, p.open_lo68, p.open_hi68, lower_bound);
+  widen_one(u.i95, u.open95, u.boot95, p.i95, p.open_lo95, p.open_hi95, lower_bound);
 }
 
 std::string correction_rejection(const CorrectionFit& cf, const std::vector<ScalingPoint>& sel,
@@ -180,35 +238,108 @@ nlohmann::json headline_json(const HeadlineInputs& in, std::vector<Warning>& war
       }
     }
   }
-  const auto sys = systematic_spread(scan, c, diff_spread);
+  // The headline window's other acceptable fixed points join the acceptable windows (their
+  // spread from the fit errors).
+  std::vector<ScanEntry> with_fixed = scan;
+  WindowChoice c_fixed = c;
+  nlohmann::json fixed_json = nlohmann::json::array();
+  for (const ScanEntry& e : in.other_fixed_points) {
+    const std::string why = rejection(e, pts, sigma_range(pts), in.rule);
+    nlohmann::json j = scan_entry_json(e);
+    j["acceptable"] = why.empty();
+    j["rejected"] = why.empty() ? nlohmann::json(nullptr) : nlohmann::json(why);
+    fixed_json.push_back(j);
+    if (!why.empty()) continue;
+    with_fixed.push_back(e);
+    c_fixed.accepted.push_back(with_fixed.size() - 1);
+  }
+  out["other_fixed_points"] = fixed_json;
+  diff_spread.resize(with_fixed.size(), {kNaN, kNaN, kNaN});
+  const auto sys = systematic_spread(with_fixed, c_fixed, diff_spread);
   std::array<Uncertainty, 3> u;
-  const bool have_boot =
-      in.boot && in.boot->n_resamples > 0 && 2 * in.boot->n_ok >= in.boot->n_resamples;
+  // No selection in the uncertainty (issue #32): every resample counts, those that gave no
+  // headline as lying outside every interval (combine_uncertainty's n_total).
+  const bool have_boot = in.boot && in.boot->n_resamples > 0;
+  const int n_total = have_boot ? in.boot->n_resamples : 0;
+  const Profile1D* prof[3] = {nullptr, nullptr, nullptr};
+  if (in.profile && in.profile->ok) {
+    prof[0] = &in.profile->sigma_c;
+    prof[1] = &in.profile->nu;
+    prof[2] = &in.profile->beta_over_nu;
+  }
   for (std::size_t k = 0; k < 3; ++k) {
-    u[k] =
-        combine_uncertainty(v[k], have_boot ? in.boot->values[k] : std::vector<double>{}, sys[k]);
+    u[k] = combine_uncertainty(v[k], have_boot ? in.boot->values[k] : std::vector<double>{}, sys[k],
+                               n_total);
+    if (prof[k]) widen_to_profile(u[k], *prof[k], k == 1 ? 0.0 : -INFINITY);
     out[kKeys[k]] = uncertainty_json(u[k]);
     out[kKeys[k]]["fit_err"] = num(fit_err[k]);
+    if (prof[k]) {
+      out[kKeys[k]]["profile_interval_68"] = pair_json(prof[k]->i68);
+      out[kKeys[k]]["profile_interval_95"] = pair_json(prof[k]->i95);
+    }
   }
   if (in.boot) {
     out["bootstrap"] = {
         {"n_resamples", in.boot->n_resamples},
         {"n_ok", in.boot->n_ok},
+        {"failed_counted_outside", true},
         {"same_window_fraction",
          in.boot->n_ok > 0 ? num(static_cast<double>(in.boot->n_same_window) / in.boot->n_ok)
                            : nlohmann::json(nullptr)}};
   }
   if (!have_boot) {
-    out["reason"] = in.boot && in.boot->n_resamples > 0
-                        ? fmt::format(
-                              "the whole procedure gave a headline in only {} of {} bootstrap "
-                              "resamples: no statistical uncertainty, no interval",
-                              in.boot->n_ok, in.boot->n_resamples)
-                        : std::string(
-                              "bootstrap switched off (--bootstrap 0): no statistical uncertainty, "
-                              "no interval");
+    out["reason"] = std::string(
+        "bootstrap switched off (--bootstrap 0): no statistical uncertainty, no interval");
     warn(warnings, "bootstrap_failed", true, label + ": " + out["reason"].get<std::string>());
+  } else if (!std::isfinite(u[0].i68[0])) {
+    out["reason"] = fmt::format(
+        "the whole procedure gave a headline in only {} of {} bootstrap resamples; the others "
+        "count as outside every interval, so no 68 % interval holds its coverage: Sigma_c is "
+        "not determined (the profile likelihood on the headline window is shown beside it)",
+        in.boot->n_ok, in.boot->n_resamples);
+    warn(warnings, "bootstrap_failed", true, label + ": " + out["reason"].get<std::string>());
+  } else if (!std::isfinite(u[0].i95[0])) {
+    warn(warnings, "interval_95_not_determined", true,
+         fmt::format("{}: the whole procedure gave a headline in {} of {} bootstrap resamples: "
+                     "fewer than 95 %, so there is no 95 % interval",
+                     label, in.boot->n_ok, in.boot->n_resamples));
   }
+  // The fit's own error against the bootstrap's: a factor of 2 either way says one of them
+  // misdescribes the data (issue #32).
+  {
+    std::string which;
+    for (std::size_t k = 0; k < 3; ++k) {
+      const double a = fit_err[k], b = u[k].stat;
+      if (std::isfinite(a) && std::isfinite(b) && a > 0.0 && b > 0.0 &&
+          std::max(a / b, b / a) > 2.0) {
+        which += fmt::format("{}{} (fit {:.2g}, bootstrap {:.2g})", which.empty() ? "" : ", ",
+                             kNames[k], a, b);
+      }
+    }
+    if (!which.empty()) {
+      warn(warnings, "fit_bootstrap_disagree", true,
+           fmt::format("{}: the fit's error and the bootstrap's differ by more than a factor of 2 "
+                       "for {}: the interval takes the wider of the two descriptions",
+                       label, which));
+    }
+  }
+  // The model-light Sigma_c against the headline.
+  if (in.curvature && std::isfinite(in.curvature->sigma_c)) {
+    const auto& cv = *in.curvature;
+    const double e_c = cv.i68.determined ? cv.i68.half : kNaN;
+    const double e_h = std::isfinite(u[0].err) ? u[0].err : fit_err[0];
+    const double e = std::hypot(e_c, e_h);
+    if (std::isfinite(e) && std::abs(cv.sigma_c - v[0]) > 2.0 * e) {
+      warn(warnings, "model_light_disagrees", true,
+           fmt::format("{}: the model-light Sigma_c (curvature sign change of L = {}, {}, {}) = "
+                       "{:.4g} +- {:.2g} disagrees with the headline {:.4g} +- {:.2g} by more "
+                       "than two combined errors",
+                       label, cv.L1, cv.L2, cv.L3, cv.sigma_c, e_c, v[0], e_h));
+    }
+  }
+  for (std::size_t k = 0; k < 3; ++k) out[kKeys[k]]["status"] = value_status(u[k], v[k], k);
+  out["parameter_correlation"] = {{"names", {"sigma_c", "nu", "beta_over_nu"}},
+                                  {"matrix", num_array({h.fit.corr.begin(), h.fit.corr.end()})}};
 
   // Fit quality of the headline window.
   const double p_fit = gsl_cdf_chisq_Q(h.fit.chi2, h.fit.dof);
@@ -231,12 +362,19 @@ nlohmann::json headline_json(const HeadlineInputs& in, std::vector<Warning>& war
   }
   // Exponents not determined.
   const double e_nu = std::isfinite(u[1].err) ? u[1].err : fit_err[1];
-  const double e_b = std::isfinite(u[2].err) ? u[2].err : fit_err[2];
-  if (!(e_nu <= 0.5 * v[1])) {
+  // The half-width the reader sees: of the 68 % interval (with the profile's), NaN when that is
+  // not determined or open on a side.
+  auto seen_half = [](const Uncertainty& x) {
+    if (x.open68[0] || x.open68[1]) return kNaN;
+    return 0.5 * (x.i68[1] - x.i68[0]);
+  };
+  const double h_nu = std::isfinite(seen_half(u[1])) ? seen_half(u[1]) : fit_err[1];
+  const double e_b = std::isfinite(seen_half(u[2])) ? seen_half(u[2]) : fit_err[2];
+  if (!(h_nu <= 0.5 * v[1]) || u[1].open68[0] || u[1].open68[1]) {
     warn(warnings, "nu_undetermined", false,
-         fmt::format("{}: nu = {:.3g} +- {:.2g}: the data do not determine nu (error above half "
-                     "its value)",
-                     label, v[1], e_nu));
+         fmt::format("{}: nu = {:.3g}, 68 % interval {}: the data do not determine nu (open, or "
+                     "half-width above half its value)",
+                     label, v[1], interval_text(u[1].i68, u[1].open68)));
   }
   // The Chayes-Chayes-Fisher-Spencer bound: where quenched disorder drives the transition (the
   // packing is the disorder), the finite-size correlation-length exponent obeys nu >= 2/d. A
@@ -253,7 +391,7 @@ nlohmann::json headline_json(const HeadlineInputs& in, std::vector<Warning>& war
                        label, v[1], e_nu, bound));
     }
   }
-  if (!(e_b <= 0.5 * std::max(std::abs(v[2]), 0.5))) {
+  if (!(e_b <= 0.5 * std::max(std::abs(v[2]), 0.5)) || u[2].open68[0] || u[2].open68[1]) {
     warn(warnings, "beta_over_nu_undetermined", false,
          fmt::format("{}: beta/nu = {:.3g} +- {:.2g}: the data do not determine beta/nu", label,
                      v[2], e_b));

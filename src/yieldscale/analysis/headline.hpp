@@ -4,6 +4,7 @@
 // the warnings a reader must see (docs/analysis-json.md "headline", "warnings").
 #pragma once
 #include <array>
+#include <cmath>
 #include <optional>
 #include <string>
 #include <vector>
@@ -12,7 +13,9 @@
 
 #include "yieldscale/analysis/bootstrap.hpp"
 #include "yieldscale/analysis/collapse_quality.hpp"
+#include "yieldscale/analysis/curvature_sigma_c.hpp"
 #include "yieldscale/analysis/fss_scan.hpp"
+#include "yieldscale/analysis/profile_likelihood.hpp"
 #include "yieldscale/analysis/window_rule.hpp"
 
 namespace ys::analysis {
@@ -23,14 +26,28 @@ struct Warning {
   bool model = false;   // true: the estimate may not describe the data (see the docs)
 };
 
-// value +- stat (half the bootstrap's central 68 % interval), sys, err = sqrt(stat^2 + sys^2);
+// value +- stat (half the bootstrap's central 68 % interval, selection-free: the resamples that
+// gave no headline count as outside it, bootstrap.hpp selection_free_interval, over n_total
+// resamples; n_total < 0: every resample gave one), sys, err = sqrt(stat^2 + sys^2);
 // interval_68 = value +- err, interval_95 = value +- sqrt(stat95^2 + (1.96 sys)^2) with stat95
-// half the bootstrap's central 95 % interval. Intervals are NaN without a bootstrap.
+// half the bootstrap's selection-free 95 % interval. `boot68`/`boot95` are the bootstrap's own
+// intervals. An interval is NaN (not determined) without a bootstrap, or when too few resamples
+// gave a headline for that level.
 struct Uncertainty {
   double value = kNaN, stat = kNaN, stat95 = kNaN, sys = kNaN, err = kNaN;
   std::array<double, 2> i68{kNaN, kNaN}, i95{kNaN, kNaN};
+  std::array<double, 2> boot68{kNaN, kNaN}, boot95{kNaN, kNaN};
+  // A side that the data do not bound inside the searched range (the profile's edge, or nu's
+  // physical bound 0): the interval is a one-sided bound there.
+  std::array<bool, 2> open68{false, false}, open95{false, false};
 };
-Uncertainty combine_uncertainty(double value, const std::vector<double>& boot, double sys);
+Uncertainty combine_uncertainty(double value, const std::vector<double>& boot, double sys,
+                                int n_total = -1);
+
+// The headline interval is never narrower than the profile likelihood's (issue #32): each
+// determined interval becomes the hull of itself, the bootstrap's own interval and the profile's
+// (whose open sides it inherits). `lower_bound` (nu: 0) clips the lower end and opens it there.
+void widen_to_profile(Uncertainty& u, const Profile1D& p, double lower_bound = -INFINITY);
 
 // Per usable point, parallel to the scan's points: what the warnings check.
 struct PointFlags {
@@ -52,6 +69,13 @@ struct HeadlineInputs {
   // The dimension of the nu >= 2/d check (nu_below_bound): the shear cell's d; 0 (no check) for
   // the riverbed, whose size L is the bed's length at a fixed depth.
   int bound_dim = 0;
+  // The profile likelihood on the headline window's points (profile_likelihood.hpp); null: none.
+  const ProfileResult* profile = nullptr;
+  // The model-light Sigma_c (curvature_sigma_c.hpp); null: none.
+  const CurvatureEstimate* curvature = nullptr;
+  // Every fixed point of the headline's window (window_fixed_points) other than the headline's
+  // own; the acceptable ones enter the systematic spread beside the other acceptable windows.
+  std::vector<ScanEntry> other_fixed_points;
 };
 
 // The "headline" block; appends its warnings to `warnings`.

@@ -99,6 +99,13 @@ LmResult lm_fit(std::size_t n, const std::vector<double>& p0, const ResidualFn& 
       res.err[k] = std::sqrt(gsl_matrix_get(cov, k, k) * scale);
       finite = finite && std::isfinite(res.p[k]) && std::isfinite(res.err[k]);
     }
+    res.corr.assign(np * np, std::nan(""));
+    for (std::size_t a = 0; a < np; ++a) {
+      for (std::size_t b = 0; b < np; ++b) {
+        const double d = std::sqrt(gsl_matrix_get(cov, a, a) * gsl_matrix_get(cov, b, b));
+        res.corr[a * np + b] = d > 0.0 ? gsl_matrix_get(cov, a, b) / d : std::nan("");
+      }
+    }
     res.converged = finite;
   }
   gsl_matrix_free(cov);

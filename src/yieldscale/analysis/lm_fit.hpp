@@ -15,6 +15,9 @@ using JacobianFn = std::function<void(const std::vector<double>& p, std::vector<
 struct LmResult {
   std::vector<double> p;    // best-fit parameters
   std::vector<double> err;  // one-standard-deviation errors, see lm_fit
+  // The parameters' correlation matrix C_ab / sqrt(C_aa C_bb), row-major p x p (NaN when not
+  // fitted); the scale factor cancels.
+  std::vector<double> corr;
   double chi2 = 0.0;
   bool converged = false;  // GSL reported convergence and every number is finite
 };

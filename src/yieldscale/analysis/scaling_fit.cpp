@@ -170,6 +170,10 @@ ScalingFit fit_scaling(const std::vector<ScalingPoint>& pts, const ScalingParams
   fit.p = unpack(lm.p);
   fit.err = unpack(lm.err);
   fit.chi2 = lm.chi2;
+  if (lm.corr.size() == static_cast<std::size_t>(kScalingParams * kScalingParams)) {
+    for (std::size_t a = 0; a < 3; ++a)
+      for (std::size_t b = 0; b < 3; ++b) fit.corr[a * 3 + b] = lm.corr[a * kScalingParams + b];
+  }
   fit.converged = lm.converged && fit.p.nu > 0.0;
   return fit;
 }

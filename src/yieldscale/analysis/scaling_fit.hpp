@@ -41,6 +41,9 @@ inline constexpr int kScalingParams = 7;  // Sigma_c, nu, beta/nu, a0..a3
 struct ScalingFit {
   ScalingParams p;
   ScalingParams err;  // one standard deviation, see lm_fit.hpp for the covariance scaling
+  // The correlation of (Sigma_c, nu, beta/nu) from the fit's covariance, row-major 3 x 3 (NaN
+  // when not fitted): how degenerate the critical values are on these points.
+  std::array<double, 9> corr{kNaN, kNaN, kNaN, kNaN, kNaN, kNaN, kNaN, kNaN, kNaN};
   double chi2 = kNaN;
   int n_points = 0;
   int dof = 0;  // n = points - params

@@ -163,6 +163,28 @@ def make_nu_profile():
                                                   sigma_c_centre=SIGMA_C)}
 
 
+def make_profile():
+    """A profile likelihood block (fss.profile) of a quadratic chi2 about the truth, with the
+    correlation of Sigma_c and beta/nu that the real fits show."""
+    sc = np.linspace(SIGMA_C - 0.04, SIGMA_C + 0.04, 41)
+    nu = np.geomspace(0.3, 8.0, 25)
+    bn = np.linspace(-1.0, 3.0, 33)
+    s_sc, s_lnu, s_bn, rho = 0.006, 0.25, 0.08, 0.8
+    d_sc = ((sc - SIGMA_C) / s_sc) ** 2
+    d_nu = (((sc[:, None] - SIGMA_C) / s_sc) ** 2 + (np.log(nu[None, :] / NU) / s_lnu) ** 2)
+    a, b = (sc[:, None] - SIGMA_C) / s_sc, (bn[None, :] - BETA_OVER_NU) / s_bn
+    d_bn = (a * a - 2 * rho * a * b + b * b) / (1 - rho * rho)
+    one = lambda x, d, lo, hi: {"x": x.tolist(), "delta": d.tolist(), "interval_68": [lo, hi],
+                                "interval_95": [lo, hi], "open_68": [False, False], "open_95": [False, False]}
+    return {"n_points": 24, "dof": 17, "chi2_min": 17.0, "scale": 1.0,
+            "window": {"x_max": 0.2, "L_min": SIZES[0]},
+            "sigma_c": one(sc, d_sc, SIGMA_C - s_sc, SIGMA_C + s_sc),
+            "nu": one(nu, np.log(nu / NU) ** 2 / s_lnu ** 2, NU * np.exp(-s_lnu), NU * np.exp(s_lnu)),
+            "beta_over_nu": one(bn, ((bn - BETA_OVER_NU) / s_bn) ** 2, BETA_OVER_NU - s_bn, BETA_OVER_NU + s_bn),
+            "contour": {"sigma_c": sc.tolist(), "nu": nu.tolist(), "beta_over_nu": bn.tolist(),
+                        "delta_sigma_c_nu": d_nu.ravel().tolist(), "delta_sigma_c_beta_over_nu": d_bn.ravel().tolist()}}
+
+
 def make_fss(rng):
     scan = [e for x_max in (0.1, 0.15, 0.2, 0.3) for L_min in SIZES[:3]
             if (e := scan_entry(rng, x_max, L_min))]
@@ -185,9 +207,14 @@ def make_fss(rng):
         err = float(np.hypot(stat, sys_))
         headline[k] = {"value": best[k], "stat": stat, "sys": sys_, "err": err,
                        "interval_68": [best[k] - err, best[k] + err],
-                       "interval_95": [best[k] - 1.96 * err, best[k] + 1.96 * err], "fit_err": stat}
+                       "interval_95": [best[k] - 1.96 * err, best[k] + 1.96 * err], "fit_err": stat,
+                       "status": "measured", "open_68": [False, False], "open_95": [False, False]}
     return {"geometry": "shear", "dim": 2, "estimator": "mean_mle", "headline": headline,
             "scan": scan, "best": best, "summary": summary, "nu_profile": make_nu_profile(),
+            "profile": make_profile(),
+            "model_light": {"sigma_c": SIGMA_C + 0.003, "L": SIZES[-3:], "interval_68": [SIGMA_C - 0.006, SIGMA_C + 0.01],
+                            "interval_95": [SIGMA_C - 0.015, SIGMA_C + 0.02], "n_resamples": 200, "n_ok": 190,
+                            "triples": []},
             "warnings": [{"code": "paper_values_indistinguishable", "model": False,
                           "message": "synthetic: the data do not distinguish the paper's values"}],
             "bootstrap": {"n_resamples": 200, "level": 0.68,

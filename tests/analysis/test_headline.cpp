@@ -226,8 +226,11 @@ TEST(Headline, TwoSizesGiveNoHeadlineAndSayWhy) {
   const auto& f = a.at("fss")[0];
   EXPECT_TRUE(has_code(f, "too_few_sizes"));
   EXPECT_TRUE(f.at("headline").at("sigma_c").is_null());
-  EXPECT_NE(f.at("headline").at("reason").get<std::string>().find("span too few sizes"),
+  // Why, by code (the counts never run on message text), and in words.
+  EXPECT_GE(f.at("headline").at("rejections").value("too_few_sizes", 0), 1);
+  EXPECT_NE(f.at("headline").at("reason").get<std::string>().find("too few sizes"),
             std::string::npos);
+  EXPECT_TRUE(f.at("headline").at("hint").is_string());
   EXPECT_TRUE(f.at("best").is_null());
   // Every fss warning is also a top-level warning.
   for (const auto& w : f.at("warnings")) {

@@ -20,7 +20,7 @@ PLOTS = pathlib.Path(os.environ.get("YS_PLOTS_DIR",
                                     pathlib.Path(__file__).resolve().parents[2] / "plots"))
 KEY = "shear2d"
 EXPECTED = ["fig2a", "fig2b", "km", "fig3a", "fig3b", "fig7", "fig8", "nu_profile", "fig10", "fig5a",
-            "fig5b", "fig6", "profile"]
+            "fig5b", "fig6", "profile", "sigma_c_profile"]
 COLLAPSES = ["fig3b", "fig7", "fig10"]
 
 

@@ -22,6 +22,8 @@ struct OneResample {
   bool hh_ok = false;
   std::array<double, 3> hh{kNaN, kNaN, kNaN};
   std::vector<std::array<double, 3>> diffs;  // per candidate window; NaN where not available
+  // Without a headline: why the data's headline window was not acceptable in this resample.
+  Rejection fail_code = Rejection::none;
 };
 
 OneResample resample_once(const ProcedureInputs& in, std::uint64_t seed) {
@@ -62,6 +64,12 @@ OneResample resample_once(const ProcedureInputs& in, std::uint64_t seed) {
   }
   std::vector<ScalingPoint> hh_pts = pts;
   ScalingParams hh_start = in.hh_start;
+  if (!choice.headline && in.headline) {
+    const auto h = std::find(in.candidate_index.begin(), in.candidate_index.end(), *in.headline);
+    if (h != in.candidate_index.end()) {
+      out.fail_code = choice.codes[static_cast<std::size_t>(h - in.candidate_index.begin())];
+    }
+  }
   if (choice.headline) {
     const ScanEntry& h = scan[*choice.headline];
     out.ok = true;
@@ -205,6 +213,9 @@ ProcedureBootstrap bootstrap_procedure(const ProcedureInputs& in, int n_resample
   }
   for (auto& th : pool) th.join();
   for (const OneResample& r : all) {
+    if (!r.ok)
+      ++res.failures[r.fail_code == Rejection::none ? "no_headline_window"
+                                                    : rejection_code(r.fail_code)];
     if (r.ok) {
       ++res.n_ok;
       res.n_same_window += r.same_window ? 1 : 0;

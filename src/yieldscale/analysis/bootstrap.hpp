@@ -9,7 +9,9 @@
 #pragma once
 #include <array>
 #include <cstdint>
+#include <map>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "yieldscale/analysis/collapse_quality.hpp"
@@ -67,7 +69,10 @@ struct ProcedureBootstrap {
   int n_ok = 0;                               // resamples in which the procedure gave a headline
   int n_same_window = 0;                      // ... in the data's headline window
   std::array<std::vector<double>, 3> values;  // headline (Sigma_c, nu, beta/nu) per ok resample
-  std::array<std::vector<double>, 3> hh;      // HH minimum per resample where it converged
+  // Resamples without a headline, by why the data's headline window was not acceptable in them
+  // (rejection_code; "no_headline_window" when the data have none).
+  std::map<std::string, int> failures;
+  std::array<std::vector<double>, 3> hh;  // HH minimum per resample where it converged
   // Per scan window w (index into the data's scan): v_w - v_h of each resample in which both w
   // and the data's headline window h converged with a settled selection, per critical value.
   // Its spread is the statistical spread of the difference between the two windows.

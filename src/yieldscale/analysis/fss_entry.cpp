@@ -197,6 +197,9 @@ nlohmann::json fss_entry(const std::string& geometry, int dim,
     j["acceptable"] = choice.reasons[i].empty();
     j["rejected"] =
         choice.reasons[i].empty() ? nlohmann::json(nullptr) : nlohmann::json(choice.reasons[i]);
+    j["rejected_code"] = choice.codes[i] == Rejection::none
+                             ? nlohmann::json(nullptr)
+                             : nlohmann::json(rejection_code(choice.codes[i]));
     j["headline"] = choice.headline && *choice.headline == i;
     out["scan"].push_back(j);
   }

@@ -99,7 +99,14 @@ ScanEntry fit_configuration(const std::vector<ScalingPoint>& pts, double x_max, 
       f.dof = f.n_points - kScalingParams;
       return f;
     }
-    return fit_scaling(sel, start ? *start : grid_start(sel, opt.grid));
+    if (start) {
+      // A warm start (a bootstrap refit from the data's fit) that fails to converge is retried
+      // from the grid, as the data's own fit was made: an optimiser's failure is not a
+      // property of the resample.
+      ScalingFit f = fit_scaling(sel, *start);
+      if (f.converged) return f;
+    }
+    return fit_scaling(sel, grid_start(sel, opt.grid));
   };
   for (int it = 0; it < opt.max_iterations; ++it) {
     e.fit = fit(e.selected);

@@ -44,22 +44,58 @@ nlohmann::json uncertainty_json(const Uncertainty& u) {
           {"bootstrap_interval_95", pair_json(u.boot95)}};
 }
 
-// "3 did not converge, 2 ran away, ..." from the rejection reasons.
-std::string reason_counts(const std::vector<std::string>& reasons) {
-  std::map<std::string, int> n;
-  for (const auto& r : reasons) {
-    if (r.empty()) continue;
-    std::string kind = r;
-    if (r.rfind("runaway", 0) == 0) kind = "ran away";
-    else if (r.find("sizes <") != std::string::npos) kind = "span too few sizes";
-    else if (r.find("< 1: not fitted") != std::string::npos) kind = "have dof < 1 (not fitted)";
-    else if (r.rfind("dof", 0) == 0) kind = "have too few dof";
-    else if (r.rfind("chi2/n", 0) == 0) kind = "have chi2/n too large";
-    ++n[kind];
+// "have too few dof" -> "has too few dof" (one window).
+std::string singular(const std::string& phrase) {
+  for (const auto& [pl, sg] : {std::pair<const char*, const char*>{"have ", "has "},
+                               {"are ", "is "},
+                               {"span ", "spans "}}) {
+    if (phrase.rfind(pl, 0) == 0) return sg + phrase.substr(std::string(pl).size());
   }
+  return phrase;
+}
+
+// "3 did not converge, 2 ran away, ..." from the rejection codes.
+std::string reason_counts(const std::vector<Rejection>& codes) {
+  std::map<std::string, int> n;
+  for (Rejection r : codes)
+    if (r != Rejection::none) ++n[rejection_phrase(r)];
   std::string out;
-  for (const auto& [k, c] : n) out += fmt::format("{}{} {}", out.empty() ? "" : ", ", c, k);
+  for (const auto& [k, c] : n) {
+    out += fmt::format("{}{} {}", out.empty() ? "" : ", ", c, c == 1 ? singular(k) : k);
+  }
   return out;
+}
+
+// What would most likely give a headline, from why the windows (or, in the bootstrap, the
+// headline window) were not acceptable: the most frequent reason decides.
+std::string what_to_add(const std::map<std::string, int>& by_code) {
+  std::string top;
+  int n = 0;
+  for (const auto& [code, c] : by_code) {
+    if (c > n) {
+      top = code;
+      n = c;
+    }
+  }
+  if (top == "not_fitted" || top == "too_few_dof") {
+    return "add stresses near the estimate (more points inside |Sigma - Sigma_c| <= X_max "
+           "Sigma_c) or another size";
+  }
+  if (top == "too_few_sizes") return "add a size (the rule needs windows spanning 3 sizes)";
+  if (top == "not_settled") {
+    return "add stresses near Sigma_c (a point on the window's edge moves Sigma_c back and forth)";
+  }
+  if (top == "chi2_too_large") {
+    return "add trials per point or larger sizes (the scaling form does not describe the points "
+           "within their errors)";
+  }
+  if (top.rfind("runaway", 0) == 0) {
+    return "add stresses on both sides of the estimate and trials per point (the fits run away)";
+  }
+  if (top == "not_converged" || top == "errors_not_finite") {
+    return "add trials per point (the fits do not converge)";
+  }
+  return "add trials per point";
 }
 
 double std_dev(const std::vector<double>& v) {
@@ -197,9 +233,10 @@ nlohmann::json headline_json(const HeadlineInputs& in, std::vector<Warning>& war
                         {"reference_comparison", nullptr},
                         {"rule", headline_rule_text(in.rule)},
                         {"correction_to_scaling", nullptr},
-                        {"reason", nullptr}};
+                        {"reason", nullptr},
+                        {"hint", nullptr}};
   int n_runaway = 0;
-  for (const auto& r : c.reasons) n_runaway += r.rfind("runaway", 0) == 0 ? 1 : 0;
+  for (Rejection r : c.codes) n_runaway += is_runaway(r) ? 1 : 0;
   if (n_runaway > 0) {
     warn(warnings, "runaway_fits", false,
          fmt::format("{}: {} of {} scan windows ran away (Sigma_c outside the sampled range or nu, "
@@ -209,9 +246,15 @@ nlohmann::json headline_json(const HeadlineInputs& in, std::vector<Warning>& war
   if (!c.headline) {
     const std::string why = fmt::format(
         "no headline estimate: none of the {} scan windows is acceptable ({})", scan.size(),
-        scan.empty() ? "no window could be formed" : reason_counts(c.reasons));
+        scan.empty() ? "no window could be formed" : reason_counts(c.codes));
+    std::map<std::string, int> by_code;
+    for (Rejection r : c.codes)
+      if (r != Rejection::none) ++by_code[rejection_code(r)];
     out["reason"] = why;
-    warn(warnings, "no_acceptable_window", true, label + ": " + why);
+    out["rejections"] = by_code;
+    out["hint"] = what_to_add(by_code);
+    warn(warnings, "no_acceptable_window", true,
+         fmt::format("{}: {}; to get one, {}", label, why, what_to_add(by_code)));
     return out;
   }
   const ScanEntry& h = scan[*c.headline];
@@ -283,6 +326,7 @@ nlohmann::json headline_json(const HeadlineInputs& in, std::vector<Warning>& war
         {"n_resamples", in.boot->n_resamples},
         {"n_ok", in.boot->n_ok},
         {"failed_counted_outside", true},
+        {"failures", in.boot->failures},
         {"same_window_fraction",
          in.boot->n_ok > 0 ? num(static_cast<double>(in.boot->n_same_window) / in.boot->n_ok)
                            : nlohmann::json(nullptr)}};
@@ -295,8 +339,10 @@ nlohmann::json headline_json(const HeadlineInputs& in, std::vector<Warning>& war
     out["reason"] = fmt::format(
         "the whole procedure gave a headline in only {} of {} bootstrap resamples; the others "
         "count as outside every interval, so no 68 % interval holds its coverage: Sigma_c is "
-        "not determined (the profile likelihood on the headline window is shown beside it)",
-        in.boot->n_ok, in.boot->n_resamples);
+        "not determined (the profile likelihood on the headline window is shown beside it); "
+        "to determine it, {}",
+        in.boot->n_ok, in.boot->n_resamples, what_to_add(in.boot->failures));
+    out["hint"] = what_to_add(in.boot->failures);
     warn(warnings, "bootstrap_failed", true, label + ": " + out["reason"].get<std::string>());
   } else if (!std::isfinite(u[0].i95[0])) {
     warn(warnings, "interval_95_not_determined", true,

@@ -49,32 +49,105 @@ bool is_runaway(const ScalingFit& f, const SigmaRange& range, const WindowRule& 
          !(p.beta_over_nu >= rule.bn_min && p.beta_over_nu <= rule.bn_max);
 }
 
-std::string rejection(const ScanEntry& e, const std::vector<ScalingPoint>& pts,
-                      const SigmaRange& range, const WindowRule& rule) {
-  const ScalingFit& f = e.fit;
-  if (f.dof < 1) return fmt::format("dof = {} < 1: not fitted", f.dof);
-  if (!f.converged) return "fit did not converge";
-  const auto err = critical_values(f.err);
-  for (double x : err)
-    if (!std::isfinite(x)) return "fit errors not finite";
-  if (!e.stable) return "point selection did not settle";
-  const int ns = n_sizes(pts, e.selected);
-  if (ns < rule.min_sizes) return fmt::format("{} sizes < {}", ns, rule.min_sizes);
-  if (f.dof < rule.min_dof) return fmt::format("dof = {} < {}", f.dof, rule.min_dof);
-  const double r = reduced_chi2(f.chi2, f.n_points, kScalingParams);
-  if (!(r < rule.good_chi2_max)) return fmt::format("chi2/n = {:.3g} >= {}", r, rule.good_chi2_max);
-  if (!(f.p.sigma_c >= range.lo && f.p.sigma_c <= range.hi)) {
-    return fmt::format("runaway: Sigma_c = {:.4g} outside the sampled [{:.4g}, {:.4g}]",
-                       f.p.sigma_c, range.lo, range.hi);
-  }
-  if (!(f.p.nu >= rule.nu_min && f.p.nu <= rule.nu_max)) {
-    return fmt::format("runaway: nu = {:.4g} outside [{}, {}]", f.p.nu, rule.nu_min, rule.nu_max);
-  }
-  if (!(f.p.beta_over_nu >= rule.bn_min && f.p.beta_over_nu <= rule.bn_max)) {
-    return fmt::format("runaway: beta/nu = {:.4g} outside [{}, {}]", f.p.beta_over_nu, rule.bn_min,
-                       rule.bn_max);
+const char* rejection_code(Rejection r) {
+  switch (r) {
+    case Rejection::none:
+      return "";
+    case Rejection::not_fitted:
+      return "not_fitted";
+    case Rejection::not_converged:
+      return "not_converged";
+    case Rejection::errors_not_finite:
+      return "errors_not_finite";
+    case Rejection::not_settled:
+      return "not_settled";
+    case Rejection::too_few_sizes:
+      return "too_few_sizes";
+    case Rejection::too_few_dof:
+      return "too_few_dof";
+    case Rejection::chi2_too_large:
+      return "chi2_too_large";
+    case Rejection::runaway_sigma_c:
+      return "runaway_sigma_c";
+    case Rejection::runaway_nu:
+      return "runaway_nu";
+    case Rejection::runaway_beta_over_nu:
+      return "runaway_beta_over_nu";
   }
   return "";
+}
+
+const char* rejection_phrase(Rejection r) {
+  switch (r) {
+    case Rejection::none:
+      return "are acceptable";
+    case Rejection::not_fitted:
+      return "have dof < 1 (not fitted)";
+    case Rejection::not_converged:
+      return "did not converge";
+    case Rejection::errors_not_finite:
+      return "have fit errors that are not finite";
+    case Rejection::not_settled:
+      return "have a point selection that did not settle";
+    case Rejection::too_few_sizes:
+      return "span too few sizes";
+    case Rejection::too_few_dof:
+      return "have too few dof";
+    case Rejection::chi2_too_large:
+      return "have chi2/n too large";
+    case Rejection::runaway_sigma_c:
+    case Rejection::runaway_nu:
+    case Rejection::runaway_beta_over_nu:
+      return "ran away";
+  }
+  return "";
+}
+
+bool is_runaway(Rejection r) {
+  return r == Rejection::runaway_sigma_c || r == Rejection::runaway_nu ||
+         r == Rejection::runaway_beta_over_nu;
+}
+
+Verdict judge_window(const ScanEntry& e, const std::vector<ScalingPoint>& pts,
+                     const SigmaRange& range, const WindowRule& rule) {
+  const ScalingFit& f = e.fit;
+  if (f.dof < 1) return {Rejection::not_fitted, fmt::format("dof = {} < 1: not fitted", f.dof)};
+  if (!f.converged) return {Rejection::not_converged, "fit did not converge"};
+  const auto err = critical_values(f.err);
+  for (double x : err)
+    if (!std::isfinite(x)) return {Rejection::errors_not_finite, "fit errors not finite"};
+  if (!e.stable) return {Rejection::not_settled, "point selection did not settle"};
+  const int ns = n_sizes(pts, e.selected);
+  if (ns < rule.min_sizes) {
+    return {Rejection::too_few_sizes, fmt::format("{} sizes < {}", ns, rule.min_sizes)};
+  }
+  if (f.dof < rule.min_dof) {
+    return {Rejection::too_few_dof, fmt::format("dof = {} < {}", f.dof, rule.min_dof)};
+  }
+  const double r = reduced_chi2(f.chi2, f.n_points, kScalingParams);
+  if (!(r < rule.good_chi2_max)) {
+    return {Rejection::chi2_too_large, fmt::format("chi2/n = {:.3g} >= {}", r, rule.good_chi2_max)};
+  }
+  if (!(f.p.sigma_c >= range.lo && f.p.sigma_c <= range.hi)) {
+    return {Rejection::runaway_sigma_c,
+            fmt::format("runaway: Sigma_c = {:.4g} outside the sampled [{:.4g}, {:.4g}]",
+                        f.p.sigma_c, range.lo, range.hi)};
+  }
+  if (!(f.p.nu >= rule.nu_min && f.p.nu <= rule.nu_max)) {
+    return {Rejection::runaway_nu,
+            fmt::format("runaway: nu = {:.4g} outside [{}, {}]", f.p.nu, rule.nu_min, rule.nu_max)};
+  }
+  if (!(f.p.beta_over_nu >= rule.bn_min && f.p.beta_over_nu <= rule.bn_max)) {
+    return {Rejection::runaway_beta_over_nu,
+            fmt::format("runaway: beta/nu = {:.4g} outside [{}, {}]", f.p.beta_over_nu, rule.bn_min,
+                        rule.bn_max)};
+  }
+  return {};
+}
+
+std::string rejection(const ScanEntry& e, const std::vector<ScalingPoint>& pts,
+                      const SigmaRange& range, const WindowRule& rule) {
+  return judge_window(e, pts, range, rule).message;
 }
 
 WindowChoice choose_window(const std::vector<ScanEntry>& scan, const std::vector<ScalingPoint>& pts,
@@ -84,8 +157,10 @@ WindowChoice choose_window(const std::vector<ScanEntry>& scan, const std::vector
   std::vector<double> xs;
   std::vector<int> ls;
   for (const auto& e : scan) {
-    c.reasons.push_back(rejection(e, pts, range, rule));
-    if (c.reasons.back().empty()) c.accepted.push_back(c.reasons.size() - 1);
+    Verdict v = judge_window(e, pts, range, rule);
+    c.codes.push_back(v.code);
+    c.reasons.push_back(std::move(v.message));
+    if (c.codes.back() == Rejection::none) c.accepted.push_back(c.reasons.size() - 1);
     xs.push_back(e.x_max);
     ls.push_back(e.L_min);
   }

@@ -40,12 +40,40 @@ SigmaRange sigma_range(const std::vector<ScalingPoint>& pts);
 // Sigma_c outside the sampled range, or nu, beta/nu outside the rule's ranges.
 bool is_runaway(const ScalingFit& f, const SigmaRange& range, const WindowRule& rule);
 
-// "" when the window is acceptable, else why not (for analysis.json "scan[].rejected").
+// Why a window is not acceptable, as a code the counts and the report use (issue #33: logic never
+// runs on message text); the message is for analysis.json "scan[].rejected".
+enum class Rejection {
+  none,
+  not_fitted,  // dof < 1
+  not_converged,
+  errors_not_finite,
+  not_settled,  // the point selection is not a fixed point
+  too_few_sizes,
+  too_few_dof,
+  chi2_too_large,
+  runaway_sigma_c,
+  runaway_nu,
+  runaway_beta_over_nu,
+};
+const char* rejection_code(Rejection r);  // "too_few_dof", ...; "" for none
+// The counts' phrase: "have too few dof", "ran away", ... (plural subject, "N windows ...").
+const char* rejection_phrase(Rejection r);
+bool is_runaway(Rejection r);
+
+struct Verdict {
+  Rejection code = Rejection::none;
+  std::string message;  // "" when acceptable
+};
+Verdict judge_window(const ScanEntry& e, const std::vector<ScalingPoint>& pts,
+                     const SigmaRange& range, const WindowRule& rule);
+
+// "" when the window is acceptable, else why not (judge_window's message).
 std::string rejection(const ScanEntry& e, const std::vector<ScalingPoint>& pts,
                       const SigmaRange& range, const WindowRule& rule);
 
 struct WindowChoice {
   std::vector<std::string> reasons;   // per scan entry; "" = acceptable
+  std::vector<Rejection> codes;       // per scan entry, parallel to reasons
   std::vector<std::size_t> accepted;  // indices of the acceptable entries
   std::optional<std::size_t> headline;
   bool consistent =

@@ -64,28 +64,49 @@ std::vector<std::string> headline_sentences(const nlohmann::json& analysis) {
     std::string line = label + " headline:";
     const char* names[3] = {"Sigma_c", "nu", "beta/nu"};
     const char* keys[3] = {"sigma_c", "nu", "beta_over_nu"};
+    auto pair = [](const nlohmann::json& iv) {
+      char b[80];
+      std::snprintf(b, sizeof b, "[%.4g, %.4g]", iv[0].get<double>(), iv[1].get<double>());
+      return std::string(b);
+    };
     for (int k = 0; k < 3; ++k) {
       const auto& u = h.at(keys[k]);
-      char buf[240];
-      if (u.at("err").is_number() && u.at("interval_95").is_array()) {
-        std::snprintf(buf, sizeof buf,
-                      " %s = %.4g +- %.2g (stat %.2g, sys %.2g; 95 %% [%.4g, %.4g])", names[k],
-                      u.at("value").get<double>(), u.at("err").get<double>(),
-                      u.at("stat").get<double>(), u.at("sys").get<double>(),
-                      u.at("interval_95")[0].get<double>(), u.at("interval_95")[1].get<double>());
+      const std::string status = u.value("status", std::string("not determined"));
+      const auto& i68 = u.at("interval_68");
+      const auto& i95 = u.at("interval_95");
+      const bool lo_open = u.contains("open_68") && u.at("open_68")[0].get<bool>();
+      char buf[320];
+      if (status == "measured") {
+        const double half = 0.5 * (i68[1].get<double>() - i68[0].get<double>());
+        std::snprintf(buf, sizeof buf, " %s = %.4g +- %.2g (68 %% %s, 95 %% %s)", names[k],
+                      u.at("value").get<double>(), half, pair(i68).c_str(),
+                      i95.is_array() ? pair(i95).c_str() : "not determined");
+      } else if (status == "interval") {
+        std::snprintf(buf, sizeof buf, " %s in %s (68 %%; not measured: too wide)", names[k],
+                      pair(i68).c_str());
+      } else if (status == "bounded") {
+        std::snprintf(buf, sizeof buf, " %s %s %.4g (68 %%, one-sided)", names[k],
+                      lo_open ? "<=" : ">=", (lo_open ? i68[1] : i68[0]).get<double>());
       } else {
-        std::snprintf(buf, sizeof buf, " %s = %.4g (no interval)", names[k],
-                      u.at("value").get<double>());
+        const auto pi = u.value("profile_interval_68", nlohmann::json());
+        std::snprintf(buf, sizeof buf, " %s not determined%s%s%s", names[k],
+                      pi.is_array() ? " (profile likelihood 68 % " : "",
+                      pi.is_array() ? pair(pi).c_str() : "", pi.is_array() ? ")" : "");
       }
       line += buf;
       line += k < 2 ? ";" : "";
     }
     if (h.at("reason").is_string()) line += "; " + h.at("reason").get<std::string>();
-    int n_model = 0;
-    for (const auto& w : f.at("warnings")) n_model += w.value("model", false) ? 1 : 0;
-    if (n_model > 0)
-      line +=
-          "; " + std::to_string(n_model) + " warning(s) that the model may not describe the data";
+    int n_model = 0, n_all = 0;
+    for (const auto& w : f.at("warnings")) {
+      n_model += w.value("model", false) ? 1 : 0;
+      ++n_all;
+    }
+    if (n_model > 0) {
+      line += "; " + std::to_string(n_model) + " of the " + std::to_string(n_all) +
+              (n_all == 1 ? " warning says" : " warnings say") +
+              " the model may not describe the data";
+    }
     out.push_back(line);
   }
   return out;

@@ -27,6 +27,9 @@ usage: coverage_study.py [--seeds 20] [--shapes exact,smooth,correction,correcti
                          [--jobs 1] [--build build] [--out validation/results/coverage]
        coverage_study.py --from-runs A/runs.json,B/runs.json [--out OUT]
        (merge earlier runs, e.g. shapes run separately, into one OUT/runs.json and table)
+       coverage_study.py --design A.db[,B.db] [--truth 0.097,1.3,0.45] [--label L] [--seeds 20]
+                         [--shapes exact,smooth,correction] [--out OUT]
+       (the campaign's own design: validation/design_copy.py, validation/design_coverage.py)
        coverage_study.py --write-csv data.csv [--shape exact] [--seed 1] [--trials 150]
        (one ensemble as CSV; --trials 200 gives the 12,000-trial timing input)
 Writes OUT/runs.json (every run) and OUT/table.md (the table of docs/validation.md).
@@ -193,9 +196,21 @@ def main():
     ap.add_argument("--shape", default="exact")
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--trials", type=int, default=TRIALS)
+    ap.add_argument("--design", metavar="DB[,DB...]",
+                    help="copy these stores' design (sizes, stresses, trials, cap, each size's spread "
+                         "and correlation; design_copy.py) and measure the coverage there")
+    ap.add_argument("--truth", default="0.097,1.3,0.45",
+                    help="with --design: Sigma_c,nu,beta/nu of the synthetic law (not the paper's)")
+    ap.add_argument("--label", default="", help="with --design: the table's heading")
     ap.add_argument("--from-runs", metavar="A,B",
                     help="merge these runs.json files into OUT (no new runs) and write the table")
     args = ap.parse_args()
+    if args.design:
+        sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+        import design_coverage
+        if args.out == "validation/results/coverage":
+            args.out = "validation/results/design_coverage"
+        return design_coverage.main(args)
     if args.write_csv:
         write_csv(args.write_csv, args.shape, args.seed, args.trials)
         return 0

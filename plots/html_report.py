@@ -105,8 +105,9 @@ def other_estimates(group):
     for key, name in PARAMS:
         u = h.get(key) or {}
         rows.append([f'<td class="l">{name}</td>', pm(u.get("value"), u.get("fit_err"), 4),
-                     interval(u.get("bootstrap_interval_68")), interval(u.get("profile_interval_68")),
-                     interval(u.get("profile_interval_95")),
+                     interval(u.get("bootstrap_interval_68")),
+                     bound_interval(u.get("profile_interval_68"), u.get("profile_open_68")),
+                     bound_interval(u.get("profile_interval_95"), u.get("profile_open_95")),
                      pm(summary.get(key), summary.get(key + "_err")), pm(hh.get(key), hh.get(key + "_err"))])
     ml = fss.get("model_light") or {}
     notes = []

@@ -319,6 +319,8 @@ nlohmann::json headline_json(const HeadlineInputs& in, std::vector<Warning>& war
     if (prof[k]) {
       out[kKeys[k]]["profile_interval_68"] = pair_json(prof[k]->i68);
       out[kKeys[k]]["profile_interval_95"] = pair_json(prof[k]->i95);
+      out[kKeys[k]]["profile_open_68"] = {prof[k]->open_lo68, prof[k]->open_hi68};
+      out[kKeys[k]]["profile_open_95"] = {prof[k]->open_lo95, prof[k]->open_hi95};
     }
   }
   if (in.boot) {

@@ -88,10 +88,21 @@ std::vector<std::string> headline_sentences(const nlohmann::json& analysis) {
         std::snprintf(buf, sizeof buf, " %s %s %.4g (68 %%, one-sided)", names[k],
                       lo_open ? "<=" : ">=", (lo_open ? i68[1] : i68[0]).get<double>());
       } else {
+        // The profile interval beside it; a side the profile leaves open is the searched
+        // range's edge, marked "open".
         const auto pi = u.value("profile_interval_68", nlohmann::json());
-        std::snprintf(buf, sizeof buf, " %s not determined%s%s%s", names[k],
-                      pi.is_array() ? " (profile likelihood 68 % " : "",
-                      pi.is_array() ? pair(pi).c_str() : "", pi.is_array() ? ")" : "");
+        const auto po = u.value("profile_open_68", nlohmann::json());
+        std::string prof;
+        if (pi.is_array()) {
+          const bool o0 = po.is_array() && po[0].get<bool>(),
+                     o1 = po.is_array() && po[1].get<bool>();
+          char b[120];
+          std::snprintf(b, sizeof b, " (profile likelihood 68 %% [%.4g%s, %.4g%s])",
+                        pi[0].get<double>(), o0 ? " open" : "", pi[1].get<double>(),
+                        o1 ? " open" : "");
+          prof = b;
+        }
+        std::snprintf(buf, sizeof buf, " %s not determined%s", names[k], prof.c_str());
       }
       line += buf;
       line += k < 2 ? ";" : "";

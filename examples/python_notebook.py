@@ -60,14 +60,16 @@ pts = a["points"]
 print(pts.head())
 assert len(pts) == 6 and "mean_mle" in pts.columns
 
-# %% A larger size at twice the time step, in a store of its own, analysed with the first
+# %% A larger size at twice the time step, in a store of its own, analysed with the first (two
+# time steps in one study only when asked: allow_mixed, recorded in analysis.json mixed_keys)
 toml2 = work / "nb_L8.toml"
 toml2.write_text('name = "notebook-L8"\ndim = 2\nL = [8]\nsigma = [0.05, 0.3]\ntrials = 3\n'
                  'seed = 8\ngamma_max = 2.0\ndt_frac = 0.1\n')
 for old in work.glob("nb_L8.db*"):
     old.unlink()
 assert ys.run_campaign(toml2, jobs=1) == 6
-both = ys.analyze([work / "nb.db", work / "nb_L8.db"], work / "nb_both")
+both = ys.analyze([work / "nb.db", work / "nb_L8.db"], work / "nb_both", allow_mixed=["dt_frac"])
+assert both["json"]["mixed_keys"] == ["dt_frac"]
 assert len(both["points"]) == 8 and set(both["points"].L) == {4, 5, 6, 8}
 assert [s["dt_frac"] for s in both["json"]["sources"]] == [0.05, 0.1]
 print(f"example done in {time.time() - t_start:.1f} s")

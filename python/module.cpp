@@ -118,7 +118,8 @@ PYBIND11_MODULE(_yieldscale, m) {
   m.def(
       "analyze",
       [](const std::vector<std::string>& dbs, const std::string& out_dir,
-         const std::string& estimator, int bootstrap, const std::string& covariance) {
+         const std::string& estimator, int bootstrap, const std::string& covariance,
+         const std::vector<std::string>& allow_mixed) {
         return checked([&] {
           ys::analysis::AnalysisOptions o;
           if (estimator != "mean_mle" && estimator != "mean" && estimator != "rmean_km")
@@ -131,7 +132,8 @@ PYBIND11_MODULE(_yieldscale, m) {
                                       "' is not allowed (allowed: paired, diagonal)");
           o.correlated_points = covariance == "paired";
           // One store or several as one study (campaign/store_union.hpp), as `yieldscale analyze`.
-          ys::campaign::StoreUnion u = ys::campaign::load_store_union(dbs);
+          ys::campaign::StoreUnion u = ys::campaign::load_store_union(dbs, allow_mixed);
+          o.mixed_keys = u.mixed_keys;
           o.sources = std::move(u.sources);
           o.source = std::move(u.source);
           nlohmann::json a;
@@ -145,5 +147,6 @@ PYBIND11_MODULE(_yieldscale, m) {
         });
       },
       py::arg("dbs"), py::arg("out_dir"), py::arg("estimator") = "mean_mle",
-      py::arg("bootstrap") = 0, py::arg("covariance") = "paired");
+      py::arg("bootstrap") = 0, py::arg("covariance") = "paired",
+      py::arg("allow_mixed") = std::vector<std::string>{});
 }

@@ -25,7 +25,10 @@ for name in "${names[@]}"; do
     dbs+=("$db")
   done
   tmp=$(mktemp -d)
-  $ys report "${dbs[@]}" -o "$tmp/report" 2>"$tmp/stderr" || { cat "$tmp/stderr"; exit 1; }
+  # The committed studies mix dt_frac 0.05 and 0.1 between stores (issue #34 reruns the small
+  # sizes at 0.1): analysed as one study only when asked, and recorded (mixed_keys).
+  mixed=(); [ ${#dbs[@]} -gt 1 ] && mixed=(--allow-mixed dt_frac)
+  $ys report "${dbs[@]}" -o "$tmp/report" "${mixed[@]}" 2>"$tmp/stderr" || { cat "$tmp/stderr"; exit 1; }
   grep "headline" "$tmp/stderr" | sed "s|^|$name: |"
   cp "$tmp/report/analysis/analysis.json" "results/$name/analysis.json"
   mkdir -p "results/$name/report"

@@ -62,11 +62,11 @@ def load_analysis(folder):
     return out
 
 
-def analyze(db, out_dir, estimator="mean_mle", bootstrap=0, covariance="paired"):
+def analyze(db, out_dir, estimator="mean_mle", bootstrap=0, covariance="paired", allow_mixed=()):
     """Analyses a campaign database, or a list of them as one study (they may differ only in
-    dt_frac and seed, each (L, Sigma) point from one store), into out_dir (as
-    `yieldscale analyze`; covariance="diagonal" fits every point as independent, as
-    `--covariance diagonal`), then loads it."""
+    the seed, or in the keys of allow_mixed such as "dt_frac"; each (L, Sigma) point from one
+    store), into out_dir (as `yieldscale analyze`; covariance="diagonal" fits every point as
+    independent, as `--covariance diagonal`), then loads it."""
     dbs = [os.fspath(d) for d in db] if isinstance(db, (list, tuple)) else [os.fspath(db)]
-    _core.analyze(dbs, os.fspath(out_dir), estimator, bootstrap, covariance)
+    _core.analyze(dbs, os.fspath(out_dir), estimator, bootstrap, covariance, list(allow_mixed))
     return load_analysis(out_dir)

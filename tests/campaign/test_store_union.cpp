@@ -1,5 +1,5 @@
 // Several stores analysed as one study (campaign/store_union.hpp, `analyze A.db B.db`): what may
-// differ between them (dt_frac, seed), what is refused (another physics key, a point in two
+// differ between them (the seed; dt_frac only with --allow-mixed dt_frac), what is refused (another physics key, a point in two
 // stores, a store given twice or without trials), and the "sources" of analysis.json.
 #include <gtest/gtest.h>
 
@@ -51,20 +51,35 @@ void make_store(const std::string& path, const nlohmann::json& cfg,
     }
 }
 
-std::string union_error(const std::vector<std::string>& paths) {
+std::string union_error(const std::vector<std::string>& paths,
+                        const std::vector<std::string>& allow_mixed = {}) {
   try {
-    load_store_union(paths);
+    load_store_union(paths, allow_mixed);
   } catch (const io::ConfigError& e) {
     return e.what();
   }
   return "(no error)";
 }
 
+// One protocol per analysis (issue #34): two time steps only when asked, and then recorded.
+TEST(StoreUnion, TwoTimeStepsAreRefusedUnlessAskedAndThenRecorded) {
+  const TempDir dir;
+  make_store(dir / "a.db", config(0.05, 1), {{4, 0.1}});
+  make_store(dir / "b.db", config(0.1, 2), {{6, 0.1}});
+  const std::string e = union_error({dir / "a.db", dir / "b.db"});
+  EXPECT_NE(e.find("key 'dt_frac'"), std::string::npos) << e;
+  EXPECT_NE(e.find("--allow-mixed dt_frac"), std::string::npos) << e;
+  EXPECT_EQ(load_store_union({dir / "a.db", dir / "b.db"}, {"dt_frac"}).mixed_keys,
+            std::vector<std::string>{"dt_frac"});
+  make_store(dir / "c.db", config(0.05, 3), {{8, 0.1}});  // another seed only: always allowed
+  EXPECT_TRUE(load_store_union({dir / "a.db", dir / "c.db"}).mixed_keys.empty());
+}
+
 TEST(StoreUnion, CombinesStoresThatDifferOnlyInTheTimeStepAndTheSeed) {
   const TempDir dir;
   make_store(dir / "a.db", config(0.05, 1), {{4, 0.1}, {4, 0.2}});
   make_store(dir / "b.db", config(0.1, 2), {{6, 0.1}});
-  const StoreUnion u = load_store_union({dir / "a.db", dir / "b.db"});
+  const StoreUnion u = load_store_union({dir / "a.db", dir / "b.db"}, {"dt_frac"});
   ASSERT_EQ(u.records.size(), 9u);
   // The stores' records in the order given, each as load_trial_records reads it.
   const auto a = load_trial_records(dir / "a.db");
@@ -93,12 +108,13 @@ TEST(StoreUnion, CombinesStoresThatDifferOnlyInTheTimeStepAndTheSeed) {
 TEST(StoreUnion, RefusesAnotherPhysicsKeyNamingItAndBothValues) {
   const TempDir dir;
   make_store(dir / "a.db", config(0.05, 1, 1000.0), {{4, 0.1}});
-  make_store(dir / "b.db", config(0.1, 1, 200.0), {{6, 0.1}});
+  make_store(dir / "b.db", config(0.05, 1, 200.0), {{6, 0.1}});
   const std::string e = union_error({dir / "a.db", dir / "b.db"});
   EXPECT_NE(e.find("key 'kappa'"), std::string::npos) << e;
   EXPECT_NE(e.find(dir / "a.db" + " has 1000"), std::string::npos) << e;
   EXPECT_NE(e.find(dir / "b.db" + " has 200"), std::string::npos) << e;
-  EXPECT_NE(e.find("only in dt_frac and seed"), std::string::npos) << e;
+  EXPECT_NE(e.find("only in the seed and in the keys named by --allow-mixed"), std::string::npos)
+      << e;
 }
 
 // A key added to the key table after a store was made counts as its default there, whichever
@@ -109,20 +125,20 @@ TEST(StoreUnion, AKeyAStorePredatesCountsAtItsDefaultInEitherOrder) {
   newer["contact_law"] = "linear";
   make_store(dir / "old.db", config(0.05, 1), {{4, 0.1}});
   make_store(dir / "new.db", newer, {{6, 0.1}});
-  EXPECT_EQ(load_store_union({dir / "old.db", dir / "new.db"}).records.size(), 6u);
-  EXPECT_EQ(load_store_union({dir / "new.db", dir / "old.db"}).records.size(), 6u);
+  EXPECT_EQ(load_store_union({dir / "old.db", dir / "new.db"}, {"dt_frac"}).records.size(), 6u);
+  EXPECT_EQ(load_store_union({dir / "new.db", dir / "old.db"}, {"dt_frac"}).records.size(), 6u);
   newer["contact_law"] = "hertz";
   make_store(dir / "hertz.db", newer, {{8, 0.1}});
-  EXPECT_NE(union_error({dir / "old.db", dir / "hertz.db"}).find("key 'contact_law'"),
+  EXPECT_NE(union_error({dir / "old.db", dir / "hertz.db"}, {"dt_frac"}).find("key 'contact_law'"),
             std::string::npos);
-  EXPECT_NE(union_error({dir / "hertz.db", dir / "old.db"}).find("key 'contact_law'"),
+  EXPECT_NE(union_error({dir / "hertz.db", dir / "old.db"}, {"dt_frac"}).find("key 'contact_law'"),
             std::string::npos);
 }
 
 TEST(StoreUnion, RefusesAPointInTwoStoresATwiceGivenStoreAndAnEmptyOne) {
   const TempDir dir;
   make_store(dir / "a.db", config(0.05, 1), {{4, 0.1}, {4, 0.2}});
-  make_store(dir / "b.db", config(0.1, 2), {{4, 0.2}, {6, 0.2}});
+  make_store(dir / "b.db", config(0.05, 2), {{4, 0.2}, {6, 0.2}});
   const std::string e = union_error({dir / "a.db", dir / "b.db"});
   EXPECT_NE(
       e.find("(shear, dim 2, L 4, Sigma 0.2) is in both " + dir / "a.db" + " and " + dir / "b.db"),
@@ -138,14 +154,15 @@ TEST(StoreUnion, AnalyzeOfTwoStoresWritesTheirSourcesAndRefusesACsvBeside) {
   const TempDir dir;
   make_store(dir / "a.db", config(0.05, 1), {{4, 0.1}, {4, 0.2}});
   make_store(dir / "b.db", config(0.1, 2), {{6, 0.1}});
-  const auto ok = test::yieldscale(
-      {"analyze", dir / "a.db", dir / "b.db", "-o", dir / "out", "--bootstrap", "0"});
+  const auto ok = test::yieldscale({"analyze", dir / "a.db", dir / "b.db", "-o", dir / "out",
+                                    "--bootstrap", "0", "--allow-mixed", "dt_frac"});
   ASSERT_EQ(ok.exit_code, 0) << ok.err;
   std::ifstream in(dir / "out/analysis.json");
   const nlohmann::json j = nlohmann::json::parse(in);
   EXPECT_EQ(j["source"], dir / "a.db" + " + " + dir / "b.db");
   ASSERT_EQ(j["sources"].size(), 2u);
   EXPECT_EQ(j["sources"][1]["dt_frac"], 0.1);
+  EXPECT_EQ(j["mixed_keys"], nlohmann::json::parse(R"(["dt_frac"])"));
   ASSERT_EQ(j["points"].size(), 3u);
   EXPECT_EQ(j["points"][2]["L"], 6);
   EXPECT_EQ(j["points"][2]["n"], 3);

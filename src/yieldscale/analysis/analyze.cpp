@@ -84,6 +84,7 @@ nlohmann::json analyze(const std::vector<TrialRecord>& records, const AnalysisOp
                         {"version", version_string()},
                         {"source", opt.source},
                         {"sources", opt.sources},
+                        {"mixed_keys", opt.mixed_keys},
                         {"observable", observable(groups)},
                         {"points", nlohmann::json::array()},
                         {"fss", nlohmann::json::array()},

@@ -29,6 +29,10 @@ struct AnalysisOptions {
   // 0..1; `--covariance paired:SCALE`). Only with correlated_points.
   double correlation_scale = 1.0;
   std::uint64_t seed = 20240601;  // every resampling stream derives from it
+  // Keys the stores of one study may differ in (`--allow-mixed`; the seed always may), and those
+  // that did differ (analysis.json "mixed_keys"; campaign/store_union.hpp).
+  std::vector<std::string> allow_mixed;
+  std::vector<std::string> mixed_keys;
   // phi_J for the nu_J fit, keyed by geometry + dim ("shear3"); a key not here is fitted.
   std::map<std::string, double> phi_J{{"shear3", 0.643}};
 };

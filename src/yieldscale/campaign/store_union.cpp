@@ -16,17 +16,18 @@
 namespace ys::campaign {
 namespace {
 
-nlohmann::json without_mixable(nlohmann::json config) {
-  for (const auto& k : kMixableKeys) config.erase(k);
+nlohmann::json without(nlohmann::json config, const std::vector<std::string>& keys) {
+  for (const auto& k : keys) config.erase(k);
   return config;
 }
 
-// The first key other than the mixable ones in which the two configurations differ ("" when
-// none). A key one store predates counts as equal when the other has it at its default (or
-// legacy value), in whichever order the stores were given.
+// The first key other than `keys` in which the two configurations differ ("" when none). A key
+// one store predates counts as equal when the other has it at its default (or legacy value), in
+// whichever order the stores were given.
 std::string physics_difference(const nlohmann::json& a, const std::string& a_path,
-                               const nlohmann::json& b, const std::string& b_path) {
-  const nlohmann::json x = without_mixable(a), y = without_mixable(b);
+                               const nlohmann::json& b, const std::string& b_path,
+                               const std::vector<std::string>& keys) {
+  const nlohmann::json x = without(a, keys), y = without(b, keys);
   const std::string ab = config_difference(x, y, a_path, b_path);
   if (ab.empty() || config_difference(y, x, b_path, a_path).empty()) return {};
   return ab;
@@ -36,7 +37,17 @@ using Point = std::tuple<std::string, int, int, double>;  // geometry, dim, L, s
 
 }  // namespace
 
-StoreUnion load_store_union(const std::vector<std::string>& paths) {
+std::vector<std::string> mixable_keys(const std::vector<std::string>& allow_mixed) {
+  std::vector<std::string> keys = kMixableKeys;
+  for (const auto& k : allow_mixed) {
+    keys.push_back(k);
+    if (k == "dt_frac") keys.push_back("dt");
+  }
+  return keys;
+}
+
+StoreUnion load_store_union(const std::vector<std::string>& paths,
+                            const std::vector<std::string>& allow_mixed) {
   namespace fs = std::filesystem;
   if (paths.empty()) throw io::ConfigError("no campaign database given");
   StoreUnion out;
@@ -55,12 +66,28 @@ StoreUnion load_store_union(const std::vector<std::string>& paths) {
       throw io::ConfigError(fmt::format("{}: the campaign database holds no trials yet", path));
     const nlohmann::json config = store->config();
     if (!configs.empty()) {
-      const std::string diff = physics_difference(configs[0], paths[0], config, path);
-      if (!diff.empty())
+      const std::string diff =
+          physics_difference(configs[0], paths[0], config, path, mixable_keys(allow_mixed));
+      if (!diff.empty()) {
+        // Would the time step alone allow it? Then say how to ask for it.
+        std::vector<std::string> with_dt = allow_mixed;
+        with_dt.push_back("dt_frac");
+        const bool only_dt =
+            physics_difference(configs[0], paths[0], config, path, mixable_keys(with_dt)).empty();
         throw io::ConfigError(fmt::format(
-            "{} cannot be analysed with {}: {}. Stores analysed together may differ only in "
-            "dt_frac and seed (the time step is validated in docs/validation.md)",
-            path, paths[0], diff));
+            "{} cannot be analysed with {}: {}. {}", path, paths[0], diff,
+            only_dt ? "One protocol per analysis: stores of one study share the time step "
+                      "unless asked (`--allow-mixed dt_frac` analyses them as one study and "
+                      "records it in analysis.json \"mixed_keys\")"
+                    : "Stores analysed together may differ only in the seed and in the keys "
+                      "named by --allow-mixed"));
+      }
+      for (const auto& k : allow_mixed) {
+        if (config.value(k, nlohmann::json()) != configs[0].value(k, nlohmann::json()) &&
+            std::find(out.mixed_keys.begin(), out.mixed_keys.end(), k) == out.mixed_keys.end()) {
+          out.mixed_keys.push_back(k);
+        }
+      }
     }
     configs.push_back(config);
     std::set<Point> mine;

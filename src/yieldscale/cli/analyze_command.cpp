@@ -166,7 +166,8 @@ std::string run_analysis(const std::vector<std::string>& inputs, const std::stri
       if (!std::filesystem::exists(db)) throw io::ConfigError(db + ": no such campaign database");
       refuse_outputs_onto_db(db, out_dir);
     }
-    campaign::StoreUnion u = campaign::load_store_union(inputs);
+    campaign::StoreUnion u = campaign::load_store_union(inputs, opt.allow_mixed);
+    opt.mixed_keys = u.mixed_keys;
     records = std::move(u.records);
     opt.sources = std::move(u.sources);
     opt.source = std::move(u.source);
@@ -221,6 +222,19 @@ analysis::AnalysisOptions analysis_options(
       } else {
         throw io::ConfigError(bad);
       }
+    } else if (k == "allow-mixed") {
+      // Keys in which the stores of one study may differ (one protocol per analysis otherwise).
+      std::size_t from = 0;
+      while (from <= v.size()) {
+        const std::size_t comma = std::min(v.find(',', from), v.size());
+        const std::string key = v.substr(from, comma - from);
+        if (!io::find_param_key(key) || key == "seed")
+          throw io::ConfigError("--allow-mixed '" + key +
+                                "' is not allowed (allowed: physics keys of `yieldscale keys`, "
+                                "comma-separated, e.g. dt_frac; the seed may always differ)");
+        o.allow_mixed.push_back(key);
+        from = comma + 1;
+      }
     } else if (k == "seed") {
       try {
         std::size_t used = 0;
@@ -241,7 +255,7 @@ std::pair<std::vector<std::string>, std::vector<std::pair<std::string, std::stri
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     if (a == "-o" || a == "--output" || a == "--estimator" || a == "--bootstrap" || a == "--seed" ||
-        a == "--covariance") {
+        a == "--covariance" || a == "--allow-mixed") {
       if (i + 1 >= args.size()) throw io::ConfigError("option '" + a + "' needs a value");
       const std::string key = a == "-o" || a == "--output" ? "output" : a.substr(2);
       for (const auto& [k, v] : opts)
@@ -273,7 +287,7 @@ int analyze_command(const std::vector<std::string>& args) {
   const std::string usage =
       "yieldscale analyze campaign.db [more.db ...]|data.csv [-o DIR] "
       "[--estimator mean_mle|mean|rmean_km] [--bootstrap N] [--seed N] "
-      "[--covariance paired|diagonal|paired:SCALE]";
+      "[--covariance paired|diagonal|paired:SCALE] [--allow-mixed KEY[,KEY]]";
   const auto [inputs, opts] = parse_db_args(args, usage);
   const std::string out =
       option_or(opts, "output",

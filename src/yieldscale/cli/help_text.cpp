@@ -57,7 +57,8 @@ const std::vector<CommandHelp>& command_help() {
        "Ensemble statistics (with censoring) and finite-size-scaling fits of a campaign database, "
        "written to DIR (default: the database name + _analysis): analysis.json, points.csv, "
        "fss_scan.csv (docs/analysis-json.md). Several databases are analysed as one study when "
-       "they differ only in dt_frac and seed and no (L, Sigma) point is in two of them.",
+       "they differ only in the seed (or in the keys --allow-mixed names) and no (L, Sigma) "
+       "point is in two of them.",
        {{"-o, --output DIR", "where to write"},
         {"--estimator E", "mean_mle (default), mean or rmean_km"},
         {"--bootstrap N", "bootstrap resamples of the fits (0..100000)"},
@@ -65,6 +66,10 @@ const std::vector<CommandHelp>& command_help() {
          "paired (default): the fits use the correlation of the points of one size, which are "
          "sheared from the same packings; diagonal: every point independent; paired:SCALE "
          "(0..1): the correlations times SCALE, a robustness check"},
+        {"--allow-mixed K",
+         "stores of one study may differ in the keys K (comma-separated, "
+         "e.g. dt_frac; one protocol per analysis otherwise); recorded in "
+         "analysis.json mixed_keys"},
         {"--help", "print this help"}}},
       {"report",
        {"report campaign.db [more.db ...] [-o DIR] [--estimator E] [--bootstrap N] "
@@ -75,6 +80,7 @@ const std::vector<CommandHelp>& command_help() {
         {"--estimator E", "as for analyze"},
         {"--bootstrap N", "as for analyze"},
         {"--covariance C", "as for analyze"},
+        {"--allow-mixed K", "as for analyze"},
         {"--help", "print this help"}}},
       {"demo",
        {"demo [-o DIR] [--jobs N] [--print-config]"},

@@ -39,7 +39,7 @@ namespace {
 int report_command(const std::vector<std::string>& args) {
   const std::string usage =
       "yieldscale report campaign.db [more.db ...] -o DIR [--estimator E] [--bootstrap N] "
-      "[--covariance paired|diagonal]";
+      "[--covariance paired|diagonal] [--allow-mixed KEY[,KEY]]";
   const auto [inputs, opts] = parse_db_args(args, usage);
   const std::string out = option_or(
       opts, "output", std::filesystem::path(inputs[0]).replace_extension("").string() + "_report");

@@ -202,6 +202,8 @@ def main():
     ap.add_argument("--truth", default="0.097,1.3,0.45",
                     help="with --design: Sigma_c,nu,beta/nu of the synthetic law (not the paper's)")
     ap.add_argument("--label", default="", help="with --design: the table's heading")
+    ap.add_argument("--retable", action="store_true",
+                    help="with --design and --out: rewrite OUT/table.md from OUT/runs.json")
     ap.add_argument("--from-runs", metavar="A,B",
                     help="merge these runs.json files into OUT (no new runs) and write the table")
     args = ap.parse_args()

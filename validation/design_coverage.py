@@ -51,8 +51,9 @@ def inside(iv, t):
 def table(runs, label):
     lines = [f"### {label}", "",
              "| shape | value | runs | with 68 % interval | 68 % holds truth | with 95 % | 95 % holds truth "
-             "| status measured / interval / bounded / not determined | profile 68 % / 95 % hold truth |",
-             "|---|---|---|---|---|---|---|---|---|"]
+             "| status measured / interval / bounded / not determined | profile 68 % / 95 % hold truth "
+             "| headline, else profile: 68 % / 95 % hold truth |",
+             "|---|---|---|---|---|---|---|---|---|---|"]
     for shape in sorted({r["shape"] for r in runs}):
         rs = [r for r in runs if r["shape"] == shape and "error" not in r]
         for k in KEYS:
@@ -65,17 +66,21 @@ def table(runs, label):
             st[3] += sum(1 for u in us if not u)
             p68 = sum(inside(u.get("profile_interval_68"), t) for u in us)
             p95 = sum(inside(u.get("profile_interval_95"), t) for u in us)
+            # the headline's interval where it has one, else the profile's (a candidate rule)
+            e68 = sum(inside(u.get("interval_68") or u.get("profile_interval_68"), t) for u in us)
+            e95 = sum(inside(u.get("interval_95") or u.get("profile_interval_95"), t) for u in us)
             lines.append(f"| {shape} | {k} | {len(rs)} | {len(w68)} | "
                          f"{sum(inside(u['interval_68'], t) for u in w68)}/{len(w68)} | {len(w95)} | "
                          f"{sum(inside(u['interval_95'], t) for u in w95)}/{len(w95)} | "
-                         f"{' / '.join(map(str, st))} | {p68}/{len(rs)} / {p95}/{len(rs)} |")
+                         f"{' / '.join(map(str, st))} | {p68}/{len(rs)} / {p95}/{len(rs)} | "
+                         f"{e68}/{len(rs)} / {e95}/{len(rs)} |")
         ml = [r["model_light"] for r in rs]
         t = rs[0]["truth"]["sigma_c"] if rs else None
         lines.append(f"| {shape} | sigma_c (model-light) | {len(rs)} | "
                      f"{sum(bool(m['interval_68']) for m in ml)} | "
                      f"{sum(inside(m['interval_68'], t) for m in ml)}/{sum(bool(m['interval_68']) for m in ml)} | "
                      f"{sum(bool(m['interval_95']) for m in ml)} | "
-                     f"{sum(inside(m['interval_95'], t) for m in ml)}/{sum(bool(m['interval_95']) for m in ml)} | | |")
+                     f"{sum(inside(m['interval_95'], t) for m in ml)}/{sum(bool(m['interval_95']) for m in ml)} | | | |")
     ok = [r for r in runs if "error" not in r and r.get("bootstrap")]
     if ok:
         n_ok = sorted(r["bootstrap"]["n_ok"] for r in ok)
@@ -85,7 +90,21 @@ def table(runs, label):
     return "\n".join(lines)
 
 
+def retable(out):
+    """Rewrite OUT/table.md from OUT/runs.json (no new runs)."""
+    with open(os.path.join(out, "runs.json")) as f:
+        r = json.load(f)
+    t = table(r["runs"], r.get("label") or r["design"]) + "\n\nDesign:\n\n" + \
+        "\n".join("- " + x for x in r["summary"].splitlines())
+    with open(os.path.join(out, "table.md"), "w") as f:
+        f.write(t + "\n")
+    print(t)
+    return 0
+
+
 def main(args):
+    if args.retable:
+        return retable(args.out)
     yieldscale = os.path.join(args.build, "yieldscale")
     design = design_copy.Design(yieldscale, args.design.split(","))
     truth = dict(zip(KEYS, map(float, args.truth.split(","))))
@@ -103,7 +122,8 @@ def main(args):
               f"{sc.get('interval_68')} ({r['wall_s']:.1f} s; {time.time() - t0:.0f} s so far)",
               file=sys.stderr, flush=True)
         with open(os.path.join(args.out, "runs.json"), "w") as f:  # after every run: resumable view
-            json.dump({"design": args.design, "truth": truth, "summary": design.summary(), "runs": runs},
+            json.dump({"design": args.design, "label": label, "truth": truth,
+                       "summary": design.summary(), "runs": runs},
                       f, indent=1)
     t = table(runs, label) + "\n\nDesign:\n\n" + "\n".join("- " + x for x in design.summary().splitlines())
     with open(os.path.join(args.out, "table.md"), "w") as f:

@@ -39,6 +39,10 @@ class InputError(Exception):
     """analysis.json is missing, unreadable or does not follow the schema."""
 
 
+class OutputError(Exception):
+    """An output file could not be written (a full disk, a read-only directory)."""
+
+
 def reject_constant(name):
     raise ValueError(f"{name} is not allowed (the schema writes null for missing numbers)")
 
@@ -76,7 +80,13 @@ def save(drawn, name, fig_dir):
     files = []
     for ext in ("png", "pdf"):
         path = os.path.join(fig_dir, f"{name}.{ext}")
-        drawn.fig.savefig(path, dpi=DPI)
+        try:  # whole or not at all, as write_atomic
+            drawn.fig.savefig(path + ".tmp", dpi=DPI, format=ext)
+            os.replace(path + ".tmp", path)
+        except OSError as e:
+            plt.close(drawn.fig)
+            remove_quietly(path + ".tmp")
+            raise OutputError(f"cannot write {path}: {e.strerror or e}") from e
         files.append(os.path.join("figures", f"{name}.{ext}"))
     n_artists = sum(count_data_artists(ax) for ax in drawn.fig.axes)
     # Per visible top-level panel (insets count with their parent): its data artists and its
@@ -97,6 +107,8 @@ def draw_all(groups, fig_dir):
             for name, draw in family.figures(group):
                 try:
                     drawn.append(save(draw(), name, fig_dir))
+                except OutputError:
+                    raise
                 except Skip as why:
                     plt.close("all")
                     skipped.append({"name": name, "reason": str(why)})
@@ -107,30 +119,55 @@ def draw_all(groups, fig_dir):
     return drawn, skipped, failed
 
 
+def remove_quietly(path):
+    try:
+        os.remove(path)
+    except OSError:
+        pass
+
+
 def write_atomic(path, text):
+    """Writes path through path.tmp, fsync'ed, then renamed; OutputError (no .tmp left) if not."""
     tmp = path + ".tmp"
-    with open(tmp, "w", encoding="utf-8") as f:
-        f.write(text)
-    os.replace(tmp, path)
+    try:
+        with open(tmp, "w", encoding="utf-8") as f:
+            f.write(text)
+            f.flush()
+            os.fsync(f.fileno())
+        os.replace(tmp, path)
+    except OSError as e:
+        remove_quietly(tmp)
+        raise OutputError(f"cannot write {path}: {e.strerror or e}") from e
 
 
 def main(argv=None):
+    try:
+        return build(argv)
+    except OutputError as e:
+        print(f"make_report: error: {e}; no index.html written", file=sys.stderr)
+        return 1
+
+
+def build(argv=None):
     parser = argparse.ArgumentParser(description="Build the yieldscale report from analysis.json.")
     parser.add_argument("analysis_dir")
     parser.add_argument("-o", "--out", required=True, help="output directory")
     args = parser.parse_args(argv)
     index = os.path.join(args.out, "index.html")
     manifest_path = os.path.join(args.out, "manifest.json")
-    os.makedirs(os.path.join(args.out, "figures"), exist_ok=True)
-    for stale in (index, manifest_path):
-        if os.path.exists(stale):
-            os.remove(stale)
+    try:
+        os.makedirs(os.path.join(args.out, "figures"), exist_ok=True)
+        for stale in (index, manifest_path):
+            if os.path.exists(stale):
+                os.remove(stale)
+    except OSError as e:
+        raise OutputError(f"cannot write into {args.out}: {e.strerror or e}") from e
     try:
         analysis = load(args.analysis_dir)
     except InputError as e:
+        print(f"make_report: error: {e}", file=sys.stderr)
         write_atomic(manifest_path, json.dumps(
             {"complete": False, "error": str(e), "figures": [], "skipped": []}, indent=1))
-        print(f"make_report: error: {e}", file=sys.stderr)
         return 2
     groups = group_analysis(analysis)
     drawn, skipped, failed = draw_all(groups, os.path.join(args.out, "figures"))

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 #include "yieldscale/analysis/ensemble_stats.hpp"
 #include "yieldscale/analysis/exponential_gof.hpp"
@@ -16,6 +17,12 @@ TEST(EnsembleStats, MeanSemMedian) {
   EXPECT_TRUE(std::isnan(mean_sem({1.0}).sem));
   EXPECT_DOUBLE_EQ(median({3, 1, 2}), 2.0);
   EXPECT_DOUBLE_EQ(median({4, 1, 2, 3}), 2.5);
+  // A NaN (sorting it is undefined behaviour) gives NaN, wherever it is.
+  for (int at = 0; at < 4; ++at) {
+    std::vector<double> v{4, 1, 2, 3};
+    v[at] = std::nan("");
+    EXPECT_TRUE(std::isnan(median(v))) << at;
+  }
 }
 
 TEST(EnsembleStats, MleFormula) {

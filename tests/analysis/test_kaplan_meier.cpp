@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include "yieldscale/analysis/kaplan_meier.hpp"
 
@@ -46,6 +48,21 @@ TEST(KaplanMeier, NoCensoringIsEmpiricalCdf) {
   EXPECT_NEAR(km.S[2], 0.5, 1e-15);
   EXPECT_DOUBLE_EQ(km.median, 2.0);
   EXPECT_NEAR(km.rmean, 2.5, 1e-12);  // the plain mean
+}
+
+// Issue 35: a NaN strain (a NULL gamma_ms of an "ms" row) hung the grouping loop forever and
+// sorted with undefined behaviour. Now refused, whatever its position or censoring.
+TEST(KaplanMeier, NonFiniteValuesAreRefusedNotLoopedOn) {
+  const double nan = std::nan("");
+  EXPECT_THROW(kaplan_meier({1.0, nan, 2.0}, {false, false, false}), std::invalid_argument);
+  EXPECT_THROW(kaplan_meier({nan}, {true}), std::invalid_argument);
+  EXPECT_THROW(kaplan_meier({1.0, INFINITY}, {false, true}), std::invalid_argument);
+  try {
+    kaplan_meier({1.0, nan}, {false, false});
+    ADD_FAILURE() << "no exception";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("value 1 is NaN"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

@@ -8,10 +8,17 @@
 //             finite and >= 0                          (required)
 //   censored  0/1 or false/true                        (required)
 //   geometry  shear | riverbed, default shear          (optional)
-//   trial     integer trial index                      (optional)
-// Blank lines and lines starting with '#' are skipped; no quoting. Any other column, a missing
-// column, a row with the wrong number of fields or a value out of range is an error.
+//   trial     integer trial index                      (optional; a trial given twice is an
+//             error naming both lines)
+//   status    ms | censored | failed, as `campaign export --format csv` writes it (optional;
+//             failed trials are counted, their gamma_ms may be empty)
+// Other columns (the export's reason, steps, microstructure; a LAMMPS run's steps_shear) are
+// ignored, listed once in a note. Blank lines and lines starting with '#' are skipped; a UTF-8
+// BOM is skipped; a field in double quotes may hold commas ("" is a quote). A missing required
+// column, a row with the wrong number of fields or a value out of range is an error; messages
+// show at most 60 characters of a value.
 #pragma once
+#include <ostream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -25,6 +32,8 @@ struct CsvError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// The ignored columns' note goes to `notes`; the one-argument form writes it on std::cerr.
+std::vector<TrialRecord> read_trials_csv(const std::string& path, std::ostream& notes);
 std::vector<TrialRecord> read_trials_csv(const std::string& path);
 
 }  // namespace ys::analysis

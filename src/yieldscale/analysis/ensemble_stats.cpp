@@ -56,6 +56,10 @@ MeanSem exponential_mle_robust(const std::vector<double>& values,
 
 double median(std::vector<double> values) {
   if (values.empty()) return kNaN;
+  // NaN breaks std::sort's strict weak order (undefined behaviour): the median of values with a
+  // NaN is NaN.
+  for (double v : values)
+    if (std::isnan(v)) return kNaN;
   std::sort(values.begin(), values.end());
   const std::size_t n = values.size();
   return n % 2 == 1 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);

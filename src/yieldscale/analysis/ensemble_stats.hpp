@@ -31,7 +31,8 @@ MeanSem exponential_mle(const std::vector<double>& values, const std::vector<boo
 MeanSem exponential_mle_robust(const std::vector<double>& values,
                                const std::vector<bool>& censored);
 
-// Median of the values (mean of the two central ones for even n); NaN when empty.
+// Median of the values (mean of the two central ones for even n); NaN when empty or when a
+// value is NaN.
 double median(std::vector<double> values);
 
 }  // namespace ys::analysis

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numeric>
 #include <stdexcept>
+#include <string>
 
 #include "yieldscale/analysis/ensemble_stats.hpp"
 
@@ -26,6 +27,14 @@ KaplanMeier kaplan_meier(const std::vector<double>& values, const std::vector<bo
   KaplanMeier km{{0.0}, {1.0}, kNaN, kNaN, kNaN};
   const int n = static_cast<int>(values.size());
   if (n == 0) return km;
+  // A NaN would never equal itself in the grouping loop below (it hung there) and breaks the
+  // strict weak order std::sort needs: refuse non-finite values (the store and the CSV reader
+  // name the trial before it gets here).
+  for (int k = 0; k < n; ++k)
+    if (!std::isfinite(values[k]))
+      throw std::invalid_argument("kaplan_meier: value " + std::to_string(k) + " is " +
+                                  (std::isnan(values[k]) ? "NaN" : "infinite") +
+                                  " (every strain must be finite)");
   std::vector<int> order(values.size());
   std::iota(order.begin(), order.end(), 0);
   std::sort(order.begin(), order.end(), [&](int a, int b) { return values[a] < values[b]; });
@@ -37,6 +46,7 @@ KaplanMeier kaplan_meier(const std::vector<double>& values, const std::vector<bo
     int deaths = 0;
     int j = i;
     for (; j < n && values[order[j]] == t; ++j) deaths += censored[order[j]] ? 0 : 1;
+    if (j == i) ++j;  // cannot happen with finite values; never loop forever
     if (deaths > 0) events.push_back({t, n - i, deaths});
     i = j;
   }

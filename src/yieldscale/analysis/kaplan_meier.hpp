@@ -17,6 +17,7 @@ struct KaplanMeier {
 };
 
 // At a tie, censored values are taken to be at risk at that value (the usual convention).
+// A non-finite value throws std::invalid_argument (NaN has no place in the order).
 KaplanMeier kaplan_meier(const std::vector<double>& values, const std::vector<bool>& censored);
 
 }  // namespace ys::analysis

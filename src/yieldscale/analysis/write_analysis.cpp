@@ -1,7 +1,10 @@
 // analysis.json, points.csv (one row per point, its scalar fields) and fss_scan.csv (one row
 // per scan fit), as docs/analysis-json.md describes. null is written as an empty CSV field.
+#include "yieldscale/analysis/write_analysis.hpp"
+
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -18,13 +21,7 @@ std::string cell(const nlohmann::json& v) {
   return v.dump();
 }
 
-std::ofstream open(const std::filesystem::path& p) {
-  std::ofstream f(p);
-  if (!f) throw std::runtime_error("cannot write " + p.string());
-  return f;
-}
-
-void write_rows(std::ofstream& f, const std::vector<std::string>& header,
+void write_rows(std::ostream& f, const std::vector<std::string>& header,
                 const std::vector<std::vector<std::string>>& rows) {
   for (std::size_t k = 0; k < header.size(); ++k) f << (k ? "," : "") << header[k];
   f << '\n';
@@ -36,15 +33,9 @@ void write_rows(std::ofstream& f, const std::vector<std::string>& header,
 
 }  // namespace
 
-void write_analysis(const nlohmann::json& analysis, const std::string& out_dir) {
-  const std::filesystem::path dir(out_dir);
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec) throw std::runtime_error("cannot create " + out_dir + ": " + ec.message());
-  {
-    std::ofstream f = open(dir / "analysis.json");
-    f << analysis.dump(2) << '\n';
-  }
+std::vector<std::pair<std::string, std::string>> analysis_files(const nlohmann::json& analysis) {
+  std::vector<std::pair<std::string, std::string>> files;
+  files.emplace_back("analysis.json", analysis.dump(2) + "\n");
 
   const std::vector<std::string> ph{
       "geometry",       "dim",       "L",        "sigma",       "n",        "n_ms",
@@ -60,8 +51,9 @@ void write_analysis(const nlohmann::json& analysis, const std::string& out_dir) 
   }
   std::vector<std::string> header = ph;
   header.insert(header.end(), {"exp_gof_statistic", "exp_gof_p_value"});
-  std::ofstream pf = open(dir / "points.csv");
+  std::ostringstream pf;
   write_rows(pf, header, rows);
+  files.emplace_back("points.csv", pf.str());
 
   const std::vector<std::string> sh{
       "x_max", "L_min",   "n_points",     "n_params",         "dof",  "sigma_c",    "sigma_c_err",
@@ -82,8 +74,23 @@ void write_analysis(const nlohmann::json& analysis, const std::string& out_dir) 
   header = {"geometry", "dim", "estimator"};
   header.insert(header.end(), sh.begin(), sh.end());
   header.insert(header.end(), {"a0", "a1", "a2", "a3"});
-  std::ofstream sf = open(dir / "fss_scan.csv");
+  std::ostringstream sf;
   write_rows(sf, header, rows);
+  files.emplace_back("fss_scan.csv", sf.str());
+  return files;
+}
+
+void write_analysis(const nlohmann::json& analysis, const std::string& out_dir) {
+  const std::filesystem::path dir(out_dir);
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw std::runtime_error("cannot create " + out_dir + ": " + ec.message());
+  for (const auto& [name, text] : analysis_files(analysis)) {
+    std::ofstream f(dir / name, std::ios::binary);
+    f << text;
+    f.close();  // a full disk shows here (or in the write): never a silent truncated file
+    if (!f) throw std::runtime_error("writing " + (dir / name).string() + " failed (disk full?)");
+  }
 }
 
 }  // namespace ys::analysis

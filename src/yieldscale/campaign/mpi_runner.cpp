@@ -145,15 +145,19 @@ RunSummary coordinator(Store& store, const WorkPlan& plan, int n_workers, RunSum
       store.put_checkpoint(h.at("L").get<int>(), sigma_of(h.at("sigma")), h.at("trial").get<int>(),
                            protocol::decode_checkpoint(blob));
       ++s.checkpoints;
-    } else if (const auto task = next_task()) {  // kReady
-      const PackingTask& t = *task;
+    } else if (auto task = next_task()) {  // kReady
+      PackingTask& t = *task;
       nlohmann::json h{{"L", t.L}, {"trial", t.trial}, {"sigmas", t.sigmas}};
       Bytes blob;
       if (t.stored) {
-        const auto k = store.load_packing(t.L, t.trial);
-        blob = encode_packing(*k);
-        h["prep"] = protocol::to_json(k->prep);
-        ++s.reused;
+        // A damaged packing reads as none (load_packing): the worker prepares it again.
+        if (const auto k = store.load_packing(t.L, t.trial)) {
+          blob = encode_packing(*k);
+          h["prep"] = protocol::to_json(k->prep);
+          ++s.reused;
+        } else {
+          t.stored = false;
+        }
       }
       h["packing_bytes"] = blob.size();
       nlohmann::json cks = nlohmann::json::array();

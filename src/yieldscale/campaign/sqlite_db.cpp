@@ -1,17 +1,49 @@
 #include "yieldscale/campaign/sqlite_db.hpp"
 
+#include <cctype>
 #include <cmath>
+#include <cstring>
+#include <filesystem>
 #include <stdexcept>
+
+#include <fmt/format.h>
 
 #include <sqlite3.h>
 
 namespace ys::campaign {
 
+namespace {
+
+// file: URI of a path (RFC 3986 percent-encoding of what a URI path may not hold).
+std::string file_uri(const std::string& path, const char* query) {
+  std::string abs = std::filesystem::absolute(path).string();
+  std::string uri = "file:";
+  for (unsigned char c : abs) {
+    if (std::isalnum(c) || std::strchr("/-._~", c)) uri.push_back(static_cast<char>(c));
+    else uri += fmt::format("%{:02X}", c);
+  }
+  return uri + "?" + query;
+}
+
+std::string full_disk_note(sqlite3* db) {
+  const int code = sqlite3_extended_errcode(db) & 0xff;
+  if (code == SQLITE_FULL)
+    return " (the disk is full: the transaction was rolled back and every earlier one is kept; "
+           "free space and run again to resume)";
+  if (code == SQLITE_IOERR)
+    return " (an I/O error: a full disk or a failing device; the transaction was rolled back)";
+  return "";
+}
+
+}  // namespace
+
 Db::Db(const std::string& path, Mode mode) : path_(path) {
   const int flags = mode == Mode::read_only    ? SQLITE_OPEN_READONLY
                     : mode == Mode::read_write ? SQLITE_OPEN_READWRITE
-                                               : SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE;
-  if (sqlite3_open_v2(path.c_str(), &db_, flags | SQLITE_OPEN_FULLMUTEX, nullptr) != SQLITE_OK) {
+                    : mode == Mode::create     ? SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE
+                                               : SQLITE_OPEN_READONLY | SQLITE_OPEN_URI;
+  const std::string name = mode == Mode::read_only_immutable ? file_uri(path, "immutable=1") : path;
+  if (sqlite3_open_v2(name.c_str(), &db_, flags | SQLITE_OPEN_FULLMUTEX, nullptr) != SQLITE_OK) {
     const std::string msg = db_ ? sqlite3_errmsg(db_) : "out of memory";
     sqlite3_close(db_);
     db_ = nullptr;
@@ -24,7 +56,7 @@ Db::Db(const std::string& path, Mode mode) : path_(path) {
 Db::~Db() { sqlite3_close(db_); }
 
 void Db::fail(const std::string& what) const {
-  throw std::runtime_error(path_ + ": " + what + ": " + sqlite3_errmsg(db_));
+  throw std::runtime_error(path_ + ": " + what + ": " + sqlite3_errmsg(db_) + full_disk_note(db_));
 }
 
 void Db::exec(const std::string& sql) {
@@ -32,7 +64,8 @@ void Db::exec(const std::string& sql) {
   if (sqlite3_exec(db_, sql.c_str(), nullptr, nullptr, &err) != SQLITE_OK) {
     const std::string msg = err ? err : "unknown error";
     sqlite3_free(err);
-    throw std::runtime_error(path_ + ": " + msg + " (in: " + sql.substr(0, 60) + ")");
+    throw std::runtime_error(path_ + ": " + msg + " (in: " + sql.substr(0, 60) + ")" +
+                             full_disk_note(db_));
   }
 }
 

@@ -1,6 +1,7 @@
 // A thin RAII layer over the SQLite C API: one connection (Db) and prepared statements (Stmt).
 // Every SQLite error throws std::runtime_error naming the file; the store turns those that mean
-// bad input (not a database, cannot create) into io::ConfigError.
+// bad input (not a database, cannot create) into io::ConfigError. A full disk (SQLITE_FULL) says
+// so, and that the failed transaction was rolled back.
 #pragma once
 #include <cstdint>
 #include <optional>
@@ -14,7 +15,9 @@ namespace ys::campaign {
 
 class Db {
  public:
-  enum class Mode { read_only, read_write, create };
+  // read_only_immutable: the file is opened as a URI with immutable=1 (no -shm, no locks, the
+  // -wal ignored): only for a store in a directory nobody can write, whose -wal is empty.
+  enum class Mode { read_only, read_only_immutable, read_write, create };
   Db(const std::string& path, Mode mode);
   ~Db();
   Db(const Db&) = delete;

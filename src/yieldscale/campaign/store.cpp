@@ -1,8 +1,10 @@
 #include "yieldscale/campaign/store.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <iostream>
 
 #include <sqlite3.h>
 #include <unistd.h>
@@ -99,10 +101,79 @@ void Store::require_writable(const std::string& path, bool known_read_only) {
         path));
 }
 
+void Store::require_creatable(const std::string& path) {
+  const std::string dir = std::filesystem::path(path).parent_path().string();
+  const std::string d = dir.empty() ? "." : dir;
+  std::error_code ec;
+  if (!std::filesystem::is_directory(d, ec))
+    throw ConfigError(fmt::format(
+        "{}: cannot create the campaign database: the directory '{}' does not exist", path, d));
+  if (::access(d.c_str(), W_OK) != 0)
+    throw ConfigError(fmt::format(
+        "{}: cannot create the campaign database: the directory '{}' is not writable (no write "
+        "permission, or a read-only file system); set key 'db' to a path on a writable one",
+        path, d));
+}
+
 Store::Store(std::unique_ptr<Db> db) : db_(std::move(db)) {}
-Store::~Store() = default;
+
+Store::~Store() {
+  lease_.reset();
+  if (writable_) {
+    // Leave no large WAL behind (a full disk needs the space): merge it into the database and
+    // truncate it. Best effort: a reader holding a snapshot only delays it.
+    try {
+      db_->exec("PRAGMA wal_checkpoint(TRUNCATE);");
+    } catch (const std::exception&) {
+    }
+  }
+}
+
+void Store::checkpoint_wal() {
+  if (!writable_) return;
+  try {
+    db_->exec("PRAGMA wal_checkpoint(TRUNCATE);");
+  } catch (const std::exception&) {
+    // busy (a reader's snapshot) or a full disk: the autocheckpoint tries again later
+  }
+}
 
 void Store::claim_runner_lease() { lease_ = std::make_unique<RunnerLease>(db_->path()); }
+
+namespace {
+
+// The tables and columns every reader uses (kSchema); a store without one is damaged or foreign.
+const std::pair<const char*, std::vector<const char*>> kNeeded[] = {
+    {"trials",
+     {"L", "sigma", "trial", "dim", "status", "reason", "gamma_ms", "censored", "wall_s",
+      "result"}},
+    {"packings", {"L", "trial", "dim", "n_grains", "data", "prep"}}};
+
+std::string missing_schema(Db& db) {
+  for (const auto& [table, columns] : kNeeded) {
+    std::vector<std::string> have;
+    Stmt q(db, std::string("PRAGMA table_info(") + table + ")");
+    while (q.step()) have.push_back(q.column_text(1));
+    if (have.empty()) return fmt::format("table '{}'", table);
+    for (const char* c : columns)
+      if (std::find(have.begin(), have.end(), c) == have.end())
+        return fmt::format("column '{}' of table '{}'", c, table);
+  }
+  return {};
+}
+
+bool directory_writable(const std::string& path) {
+  const std::string dir = std::filesystem::path(path).parent_path().string();
+  return ::access(dir.empty() ? "." : dir.c_str(), W_OK) == 0;
+}
+
+long long file_size_or_zero(const std::string& path) {
+  std::error_code ec;
+  const auto n = std::filesystem::file_size(path, ec);
+  return ec ? 0 : static_cast<long long>(n);
+}
+
+}  // namespace
 
 std::unique_ptr<Store> Store::open(const std::string& path, bool read_only) {
   if (std::filesystem::is_directory(path))
@@ -119,20 +190,41 @@ std::unique_ptr<Store> Store::open(const std::string& path, bool read_only) {
     require_writable(path, sqlite3_db_readonly(db->handle(), "main") == 1);
   }
   std::string format, schema, sqlite_error;
-  try {
-    Stmt q(*db, "SELECT key, value FROM meta WHERE key IN ('format', 'schema_version')");
-    while (q.step()) (q.column_text(0) == "format" ? format : schema) = q.column_text(1);
-  } catch (const std::runtime_error& e) {
-    format.clear();  // not a database, or no meta table
-    sqlite_error = e.what();
+  auto read_meta = [&] {
+    format.clear();
+    schema.clear();
+    sqlite_error.clear();
+    try {
+      Stmt q(*db, "SELECT key, value FROM meta WHERE key IN ('format', 'schema_version')");
+      while (q.step()) (q.column_text(0) == "format" ? format : schema) = q.column_text(1);
+    } catch (const std::runtime_error& e) {
+      format.clear();  // not a database, or no meta table
+      sqlite_error = e.what();
+    }
+  };
+  read_meta();
+  if (format != kFormatName && read_only &&
+      sqlite_error.find("unable to open") != std::string::npos && !directory_writable(path)) {
+    // A WAL database in a directory nobody may write (a read-only file system, an archive, a
+    // snapshot): SQLite cannot make its -shm file. With no -wal content to merge the file alone
+    // is the whole database, which opens as immutable (docs/campaigns.md "Read-only stores").
+    if (file_size_or_zero(path + "-wal") > 0)
+      throw ConfigError(fmt::format(
+          "{}: cannot read the campaign database: it has a write-ahead log ({}-wal) that was "
+          "never merged (its last run was killed) and the directory is read-only, so SQLite "
+          "cannot open it; copy {} and {}-wal to a writable directory and read the copy",
+          path, path, path, path));
+    try {
+      db = std::make_unique<Db>(path, Db::Mode::read_only_immutable);
+    } catch (const std::runtime_error& e) {
+      throw ConfigError(e.what());
+    }
+    read_meta();
   }
   if (format != kFormatName) {
-    // A WAL database in a directory this user cannot write cannot be opened (no -shm file).
     if (sqlite_error.find("unable to open") != std::string::npos)
       throw ConfigError(
-          fmt::format("{}: cannot open the campaign database ({}; a database in WAL "
-                      "mode needs a writable directory for its -shm file)",
-                      path, sqlite_error));
+          fmt::format("{}: cannot open the campaign database ({})", path, sqlite_error));
     throw ConfigError(fmt::format("{}: not a yieldscale campaign database", path));
   }
   if (schema != std::to_string(kSchemaVersion))
@@ -140,6 +232,17 @@ std::unique_ptr<Store> Store::open(const std::string& path, bool read_only) {
         fmt::format("{}: campaign database schema version {}, this yieldscale "
                     "reads version {} only",
                     path, schema, kSchemaVersion));
+  std::string missing;
+  try {
+    missing = missing_schema(*db);
+  } catch (const std::runtime_error& e) {
+    missing = e.what();
+  }
+  if (!missing.empty())
+    throw ConfigError(fmt::format(
+        "{}: the campaign database lacks {} (damaged, or changed by hand); restore it from a "
+        "copy or rebuild it from a dump with `campaign import`",
+        path, missing));
   if (!read_only) {
     const std::string damage = quick_check(*db, path);
     if (!damage.empty())
@@ -150,21 +253,34 @@ std::unique_ptr<Store> Store::open(const std::string& path, bool read_only) {
           path, damage));
     // WAL: readers (status, analysis) never block the writer. synchronous = NORMAL: a commit
     // survives kill -9 (the WAL is in the OS cache); only an OS crash may lose the last ones.
+    // The WAL is merged every ~100 pages (default 1000, about 4 MB, which alone filled a small
+    // disk) and truncated to 1 MB at most after a merge; what a killed run left is merged now.
     try {
-      db->exec("PRAGMA journal_mode = WAL; PRAGMA synchronous = NORMAL;");
+      db->exec(
+          "PRAGMA journal_mode = WAL; PRAGMA synchronous = NORMAL; "
+          "PRAGMA wal_autocheckpoint = 100; PRAGMA journal_size_limit = 1048576;");
       db->exec(kWriterTables);
     } catch (const std::runtime_error& e) {
       throw ConfigError(fmt::format("{}: cannot write the campaign database: {}", path, e.what()));
     }
+    try {
+      db->exec("PRAGMA wal_checkpoint(TRUNCATE);");
+    } catch (const std::runtime_error&) {
+      // a reader's snapshot: merged later
+    }
   }
-  return std::unique_ptr<Store>(new Store(std::move(db)));
+  auto store = std::unique_ptr<Store>(new Store(std::move(db)));
+  store->writable_ = !read_only;
+  return store;
 }
 
 std::unique_ptr<Store> Store::create(const std::string& path, const nlohmann::json& config,
                                      const std::string& name) {
   // Built beside the target and linked into place: a kill during creation leaves no half-made
   // database that a rerun would refuse.
+  require_creatable(path);
   const std::string tmp = fmt::format("{}.creating-{}", path, getpid());
+  std::error_code ec;
   try {
     Db db(tmp, Db::Mode::create);
     db.exec("PRAGMA journal_mode = WAL;");
@@ -181,12 +297,12 @@ std::unique_ptr<Store> Store::create(const std::string& path, const nlohmann::js
     for (const auto& [k, v] : rows) ins.bind(1, k).bind(2, v).run();
     tx.commit();
   } catch (const std::runtime_error& e) {
-    std::filesystem::remove(tmp);
-    throw ConfigError(fmt::format("cannot create the campaign database: {}", e.what()));
+    for (const char* suffix : {"", "-wal", "-shm"}) std::filesystem::remove(tmp + suffix, ec);
+    throw ConfigError(fmt::format("{}: cannot create the campaign database: {}", path, e.what()));
   }
   // link(), unlike rename(), never replaces a database another run created meanwhile.
   const bool linked = ::link(tmp.c_str(), path.c_str()) == 0;
-  std::filesystem::remove(tmp);
+  for (const char* suffix : {"", "-wal", "-shm"}) std::filesystem::remove(tmp + suffix, ec);
   if (!linked)
     throw ConfigError(
         fmt::format("{}: cannot create the campaign database (created by another "
@@ -226,11 +342,43 @@ std::set<std::pair<int, int>> Store::stored_packings() const {
   return s;
 }
 
-std::optional<protocol::Packing> Store::load_packing(int L, int trial) const {
-  Stmt q(*db_, "SELECT data, prep FROM packings WHERE L = ? AND trial = ?");
-  q.bind(1, static_cast<long long>(L)).bind(2, static_cast<long long>(trial));
-  if (!q.step()) return std::nullopt;
-  return decode_packing(q.column_blob(0), nlohmann::json::parse(q.column_text(1)));
+std::optional<protocol::Packing> Store::load_packing(int L, int trial) {
+  std::string why;
+  {
+    Stmt q(*db_, "SELECT data, prep, dim, n_grains FROM packings WHERE L = ? AND trial = ?");
+    q.bind(1, static_cast<long long>(L)).bind(2, static_cast<long long>(trial));
+    if (!q.step()) return std::nullopt;
+    try {
+      protocol::Packing k =
+          decode_packing(q.column_blob(0), nlohmann::json::parse(q.column_text(1)));
+      bool finite = true;
+      for (double x : k.pos) finite = finite && std::isfinite(x);
+      for (double d : k.diameter) finite = finite && std::isfinite(d) && d > 0.0;
+      if (k.L != L || k.dim != q.column_int(2) ||
+          static_cast<long long>(k.n_grains()) != q.column_int(3))
+        why = fmt::format("it holds L {}, dim {}, {} grains where the row says L {}, dim {}, {}",
+                          k.L, k.dim, k.n_grains(), L, q.column_int(2), q.column_int(3));
+      else if (!finite) why = "a position or diameter is not finite";
+      else return k;
+    } catch (const std::exception& e) {  // a truncated or foreign blob, a damaged prep JSON
+      why = e.what();
+    }
+  }
+  // A packing is a deterministic cache of (seed, dim, L, trial): a damaged one is prepared again,
+  // bitwise the same as the one that was lost (docs/campaigns.md "Damaged packings").
+  std::cerr << fmt::format(
+      "note: {}: the stored packing of (L {}, trial {}) is damaged ({}); it is discarded and "
+      "prepared again\n",
+      db_->path(), L, trial, why);
+  if (writable_) {
+    Transaction tx(*db_);
+    Stmt(*db_, "DELETE FROM packings WHERE L = ? AND trial = ?")
+        .bind(1, static_cast<long long>(L))
+        .bind(2, static_cast<long long>(trial))
+        .run();
+    tx.commit();
+  }
+  return std::nullopt;
 }
 
 void Store::put_packing(int L, int trial, const std::vector<std::uint8_t>& blob,
@@ -256,12 +404,10 @@ void Store::put_packing(int L, int trial, const std::vector<std::uint8_t>& blob,
   tx.commit();
 }
 
-void Store::put_result(const nlohmann::json& r) {
-  WriteTimer timer{write_s_};
+void Store::insert_result(const nlohmann::json& r) {
   const auto& par = r.at("params");
   const auto& prep = r.at("prepare");
   const auto& sh = r.at("shear");
-  Transaction tx(*db_);
   // OR IGNORE: a row already there came from the same deterministic trial (a concurrent run).
   Stmt(*db_,
        "INSERT OR IGNORE INTO trials(L, sigma, trial, dim, status, reason, gamma_ms, censored, "
@@ -276,18 +422,18 @@ void Store::put_result(const nlohmann::json& r) {
       .bind(6, r.at("reason").get<std::string>())
       .bind(7, num(protocol::strain_ms_of(r)))  // gamma_ms or delta_ms
       .bind(8, static_cast<long long>(r.at("censored").get<bool>()))
-      .bind(9, num(r.at("y_initial")))
-      .bind(10, num(r.at("y_final")))
-      .bind(11, num(r.at("plate_dx")))
+      .bind(9, num(r.value("y_initial", nlohmann::json())))
+      .bind(10, num(r.value("y_final", nlohmann::json())))
+      .bind(11, num(r.value("plate_dx", nlohmann::json())))
       .bind(12, prep.at("steps").get<long long>())
       .bind(13, sh.at("steps").get<long long>())
-      .bind(14, num(prep.at("time")))
-      .bind(15, num(sh.at("time")))
-      .bind(16, num(r.at("max_grain_force")))
-      .bind(17, num(r.at("max_plate_force")))
-      .bind(18, num(prep.at("wall_s")))
-      .bind(19, num(sh.at("wall_s")))
-      .bind(20, num(r.at("wall_s")))
+      .bind(14, num(prep.value("time", nlohmann::json())))
+      .bind(15, num(sh.value("time", nlohmann::json())))
+      .bind(16, num(r.value("max_grain_force", nlohmann::json())))
+      .bind(17, num(r.value("max_plate_force", nlohmann::json())))
+      .bind(18, num(prep.value("wall_s", nlohmann::json())))
+      .bind(19, num(sh.value("wall_s", nlohmann::json())))
+      .bind(20, num(r.value("wall_s", nlohmann::json())))
       .bind(21, r.dump())
       .bind(22, unix_now())
       .run();
@@ -296,8 +442,22 @@ void Store::put_result(const nlohmann::json& r) {
       .bind(2, par.at("trial").get<long long>())
       .bind(3, par.at("sigma").get<double>())
       .run();
+}
+
+void Store::put_result(const nlohmann::json& r) {
+  WriteTimer timer{write_s_};
+  Transaction tx(*db_);
+  insert_result(r);
   tx.commit();
   ++n_results_;
+}
+
+void Store::put_results(const std::vector<const nlohmann::json*>& results) {
+  WriteTimer timer{write_s_};
+  Transaction tx(*db_);
+  for (const nlohmann::json* r : results) insert_result(*r);
+  tx.commit();
+  n_results_ += static_cast<long>(results.size());
 }
 
 void Store::put_checkpoint(int L, double sigma, int trial, const protocol::Checkpoint& c) {

@@ -10,6 +10,10 @@
 // databases of earlier builds gain them, builds without them ignore them; schema stays 1).
 // Every write is one transaction. The primary keys make reruns idempotent.
 // Opening for writing runs PRAGMA quick_check first: a damaged file is refused, never extended.
+// Every open checks the tables and columns the readers use. A WAL store in a directory that
+// cannot be written (read-only file system) is opened as immutable when its -wal is empty
+// (docs/campaigns.md "Read-only stores"). Writers merge the WAL every ~100 pages and truncate it
+// on open and close, so a full disk needs little headroom ("Full disks").
 #pragma once
 #include <compare>
 #include <cstdint>
@@ -52,6 +56,8 @@ class Store {
 
   // io::ConfigError unless the file and its directory are writable (the read-only message).
   static void require_writable(const std::string& path, bool known_read_only = false);
+  // io::ConfigError unless a database can be created at path (its directory exists, writable).
+  static void require_creatable(const std::string& path);
 
   std::string meta(const std::string& key) const;  // "" when absent
   void set_meta(const std::string& key, const std::string& value);
@@ -59,10 +65,17 @@ class Store {
 
   std::set<TrialKey> done_trials() const;
   std::set<std::pair<int, int>> stored_packings() const;  // (L, trial)
-  std::optional<protocol::Packing> load_packing(int L, int trial) const;
+  // The stored packing, or nothing when there is none or it is damaged (it does not decode, or
+  // does not match its row): then a note on stderr names (L, trial), the row is deleted (when
+  // the store is open for writing) and the caller prepares the packing again.
+  std::optional<protocol::Packing> load_packing(int L, int trial);
   void put_packing(int L, int trial, const std::vector<std::uint8_t>& blob,
                    const nlohmann::json& prep);
   void put_result(const nlohmann::json& result);  // a protocol::to_json(TrialResult)
+  // Several results in one transaction: all are stored or none (campaign import).
+  void put_results(const std::vector<const nlohmann::json*>& results);
+  // PRAGMA wal_checkpoint(TRUNCATE), best effort (also done on open and close for writing).
+  void checkpoint_wal();
 
   // Checkpoints of running stages: sigma NaN = the preparation of the (L, trial) packing.
   // load_checkpoint returns nothing for a checkpoint another build wrote (it would not resume
@@ -84,7 +97,9 @@ class Store {
 
  private:
   explicit Store(std::unique_ptr<Db> db);
+  void insert_result(const nlohmann::json& result);  // inside a transaction
   std::unique_ptr<Db> db_;
+  bool writable_ = false;
   std::unique_ptr<RunnerLease> lease_;  // destroyed before db_
   double write_s_ = 0.0;
   double checkpoint_s_ = 0.0;

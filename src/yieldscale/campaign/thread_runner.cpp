@@ -50,10 +50,10 @@ PoolCounts run_threads(const CampaignSpec& spec, Store& store, const WorkPlan& p
         if (!slot) continue;  // every trial of this (L, trial) is stored
         const PackingTask& task = *slot;
         std::optional<protocol::Packing> stored;
-        if (task.stored) {
+        if (task.stored) {  // a damaged packing reads as none: prepared again (load_packing)
           const std::lock_guard lock(mu);
           stored = store.load_packing(task.L, task.trial);
-          ++counts.reused;
+          if (stored) ++counts.reused;
         }
         execute_task(spec, task, stored ? &*stored : nullptr, sinks);
       }

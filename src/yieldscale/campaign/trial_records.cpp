@@ -1,4 +1,6 @@
 // load_trial_records (declared in store.hpp): the campaign database as the analysis sees it.
+#include <cmath>
+
 #include <fmt/format.h>
 
 #include "yieldscale/campaign/store.hpp"
@@ -43,6 +45,15 @@ std::vector<analysis::TrialRecord> load_trial_records(Store& store, const std::s
     r.trial = static_cast<int>(q.column_int(3));
     r.status = status_of(q.column_text(4));
     r.gamma = q.column_double(5);
+    // An MS or censored trial's strain is its datum: NULL (a NaN stored, or an edited row) or an
+    // infinity would poison every statistic of its point (it hung the Kaplan-Meier estimate).
+    if (r.status != analysis::TrialStatus::failed && !std::isfinite(r.gamma))
+      throw io::ConfigError(fmt::format(
+          "{}: trial (L {}, Sigma {}, trial {}) has status '{}' but gamma_ms = {} (a finite "
+          "strain is required; the row is damaged or was edited: delete it and rerun `campaign "
+          "run` to redo that trial)",
+          db_path, r.L, r.sigma, r.trial, q.column_text(4),
+          q.is_null(5) ? std::string("NULL") : fmt::format("{}", r.gamma)));
     nlohmann::json result;
     try {
       result = nlohmann::json::parse(q.column_text(6));

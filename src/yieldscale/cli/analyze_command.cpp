@@ -8,13 +8,13 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
-
-#include <unistd.h>
+#include <memory>
 
 #include <fmt/format.h>
 
 #include "yieldscale/analysis/analyze.hpp"
 #include "yieldscale/analysis/csv_input.hpp"
+#include "yieldscale/analysis/write_analysis.hpp"
 #include "yieldscale/campaign/store.hpp"
 #include "yieldscale/campaign/store_union.hpp"
 #include "yieldscale/cli/analysis_steps.hpp"
@@ -26,8 +26,10 @@ namespace ys::cli {
 
 namespace {
 
-// The analysis files of write_analysis, each replaced whole: written into a fresh directory
-// beside out_dir, then renamed into it one by one (an error before leaves out_dir as it was).
+// The analysis files (analysis/write_analysis.hpp), each through io::AtomicFile: every file is
+// written, closed and fsync'ed beside its target first, and only when all of them are complete
+// are they renamed into place. A failure (a full disk) leaves out_dir's previous files as they
+// were and no temporary behind, and exits non-zero.
 void write_analysis_atomic(const nlohmann::json& result, const std::string& out_dir) {
   namespace fs = std::filesystem;
   std::error_code ec;
@@ -35,17 +37,13 @@ void write_analysis_atomic(const nlohmann::json& result, const std::string& out_
   if (ec || !fs::is_directory(out_dir))
     throw io::ConfigError("-o: cannot create the output directory '" + out_dir + "'" +
                           (ec ? ": " + ec.message() : std::string(" (a file is in the way)")));
-  const fs::path tmp = fs::path(out_dir) / fmt::format(".partial-{}", getpid());
-  fs::remove_all(tmp, ec);
-  try {
-    analysis::write_analysis(result, tmp.string());
-    for (const auto& f : fs::directory_iterator(tmp))
-      fs::rename(f.path(), fs::path(out_dir) / f.path().filename());
-  } catch (...) {
-    fs::remove_all(tmp, ec);
-    throw;
+  std::vector<std::unique_ptr<io::AtomicFile>> files;
+  for (const auto& [name, text] : analysis::analysis_files(result)) {
+    files.push_back(std::make_unique<io::AtomicFile>((fs::path(out_dir) / name).string()));
+    files.back()->stream() << text;
+    files.back()->finish();
   }
-  fs::remove_all(tmp, ec);
+  for (auto& f : files) f->commit();
 }
 
 }  // namespace

@@ -1,9 +1,12 @@
 #include "yieldscale/io/atomic_file.hpp"
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <system_error>
 
+#include <fcntl.h>
 #include <unistd.h>
 
 #include <fmt/format.h>
@@ -67,25 +70,60 @@ AtomicFile::~AtomicFile() {
   }
 }
 
-void AtomicFile::commit() {
+namespace {
+
+// fsync of a closed file through a fresh descriptor (Linux reports a failed writeback of the
+// file's pages on any descriptor opened later); "" or the error.
+std::string sync_file(const std::string& path) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return std::strerror(errno);
+  const int rc = ::fsync(fd);
+  const int err = errno;
+  ::close(fd);
+  return rc == 0 || err == EINVAL || err == EROFS ? "" : std::strerror(err);
+}
+
+}  // namespace
+
+void AtomicFile::finish() {
+  if (finished_ || done_) return;
+  finished_ = true;
+  errno = 0;
   out_.flush();
   if (tmp_.empty()) {  // in place
-    done_ = true;
-    if (!out_) throw std::runtime_error(fmt::format("writing '{}' failed", path_));
+    if (!out_) {
+      done_ = true;
+      throw std::runtime_error(fmt::format("writing '{}' failed", path_));
+    }
     return;
   }
   const bool ok = static_cast<bool>(out_);
-  out_.close();
-  if (!ok || !out_) {
+  int err = errno;
+  out_.close();  // writes what the buffer still holds: ENOSPC may show only here
+  if (ok && !out_) err = errno;
+  const std::string why =
+      !ok || !out_ ? (err ? std::strerror(err) : "write error") : sync_file(tmp_);
+  if (!why.empty()) {
     std::remove(tmp_.c_str());
     done_ = true;
     throw std::runtime_error(
-        fmt::format("writing '{}' failed (disk full?); it was not changed", path_));
+        fmt::format("writing '{}' failed ({}; disk full?); it was not changed", path_, why));
+  }
+}
+
+void AtomicFile::commit() {
+  finish();
+  if (done_) return;  // in place
+  if (tmp_.empty()) {
+    done_ = true;
+    return;
   }
   if (std::rename(tmp_.c_str(), path_.c_str()) != 0) {
+    const std::string why = std::strerror(errno);
     std::remove(tmp_.c_str());
     done_ = true;
-    throw std::runtime_error(fmt::format("cannot rename the finished output onto '{}'", path_));
+    throw std::runtime_error(
+        fmt::format("cannot rename the finished output onto '{}' ({})", path_, why));
   }
   done_ = true;
 }

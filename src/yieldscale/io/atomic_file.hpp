@@ -1,6 +1,10 @@
 // Output files that appear whole or not at all: written to a temporary file beside the target
 // (same directory, so the rename cannot cross file systems) and renamed over it only by commit();
 // an error or an exception before that leaves the target as it was and removes the temporary.
+// The temporary is flushed, closed and fsync'ed with every step checked before the rename, so a
+// full disk (ENOSPC, at a write, the close or the fsync) is an error, never a truncated output.
+// Several files that belong together (an analysis directory) call finish() on each before
+// commit() on any: a failure then leaves all the old files.
 // Every output of the CLI goes through it (trial --output, campaign export -o, the analysis
 // files of analyze and report). A target that exists and is not a regular file (/dev/stdout, a
 // FIFO) is written in place.
@@ -21,13 +25,17 @@ class AtomicFile {
   AtomicFile& operator=(const AtomicFile&) = delete;
 
   std::ostream& stream() { return out_; }
-  // Flushes, checks the stream, renames over the target (std::runtime_error on failure).
+  // Flushes, closes and fsyncs the temporary, checking each step (std::runtime_error naming the
+  // target on failure; the temporary is removed, the target untouched). Idempotent.
+  void finish();
+  // finish(), then renames over the target (std::runtime_error on failure).
   void commit();
   const std::string& path() const { return path_; }
 
  private:
   std::string path_, tmp_;
   std::ofstream out_;
+  bool finished_ = false;
   bool done_ = false;
 };
 

@@ -72,12 +72,32 @@ nlohmann::json CampaignSpec::grid() const {
 CampaignSpec load_campaign(const std::string& path) {
   if (fs::is_directory(path))
     throw ConfigError(fmt::format("{}: is a directory, not a campaign file (or database)", path));
-  std::ifstream in(path);
+  std::ifstream in(path, std::ios::binary);
   if (!in) throw ConfigError(fmt::format("{}: cannot read the campaign file", path));
+  // A database (or any binary file) given where a campaign file is expected: named as such, not
+  // as a TOML syntax error.
+  std::string head(4096, '\0');
+  in.read(head.data(), static_cast<std::streamsize>(head.size()));
+  head.resize(static_cast<std::size_t>(in.gcount()));
+  in.clear();
+  in.seekg(0);
+  if (head.rfind(std::string("SQLite format 3\0", 16), 0) == 0)
+    throw ConfigError(fmt::format(
+        "{}: is an SQLite database, not a campaign file (TOML); `campaign run` and `campaign "
+        "estimate` take the campaign file, `campaign status`/`export`/`dump` also take the "
+        "database",
+        path));
+  const std::string ext = fs::path(path).extension().string();
+  const bool binary = head.find('\0') != std::string::npos;
   toml::table t;
   try {
     t = toml::parse(in, path);
   } catch (const toml::parse_error& e) {
+    if (binary || ext == ".db" || ext == ".sqlite" || ext == ".sqlite3")
+      throw ConfigError(fmt::format(
+          "{}: not a yieldscale campaign database (no SQLite header), nor a campaign file (TOML "
+          "syntax error at line {}: {})",
+          path, e.source().begin.line, e.description()));
     throw ConfigError(
         fmt::format("{}:{}: TOML syntax error: {}", path, e.source().begin.line, e.description()));
   }

@@ -1,6 +1,7 @@
 #include "yieldscale/campaign/report.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -26,28 +27,6 @@ bool is_sqlite_file(const std::string& path) {
   char head[16] = {};
   in.read(head, sizeof head);
   return in && std::string(head, sizeof head) == std::string("SQLite format 3\0", 16);
-}
-
-std::string csv_field(const Stmt& q, int c) {
-  switch (q.column_type(c)) {
-    case Stmt::Type::null:
-      return "";
-    case Stmt::Type::integer:
-      return std::to_string(q.column_int(c));
-    case Stmt::Type::real:
-      return fmt::format("{}", q.column_double(c));  // shortest exact
-    default: {
-      const std::string t = q.column_text(c);
-      if (t.find_first_of(",\"\n") == std::string::npos) return t;
-      std::string quoted = "\"";
-      for (char ch : t) {
-        if (ch == '"') quoted.push_back('"');
-        quoted.push_back(ch);
-      }
-      quoted.push_back('"');
-      return quoted;
-    }
-  }
 }
 
 std::string csv_quote(const std::string& t) {
@@ -166,60 +145,78 @@ void export_trials(const std::string& db_path, const std::string& format, std::o
   const auto store = Store::open(db_path, true);
   Stmt q(store->db(), "SELECT * FROM trials ORDER BY L, sigma, trial");
   const int n = q.column_count();
-  if (format == "csv") {
-    // Every column but the full result JSON, then the result's flat columns (flat_result): their
-    // union over the trials, in order of first appearance; a trial without one leaves it empty
-    // (e.g. final_* of a censored trial).
-    std::vector<int> cols;
-    std::vector<std::string> taken;
-    int result_col = -1;
-    for (int c = 0; c < n; ++c) {
-      if (q.column_name(c) == "result") {
-        result_col = c;
-        continue;
+  // Both formats have the same flat columns: every column but the full result JSON, then the
+  // result's flat columns (flat_result): their union over the trials, in order of first
+  // appearance; a trial without one leaves it empty / null (e.g. final_* of a censored trial).
+  std::vector<int> cols;
+  std::vector<std::string> taken;
+  int result_col = -1, L_col = -1, sigma_col = -1, trial_col = -1;
+  for (int c = 0; c < n; ++c) {
+    const std::string name = q.column_name(c);
+    if (name == "L") L_col = c;
+    if (name == "sigma") sigma_col = c;
+    if (name == "trial") trial_col = c;
+    if (name == "result") {
+      result_col = c;
+      continue;
+    }
+    cols.push_back(c);
+    taken.push_back(name);
+  }
+  std::vector<std::vector<nlohmann::json>> rows;
+  std::vector<std::map<std::string, nlohmann::json>> extra;
+  std::vector<std::string> extra_names;
+  while (q.step()) {
+    std::vector<nlohmann::json> row;
+    for (int c : cols) row.push_back(json_field(q, c));
+    rows.push_back(std::move(row));
+    std::map<std::string, nlohmann::json> e;
+    if (result_col >= 0 && q.column_type(result_col) == Stmt::Type::text) {
+      nlohmann::json result;
+      try {
+        result = nlohmann::json::parse(q.column_text(result_col));
+      } catch (const nlohmann::json::exception& err) {
+        throw io::ConfigError(fmt::format(
+            "{}: trial (L {}, Sigma {}, trial {}) has a damaged result (not JSON: {}); delete "
+            "that row and rerun `campaign run` to redo it",
+            db_path, L_col >= 0 ? q.column_int(L_col) : -1,
+            sigma_col >= 0 ? q.column_double(sigma_col) : std::nan(""),
+            trial_col >= 0 ? q.column_int(trial_col) : -1, err.what()));
       }
-      cols.push_back(c);
-      taken.push_back(q.column_name(c));
+      for (auto& [k, v] : flat_result(result, taken)) {
+        if (std::find(extra_names.begin(), extra_names.end(), k) == extra_names.end())
+          extra_names.push_back(k);
+        e[k] = std::move(v);
+      }
     }
-    std::vector<std::vector<std::string>> rows;
-    std::vector<std::map<std::string, std::string>> extra;
-    std::vector<std::string> extra_names;
-    while (q.step()) {
-      std::vector<std::string> row;
-      for (int c : cols) row.push_back(csv_field(q, c));
-      rows.push_back(std::move(row));
-      std::map<std::string, std::string> e;
-      if (result_col >= 0 && q.column_type(result_col) == Stmt::Type::text)
-        for (const auto& [k, v] :
-             flat_result(nlohmann::json::parse(q.column_text(result_col)), taken)) {
-          if (std::find(extra_names.begin(), extra_names.end(), k) == extra_names.end())
-            extra_names.push_back(k);
-          e[k] = csv_json(v);
-        }
-      extra.push_back(std::move(e));
-    }
+    extra.push_back(std::move(e));
+  }
+  if (format == "csv") {
     for (std::size_t i = 0; i < taken.size(); ++i) out << (i ? "," : "") << taken[i];
     for (const auto& k : extra_names) out << "," << k;
     out << "\n";
     for (std::size_t r = 0; r < rows.size(); ++r) {
-      for (std::size_t i = 0; i < rows[r].size(); ++i) out << (i ? "," : "") << rows[r][i];
+      for (std::size_t i = 0; i < rows[r].size(); ++i)
+        out << (i ? "," : "") << csv_json(rows[r][i]);
       for (const auto& k : extra_names) {
         const auto it = extra[r].find(k);
-        out << "," << (it == extra[r].end() ? "" : it->second);
+        out << "," << (it == extra[r].end() ? "" : csv_json(it->second));
       }
       out << "\n";
     }
     return;
   }
-  nlohmann::json rows = nlohmann::json::array();
-  while (q.step()) {
-    nlohmann::json row;
-    for (int c = 0; c < n; ++c)
-      row[q.column_name(c)] =
-          q.column_name(c) == "result" ? nlohmann::json::parse(q.column_text(c)) : json_field(q, c);
-    rows.push_back(std::move(row));
+  nlohmann::ordered_json all = nlohmann::ordered_json::array();
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    nlohmann::ordered_json row = nlohmann::ordered_json::object();
+    for (std::size_t i = 0; i < taken.size(); ++i) row[taken[i]] = rows[r][i];
+    for (const auto& k : extra_names) {
+      const auto it = extra[r].find(k);
+      row[k] = it == extra[r].end() ? nullptr : it->second;
+    }
+    all.push_back(std::move(row));
   }
-  out << rows.dump(1) << "\n";
+  out << all.dump(1) << "\n";
 }
 
 }  // namespace ys::campaign

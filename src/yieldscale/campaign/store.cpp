@@ -253,12 +253,12 @@ std::unique_ptr<Store> Store::open(const std::string& path, bool read_only) {
           path, damage));
     // WAL: readers (status, analysis) never block the writer. synchronous = NORMAL: a commit
     // survives kill -9 (the WAL is in the OS cache); only an OS crash may lose the last ones.
-    // The WAL is merged every ~100 pages (default 1000, about 4 MB, which alone filled a small
-    // disk) and truncated to 1 MB at most after a merge; what a killed run left is merged now.
+    // The WAL is merged every ~32 pages (default 1000, about 4 MB, which alone filled a small
+    // disk) and truncated to 256 kB at most after a merge; what a killed run left is merged now.
     try {
       db->exec(
           "PRAGMA journal_mode = WAL; PRAGMA synchronous = NORMAL; "
-          "PRAGMA wal_autocheckpoint = 100; PRAGMA journal_size_limit = 1048576;");
+          "PRAGMA wal_autocheckpoint = 32; PRAGMA journal_size_limit = 262144;");
       db->exec(kWriterTables);
     } catch (const std::runtime_error& e) {
       throw ConfigError(fmt::format("{}: cannot write the campaign database: {}", path, e.what()));

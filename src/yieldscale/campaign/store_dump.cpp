@@ -325,7 +325,11 @@ Dump read_dump(const std::string& path) {
       d.head = std::move(j);
       continue;
     }
-    if (d.head.is_null()) break;
+    if (j.is_object() && j.value("format", "") == kDumpFormat)
+      throw ConfigError(fmt::format(
+          "{}:{}: a second dump header (two dumps joined into one file?); give each dump to "
+          "`campaign import` as a file of its own",
+          path, n));
     Row row = check_row(std::move(j), d.head, path, n);
     if (const auto [it, fresh] = lines.emplace(row.key, n); !fresh)
       throw ConfigError(fmt::format(
@@ -487,7 +491,7 @@ ImportSummary import_dumps(const std::string& db_path, const std::vector<std::st
                 "with {} in the dump (different builds? results are bitwise reproducible only "
                 "within one build); nothing was imported",
                 d.path, r.line, r.key.L, r.key.sigma, r.key.trial, it->second.first,
-                it->second.second, origin.count(r.key) ? origin[r.key] : db_path, v.first,
+                it->second.second, origin.count(r.key) ? origin[r.key] : "the database", v.first,
                 v.second));
           ++s.same;
           continue;

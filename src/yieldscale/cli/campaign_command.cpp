@@ -18,6 +18,35 @@
 #include "yieldscale/io/suggest.hpp"
 
 namespace ys::cli {
+
+int parse_jobs(const std::string& v) {
+  constexpr long long kMaxJobs = 4096;
+  const std::string allowed =
+      fmt::format("allowed: integer, 1 <= jobs <= {}; this machine has {} cores", kMaxJobs,
+                  std::max(1u, std::thread::hardware_concurrency()));
+  std::size_t used = 0;
+  long long jobs = 0;
+  try {
+    jobs = std::stoll(v, &used);
+  } catch (const std::out_of_range&) {
+    throw io::ConfigError(
+        fmt::format("command line: --jobs '{}' is far too many threads "
+                    "(beyond the 64-bit integer range; {})",
+                    v, allowed));
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != v.size())
+    throw io::ConfigError(
+        fmt::format("command line: --jobs '{}' is not an integer ({})", v, allowed));
+  if (jobs > kMaxJobs)
+    throw io::ConfigError(
+        fmt::format("command line: --jobs {} is too many threads ({})", v, allowed));
+  if (jobs < 1)
+    throw io::ConfigError(fmt::format("command line: --jobs {} is not allowed ({})", v, allowed));
+  return static_cast<int>(jobs);
+}
+
 namespace {
 
 // Options only: the campaign keys live in the campaign file, never on the command line.
@@ -42,34 +71,7 @@ int run(const std::vector<std::string>& args) {
   campaign::RunOptions opts;
   for (const auto& [k, v] : ka.options) {
     if (k == "quiet") opts.progress = v == "false";
-    if (k == "jobs") {
-      constexpr long long kMaxJobs = 4096;
-      const std::string allowed =
-          fmt::format("allowed: integer, 1 <= jobs <= {}; this machine has {} cores", kMaxJobs,
-                      std::max(1u, std::thread::hardware_concurrency()));
-      std::size_t used = 0;
-      long long jobs = 0;
-      try {
-        jobs = std::stoll(v, &used);
-      } catch (const std::out_of_range&) {
-        throw io::ConfigError(
-            fmt::format("command line: --jobs '{}' is far too many threads "
-                        "(beyond the 64-bit integer range; {})",
-                        v, allowed));
-      } catch (const std::exception&) {
-        used = 0;
-      }
-      if (used == 0 || used != v.size())
-        throw io::ConfigError(
-            fmt::format("command line: --jobs '{}' is not an integer ({})", v, allowed));
-      if (jobs > kMaxJobs)
-        throw io::ConfigError(
-            fmt::format("command line: --jobs {} is too many threads ({})", v, allowed));
-      if (jobs < 1)
-        throw io::ConfigError(
-            fmt::format("command line: --jobs {} is not allowed ({})", v, allowed));
-      opts.jobs = static_cast<int>(jobs);
-    }
+    if (k == "jobs") opts.jobs = parse_jobs(v);
   }
   campaign::run_campaign(ka.config_file, opts);
   return 0;
@@ -82,10 +84,8 @@ int status(const std::vector<std::string>& args) {
 
 int export_(const std::vector<std::string>& args) {
   const KeyArgs ka = parse(args, {"format", "output"}, {}, "export");
-  std::string format, output;
+  std::string format = "csv", output;  // CSV unless asked (issue 36: what users expect)
   for (const auto& [k, v] : ka.options) (k == "format" ? format : output) = v;
-  if (format.empty())
-    throw io::ConfigError("command line: 'campaign export' needs --format csv|json");
   if (output.empty()) {
     campaign::export_trials(ka.config_file, format, std::cout);
     return 0;

@@ -22,6 +22,9 @@ KeyArgs parse_key_args(const std::vector<std::string>& args,
 }  // namespace ys::cli
 
 namespace ys::cli {
+// The value of --jobs (campaign run, demo): an integer 1..4096, else io::ConfigError naming the
+// allowed range.
+int parse_jobs(const std::string& value);
 // `campaign estimate` (cli/campaign_estimate.cpp): the predicted cost of a campaign's missing
 // trials before anything runs.
 int estimate_command(const std::vector<std::string>& args);

@@ -9,6 +9,8 @@
 #include "yieldscale/campaign/run_campaign.hpp"
 #include "yieldscale/cli/analysis_steps.hpp"
 #include "yieldscale/cli/command_registry.hpp"
+#include "yieldscale/cli/commands.hpp"
+#include "yieldscale/io/atomic_file.hpp"
 #include "yieldscale/io/key_table.hpp"
 
 namespace ys::cli {
@@ -48,11 +50,7 @@ int demo_command(const std::vector<std::string>& args) {
             (args[j] == "-o" || args[j] == "--output" || args[j] == "--jobs"))
           throw io::ConfigError("demo: option '" + args[i] + "' given twice; give it once");
       if (args[i] == "--jobs") {
-        try {
-          jobs = std::stoi(args[++i]);
-        } catch (const std::exception&) {
-          throw io::ConfigError("--jobs '" + args[i] + "' is not an integer");
-        }
+        jobs = parse_jobs(args[++i]);
       } else {
         out = args[++i];
       }
@@ -61,12 +59,16 @@ int demo_command(const std::vector<std::string>& args) {
     throw io::ConfigError("demo: unknown or incomplete option '" + args[i] +
                           "' (usage: yieldscale demo [-o DIR] [--jobs N] [--print-config])");
   }
-  std::filesystem::create_directories(out);
+  std::error_code ec;
+  std::filesystem::create_directories(out, ec);
+  if (ec || !std::filesystem::is_directory(out))
+    throw io::ConfigError("demo: cannot create the output directory '" + out + "'" +
+                          (ec ? ": " + ec.message() : std::string(" (a file is in the way)")));
   const std::string toml = out + "/campaign.toml";
   {
-    std::ofstream f(toml);
-    if (!f) throw io::ConfigError("demo: cannot write " + toml);
-    f << kDefaultCampaign;
+    io::AtomicFile f(toml);
+    f.stream() << kDefaultCampaign;
+    f.commit();
   }
   std::cerr << "[1/3] campaign " << toml << " -> " << out << "/campaign.db\n";
   campaign::RunOptions ro;

@@ -7,6 +7,7 @@
 #include <system_error>
 
 #include <fcntl.h>
+#include <sys/statvfs.h>
 #include <unistd.h>
 
 #include <fmt/format.h>
@@ -83,12 +84,20 @@ std::string sync_file(const std::string& path) {
   return rc == 0 || err == EINVAL || err == EROFS ? "" : std::strerror(err);
 }
 
+// Why a stream's write failed, as far as the file system tells: a full disk, or "write error".
+std::string write_failure(const std::string& path) {
+  struct statvfs fs {};
+  const fs::path dir = fs::path(path).parent_path();
+  if (::statvfs(dir.empty() ? "." : dir.c_str(), &fs) == 0 && (fs.f_bavail == 0 || fs.f_bfree == 0))
+    return std::strerror(ENOSPC);
+  return "write error";
+}
+
 }  // namespace
 
 void AtomicFile::finish() {
   if (finished_ || done_) return;
   finished_ = true;
-  errno = 0;
   out_.flush();
   if (tmp_.empty()) {  // in place
     if (!out_) {
@@ -98,11 +107,8 @@ void AtomicFile::finish() {
     return;
   }
   const bool ok = static_cast<bool>(out_);
-  int err = errno;
   out_.close();  // writes what the buffer still holds: ENOSPC may show only here
-  if (ok && !out_) err = errno;
-  const std::string why =
-      !ok || !out_ ? (err ? std::strerror(err) : "write error") : sync_file(tmp_);
+  const std::string why = !ok || !out_ ? write_failure(tmp_) : sync_file(tmp_);
   if (!why.empty()) {
     std::remove(tmp_.c_str());
     done_ = true;

@@ -4,7 +4,7 @@ target_link_libraries(ys_campaign_test_util PUBLIC ys_campaign PRIVATE ys_warnin
 target_compile_definitions(ys_campaign_test_util PRIVATE YS_EXE="$<TARGET_FILE:yieldscale>")
 
 add_executable(test_campaign test_campaign_spec.cpp test_store.cpp test_store_dump.cpp test_store_union.cpp test_cost_model.cpp test_runs.cpp
-  test_reliability.cpp)
+  test_reliability.cpp test_reliability_imports.cpp)
 target_link_libraries(test_campaign PRIVATE ys_campaign_test_util GTest::gtest_main ys_warnings)
 target_compile_definitions(test_campaign PRIVATE YS_EXE="$<TARGET_FILE:yieldscale>")
 add_dependencies(test_campaign yieldscale)

@@ -31,6 +31,11 @@ check "key 'seed' = '99999999999999999999' is beyond the 64-bit integer range" t
 check "--jobs 99999999999 is too many threads (allowed: integer, 1 <= jobs <= 4096" campaign run "$tmp/none.toml" --jobs 99999999999
 check "--jobs '99999999999999999999999' is far too many threads" campaign run "$tmp/none.toml" --jobs 99999999999999999999999
 check "--jobs 0 is not allowed" campaign run "$tmp/none.toml" --jobs 0
+# demo --jobs (issue 35): the same range check, not std::stoi's.
+check "--jobs 0 is not allowed (allowed: integer, 1 <= jobs <= 4096" demo -o "$tmp/demo" --jobs 0
+check "--jobs -1 is not allowed (allowed: integer, 1 <= jobs <= 4096" demo -o "$tmp/demo" --jobs -1
+check "--jobs '5abc' is not an integer (allowed: integer, 1 <= jobs <= 4096" demo -o "$tmp/demo" --jobs 5abc
+[ ! -e "$tmp/demo/campaign.db" ] || { echo "FAIL: demo ran"; fails=$((fails+1)); }
 # Systems that cannot fit: refused with the figure before allocating.
 check "beyond the engine's 32-bit particle indices" trial --dim 3 --L 4096
 check "needs about" trial --dim 3 --L 1500

@@ -208,6 +208,28 @@ class ReportTest(unittest.TestCase):
         failed = {f["name"] for f in self.manifest("badgammas_out")["failed"]}
         self.assertIn(f"fig2a_{KEY}", failed)
 
+    def test_full_disk_is_one_line_and_leaves_no_temporary(self):
+        """Issue 35: a write that fails (here: a 64 kB file size limit, as a full disk) exits 1
+        with one line naming the file, no traceback, no index.html and no *.tmp left."""
+        import resource
+        import signal
+
+        def limit():
+            signal.signal(signal.SIGXFSZ, signal.SIG_IGN)
+            resource.setrlimit(resource.RLIMIT_FSIZE, (64 * 1024, 64 * 1024))
+
+        out = self.root / "fulldisk"
+        r = subprocess.run([sys.executable, str(PLOTS / "make_report.py"),
+                            str(self.root / "synthetic"), "-o", str(out)],
+                           capture_output=True, text=True, timeout=120, preexec_fn=limit)
+        self.assertEqual(r.returncode, 1, r.stderr)
+        self.assertNotIn("Traceback", r.stderr)
+        self.assertRegex(r.stderr, r"make_report: error: cannot write \S+: File too large; "
+                                   r"no index.html written")
+        self.assertEqual(len(r.stderr.strip().splitlines()), 1, r.stderr)
+        self.assertFalse((out / "index.html").exists())
+        self.assertEqual([p.name for p in out.rglob("*.tmp")], [])
+
 
 if __name__ == "__main__":
     unittest.main(verbosity=2)

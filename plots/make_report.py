@@ -83,10 +83,12 @@ def save(drawn, name, fig_dir):
         try:  # whole or not at all, as write_atomic
             drawn.fig.savefig(path + ".tmp", dpi=DPI, format=ext)
             os.replace(path + ".tmp", path)
-        except OSError as e:
+        except Exception as e:
             plt.close(drawn.fig)
             remove_quietly(path + ".tmp")
-            raise OutputError(f"cannot write {path}: {e.strerror or e}") from e
+            if isinstance(e, OSError):
+                raise OutputError(f"cannot write {path}: {e.strerror or e}") from e
+            raise
         files.append(os.path.join("figures", f"{name}.{ext}"))
     n_artists = sum(count_data_artists(ax) for ax in drawn.fig.axes)
     # Per visible top-level panel (insets count with their parent): its data artists and its

@@ -89,11 +89,16 @@ CampaignSpec load_campaign(const std::string& path) {
         path));
   const std::string ext = fs::path(path).extension().string();
   const bool binary = head.find('\0') != std::string::npos;
+  if (ext == ".db" || ext == ".sqlite" || ext == ".sqlite3")  // an empty or foreign "database"
+    throw ConfigError(fmt::format(
+        "{}: not a yieldscale campaign database (no SQLite header{}); a campaign file is TOML, "
+        "e.g. campaign.toml",
+        path, head.empty() ? ": the file is empty" : ""));
   toml::table t;
   try {
     t = toml::parse(in, path);
   } catch (const toml::parse_error& e) {
-    if (binary || ext == ".db" || ext == ".sqlite" || ext == ".sqlite3")
+    if (binary)
       throw ConfigError(fmt::format(
           "{}: not a yieldscale campaign database (no SQLite header), nor a campaign file (TOML "
           "syntax error at line {}: {})",

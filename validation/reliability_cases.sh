@@ -182,10 +182,12 @@ c "$A" "damaged result: analyze" 2 "(L 3, sigma 0.3, trial 1)" "$ys" analyze d3.
 toml ref4.toml "[3, 4]" "[0.1, 0.3, 0.5]" 3; "$ys" campaign run ref4.toml --quiet 2>/dev/null
 cp base.db d7.db; cp ref4.toml d7.toml; sqlite3 d7.db "update packings set data = substr(data, 1, 40) where L = 4 and trial = 1"
 c "$A" "truncated packing blob: run" 0 "(L 4, trial 1)" "$ys" campaign run d7.toml --quiet
-[ "$(rows d7.db)" = "$(rows ref4.db)" ] || lost "rows of d7.db differ from an undamaged run"
+[ $LAST_OK = 1 ] && [ "$(rows d7.db)" != "$(rows ref4.db)" ] && lost "rows of d7.db differ from an undamaged run"
+[ "$(count d7.db)" -ge 12 ] || lost "stored rows of d7.db removed"
 cp base.db d8.db; cp ref4.toml d8.toml; sqlite3 d8.db "update packings set prep = '{broken' where L = 3 and trial = 0"
 c "$A" "damaged packing JSON: run" 0 "(L 3, trial 0)" "$ys" campaign run d8.toml --quiet
-[ "$(rows d8.db)" = "$(rows ref4.db)" ] || lost "rows of d8.db differ from an undamaged run"
+[ $LAST_OK = 1 ] && [ "$(rows d8.db)" != "$(rows ref4.db)" ] && lost "rows of d8.db differ from an undamaged run"
+[ "$(count d8.db)" -ge 12 ] || lost "stored rows of d8.db removed"
 cp base.db d9.db; sqlite3 d9.db "drop table trials"
 c "$A" "no trials table: status" 2 "lacks table 'trials'" "$ys" campaign status d9.db
 cp base.db d10.db; sqlite3 d10.db "alter table trials drop column reason"
@@ -332,8 +334,9 @@ mkdir -p k3; toml k3/c.toml "[14]" "[0.1, 0.3]" 2
 sleep 0.5
 c "$A" "a second runner" 2 "another \`campaign run\` is writing" "$ys" campaign run k3/c.toml --jobs 1 --quiet
 c "$A" "import during a run" 2 "another \`campaign run\` is writing" "$ys" campaign import k3/c.db base.jsonl
+ok_import=$LAST_OK
 wait $pid
-[ "$(count k3/c.db)" = 4 ] || lost "k3/c.db has $(count k3/c.db) rows, not 4"
+[ $ok_import = 1 ] && [ "$(count k3/c.db)" != 4 ] && lost "k3/c.db has $(count k3/c.db) rows, not 4"
 
 # --- the table ------------------------------------------------------------------------------
 {

@@ -22,6 +22,8 @@ struct OneResample {
   bool hh_ok = false;
   std::array<double, 3> hh{kNaN, kNaN, kNaN};
   std::vector<std::array<double, 3>> diffs;  // per candidate window; NaN where not available
+  // Without a headline: why the data's headline window was not acceptable in this resample.
+  Rejection fail_code = Rejection::none;
 };
 
 OneResample resample_once(const ProcedureInputs& in, std::uint64_t seed) {
@@ -62,6 +64,12 @@ OneResample resample_once(const ProcedureInputs& in, std::uint64_t seed) {
   }
   std::vector<ScalingPoint> hh_pts = pts;
   ScalingParams hh_start = in.hh_start;
+  if (!choice.headline && in.headline) {
+    const auto h = std::find(in.candidate_index.begin(), in.candidate_index.end(), *in.headline);
+    if (h != in.candidate_index.end()) {
+      out.fail_code = choice.codes[static_cast<std::size_t>(h - in.candidate_index.begin())];
+    }
+  }
   if (choice.headline) {
     const ScanEntry& h = scan[*choice.headline];
     out.ok = true;
@@ -151,6 +159,25 @@ Spread central(const std::vector<double>& v, double level) {
   return s;
 }
 
+SelectionFree selection_free_interval(std::vector<double> ok, int n_total, double level) {
+  SelectionFree s;
+  ok.erase(std::remove_if(ok.begin(), ok.end(), [](double x) { return !std::isfinite(x); }),
+           ok.end());
+  s.n_ok = static_cast<int>(ok.size());
+  s.n_total = std::max(n_total, s.n_ok);
+  if (s.n_total < 2) return s;
+  const auto need = static_cast<std::size_t>(std::ceil(level * s.n_total - 1e-9));
+  if (need < 2 || ok.size() < need) return s;
+  std::sort(ok.begin(), ok.end());
+  const std::size_t excess = ok.size() - need;
+  const std::size_t drop_lo = excess / 2;
+  s.lo = ok[drop_lo];
+  s.hi = ok[drop_lo + need - 1];
+  s.half = 0.5 * (s.hi - s.lo);
+  s.determined = true;
+  return s;
+}
+
 ProcedureBootstrap bootstrap_procedure(const ProcedureInputs& in, int n_resamples,
                                        std::uint64_t seed) {
   ProcedureBootstrap res;
@@ -186,6 +213,9 @@ ProcedureBootstrap bootstrap_procedure(const ProcedureInputs& in, int n_resample
   }
   for (auto& th : pool) th.join();
   for (const OneResample& r : all) {
+    if (!r.ok)
+      ++res.failures[r.fail_code == Rejection::none ? "no_headline_window"
+                                                    : rejection_code(r.fail_code)];
     if (r.ok) {
       ++res.n_ok;
       res.n_same_window += r.same_window ? 1 : 0;

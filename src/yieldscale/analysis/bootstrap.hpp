@@ -9,7 +9,9 @@
 #pragma once
 #include <array>
 #include <cstdint>
+#include <map>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "yieldscale/analysis/collapse_quality.hpp"
@@ -67,7 +69,10 @@ struct ProcedureBootstrap {
   int n_ok = 0;                               // resamples in which the procedure gave a headline
   int n_same_window = 0;                      // ... in the data's headline window
   std::array<std::vector<double>, 3> values;  // headline (Sigma_c, nu, beta/nu) per ok resample
-  std::array<std::vector<double>, 3> hh;      // HH minimum per resample where it converged
+  // Resamples without a headline, by why the data's headline window was not acceptable in them
+  // (rejection_code; "no_headline_window" when the data have none).
+  std::map<std::string, int> failures;
+  std::array<std::vector<double>, 3> hh;  // HH minimum per resample where it converged
   // Per scan window w (index into the data's scan): v_w - v_h of each resample in which both w
   // and the data's headline window h converged with a settled selection, per critical value.
   // Its spread is the statistical spread of the difference between the two windows.
@@ -85,5 +90,19 @@ struct Spread {
   double lo = kNaN, hi = kNaN, half = kNaN;
 };
 Spread central(const std::vector<double>& v, double level);
+
+// The central interval at `level` of a bootstrap in which `n_total` resamples were drawn and only
+// `ok` gave a value (issue #32: no selection in the uncertainty). A resample that gave no value
+// counts as lying outside every finite interval, so the interval must hold ceil(level n_total)
+// of the ok values: the excess n_ok - that is split between the two tails (the larger half on
+// the upper side when it is odd). `determined` is false, and the bounds NaN, when fewer than
+// ceil(level n_total) resamples gave a value: then no finite interval has the coverage. With
+// every resample ok this is the order-statistic central interval.
+struct SelectionFree {
+  double lo = kNaN, hi = kNaN, half = kNaN;
+  bool determined = false;
+  int n_ok = 0, n_total = 0;
+};
+SelectionFree selection_free_interval(std::vector<double> ok, int n_total, double level);
 
 }  // namespace ys::analysis

@@ -173,7 +173,10 @@ TEST(CampaignRun, StatusAndExport) {
   EXPECT_EQ(js.exit_code, 0) << js.err;
   const auto rows = nlohmann::json::parse(read_file(dir / "out.json"));
   ASSERT_EQ(rows.size(), 4u);
-  EXPECT_TRUE(rows[0]["result"].contains("params"));
+  // The same flat columns as the CSV (issue 36): the parameters are columns, no nested result.
+  EXPECT_FALSE(rows[0].contains("result"));
+  EXPECT_EQ(rows[0]["seed"], 7);
+  EXPECT_EQ(rows[0].size(), static_cast<std::size_t>(fields + 1));
   EXPECT_EQ(yieldscale({"campaign", "export", dir / "c.db", "--format", "xml"}).exit_code, 2);
 }
 

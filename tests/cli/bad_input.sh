@@ -49,7 +49,7 @@ printf 'dim,L,sigma,gamma_ms,censored\n2,10,0.1,0.5,0\n2,ten,0.1,0.5,0\n' > "$tm
 check "bad.csv:3: column 'L' = 'ten' is not allowed (allowed: integer" analyze "$tmp/bad.csv"
 if [ -e "$tmp/bad_analysis" ]; then echo "FAIL: analyze of a bad CSV wrote $tmp/bad_analysis"; fails=$((fails+1)); fi
 printf 'dim,L,sigma,gama_ms,censored\n' > "$tmp/typo.csv"
-check "typo.csv:1: unknown column 'gama_ms'" analyze "$tmp/typo.csv"
+check "typo.csv:1: the header lacks column 'gamma_ms' (required: dim, L, sigma, gamma_ms, censored); did you mean 'gamma_ms' for 'gama_ms'?" analyze "$tmp/typo.csv"
 check "$tmp/none.csv: no such CSV file" analyze "$tmp/none.csv"
 check "--seed 'x' is not allowed" analyze "$tmp/bad.csv" --seed x
 check "--covariance 'full' is not allowed (allowed: paired, diagonal, or paired:SCALE" analyze "$tmp/bad.csv" --covariance full

@@ -1,8 +1,13 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <cstdint>
+#include <map>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "yieldscale/analysis/kaplan_meier.hpp"
 
@@ -63,6 +68,49 @@ TEST(KaplanMeier, NonFiniteValuesAreRefusedNotLoopedOn) {
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("value 1 is NaN"), std::string::npos) << e.what();
   }
+}
+
+// Beyond 2000 events the variance's areas come from a running sum (O(E), was O(E^2)): the same
+// standard error to rounding as the direct Klein & Moeschberger sum over the same curve.
+TEST(KaplanMeier, LargeEnsemblesUseTheRunningSum) {
+  std::vector<double> v;
+  std::vector<bool> c;
+  std::uint64_t x = 12345;
+  for (int i = 0; i < 5000; ++i) {
+    x = x * 6364136223846793005ULL + 1442695040888963407ULL;
+    const double u = static_cast<double>(x >> 11) / 9007199254740992.0;
+    const double g = -std::log1p(-u) * 0.3;
+    v.push_back(std::min(g, 1.0));
+    c.push_back(g >= 1.0);
+  }
+  const KaplanMeier km = kaplan_meier(v, c);
+  // n_k (values >= t) and d_k (uncensored values == t) at each event time, by counting.
+  std::map<double, std::pair<int, int>> at;  // t -> (n, d)
+  std::vector<double> sorted = v;
+  std::sort(sorted.begin(), sorted.end());
+  for (std::size_t i = 0; i < v.size(); ++i)
+    if (!c[i]) ++at[v[i]].second;
+  for (auto& [t, nd] : at)
+    nd.first = static_cast<int>(sorted.end() - std::lower_bound(sorted.begin(), sorted.end(), t));
+  ASSERT_GT(at.size(), 2000u) << "the test must take the running-sum path";
+  double var = 0.0;
+  for (std::size_t k = 1; k < km.t.size(); ++k) {
+    const auto it = at.find(km.t[k]);
+    if (it == at.end()) continue;  // the closing censored point
+    const auto [n, d] = it->second;
+    if (n == d) continue;
+    double area = 0.0;
+    for (std::size_t m = k; m + 1 < km.t.size(); ++m) area += km.S[m] * (km.t[m + 1] - km.t[m]);
+    var += area * area * d / (static_cast<double>(n) * (n - d));
+  }
+  EXPECT_NEAR(km.rmean_sem, std::sqrt(var), 1e-12 * std::sqrt(var));
+  // 10^5 distinct values: well under a second (the O(E^2) sum took about 10 s).
+  std::vector<double> big(100000);
+  for (std::size_t i = 0; i < big.size(); ++i) big[i] = 1e-5 * static_cast<double>(i + 1);
+  const auto t0 = std::chrono::steady_clock::now();
+  const KaplanMeier kb = kaplan_meier(big, std::vector<bool>(big.size(), false));
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 0.5);
+  EXPECT_GT(kb.rmean_sem, 0.0);
 }
 
 }  // namespace

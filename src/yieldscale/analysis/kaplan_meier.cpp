@@ -71,12 +71,28 @@ KaplanMeier kaplan_meier(const std::vector<double>& values, const std::vector<bo
 
   // Var(rmean) = sum_k A_k^2 d_k / (n_k (n_k - d_k)), A_k = integral of S from t_k to tau
   // (Klein & Moeschberger, Survival Analysis, eq. 4.5.2). Terms with n_k = d_k have A_k = 0.
+  // A_k summed forward from t_k each time costs O(E^2) for E events: 82 % of `analyze` on 10^5
+  // CSV trials, hours on 10^6. Up to kExactEvents events (every stored campaign's points) that sum
+  // is kept as it was, so their analyses stay bitwise the same; beyond, the areas come from one
+  // backward running sum (O(E); equal to rounding, KaplanMeier.LargeEnsemblesUseTheRunningSum).
+  constexpr std::size_t kExactEvents = 2000;
+  std::vector<double> tail;  // tail[m]: integral of S from km.t[m] to tau
+  if (events.size() > kExactEvents) {
+    tail.assign(km.t.size(), 0.0);
+    for (std::size_t m = km.t.size() - 1; m-- > 0;)
+      tail[m] = tail[m + 1] + km.S[m] * (km.t[m + 1] - km.t[m]);
+  }
   double var = 0.0;
   for (std::size_t k = 0; k < events.size(); ++k) {
     const Event& e = events[k];
     if (e.at_risk == e.deaths) continue;
     double area = 0.0;  // from t_k = km.t[k+1] to tau
-    for (std::size_t m = k + 1; m + 1 < km.t.size(); ++m) area += km.S[m] * (km.t[m + 1] - km.t[m]);
+    if (!tail.empty()) {
+      area = tail[k + 1];
+    } else {
+      for (std::size_t m = k + 1; m + 1 < km.t.size(); ++m)
+        area += km.S[m] * (km.t[m + 1] - km.t[m]);
+    }
     var += area * area * e.deaths / (static_cast<double>(e.at_risk) * (e.at_risk - e.deaths));
   }
   if (n >= 2 && !events.empty()) km.rmean_sem = std::sqrt(var);

@@ -3,6 +3,7 @@ add_library(ys_campaign STATIC
   campaign_spec.cpp
   cost_model.cpp
   packing_blob.cpp
+  interrupt.cpp
   progress.cpp
   report.cpp
   run_campaign.cpp

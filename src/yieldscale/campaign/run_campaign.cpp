@@ -1,14 +1,17 @@
 #include "yieldscale/campaign/run_campaign.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 #include <thread>
 
 #include <fmt/format.h>
 
 #include "yieldscale/campaign/cost_model.hpp"
+#include "yieldscale/campaign/interrupt.hpp"
 #include "yieldscale/campaign/progress.hpp"
 #include "yieldscale/campaign/thread_runner.hpp"
 #include "yieldscale/campaign/work_plan.hpp"
@@ -97,12 +100,27 @@ RunSummary run_campaign(const std::string& campaign_file, const RunOptions& opts
     io::check_memory(spec.trial_params(L_max, spec.sigmas.front(), 0), spec.source,
                      static_cast<int>(std::min<long>(jobs, slots)));
   }
+  // Ctrl-C or SIGTERM from here on: say what is stored and how to go on, exit 130 / 143. Made
+  // before the store opens, so that the lease's thread and the workers inherit the blocked mask;
+  // the meter is declared first, so it outlives the handler.
+  std::optional<ProgressMeter> meter;
+  std::atomic<bool> counting{false};
+  InterruptExit on_interrupt([&](const char* sig) {
+    if (!counting) return fmt::format("campaign: interrupted by {} before any trial ran", sig);
+    meter->break_line();
+    return fmt::format(
+        "campaign: interrupted by {}: {} of {} trials stored in {} (a trial in flight is lost, "
+        "or continues from its last checkpoint); rerun the same command to resume",
+        sig, meter->stored(), meter->total(), spec.db_path);
+  });
   const auto store = open_for_run(spec);
   const WorkPlan plan(spec, store->done_trials(), store->stored_packings());
   RunSummary s;
   s.total = spec.total_trials();
   s.stored_before = s.total - plan.pending();
-  ProgressMeter progress(s.stored_before, s.total, opts.progress);
+  ProgressMeter& progress = meter.emplace(s.stored_before, s.total, opts.progress);
+  on_interrupt.set_lock(&progress.store_mutex());
+  counting = true;
   set_predicted_cost(progress, spec, *store);
   const PoolCounts c = run_threads(spec, *store, plan, opts.jobs, progress);
   if (s.ran = progress.ran(); s.ran > 0) progress.finish();

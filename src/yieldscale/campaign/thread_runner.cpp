@@ -13,7 +13,9 @@ PoolCounts run_threads(const CampaignSpec& spec, Store& store, const WorkPlan& p
   if (jobs <= 0) jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   const int n_threads = static_cast<int>(
       std::min<std::size_t>(static_cast<std::size_t>(jobs), std::max<long>(plan.pending(), 0)));
-  std::mutex mu;  // guards store, progress, counts, error
+  // Guards store, progress, counts, error; the progress meter's, so that an interrupt
+  // (campaign/interrupt.hpp) reports exactly what is stored.
+  std::mutex& mu = progress.store_mutex();
   std::atomic<std::size_t> next{0};
   std::atomic<bool> stop{false};
   std::exception_ptr error;

@@ -12,7 +12,8 @@ ovito: the format against the extended XYZ columns OVITO documents for its XYZ r
   velo -> Velocity, force -> Force, radius -> Radius); every frame of a multi-frame file too.
   Since OVITO is not packaged for Debian, this is the check that runs everywhere.
 ase: reads every frame with ase.io.read (Debian's python3-ase) and checks particle count,
-  symbols (stand-in elements), cell, pbc, positions and the extra columns against the file.
+  symbols (stand-in elements), cell, pbc, positions, the extra columns and the comment keys
+  against the file, and that Atoms.get_masses() gives the engine's masses (the masses column).
   Exit code 77 (skipped) if ase is not installed.
 Both: every particle lies whole inside the cell placed at Origin (in y, the open axis: the
   centre +- radius; in x and z, the periodic axes, the centre inside [Origin, Origin + L)).
@@ -120,15 +121,31 @@ def check_ase(path):
         lat = np.array([float(v) for v in kv["Lattice"].split()]).reshape(3, 3)
         assert np.array_equal(atoms.cell.array, lat), atoms.cell
         assert list(atoms.pbc) == [True, False, True], atoms.pbc
-        pos = np.array([[float(v) for v in r[2:5]] for r in rows])
+        cols, _ = columns(kv["Properties"])
+        col = {name: c for name, (_, _, c) in cols.items()}
+        pos = np.array([[float(v) for v in r[col["pos"]:col["pos"] + 3]] for r in rows])
         assert np.array_equal(atoms.positions, pos)
-        assert np.array_equal(atoms.arrays["radius"], [float(r[1]) for r in rows])
-        assert list(atoms.arrays["kind"]) == [int(r[11]) for r in rows]
-        assert list(atoms.arrays["class"]) == [r[12] for r in rows]
+        assert np.array_equal(atoms.arrays["radius"], [float(r[col["radius"]]) for r in rows])
+        assert list(atoms.arrays["kind"]) == [int(r[col["kind"]]) for r in rows]
+        assert list(atoms.arrays["class"]) == [r[col["class"]] for r in rows]
+        # The masses column is what ASE uses (not the stand-in elements' S and La masses): a
+        # grain's (D_i/D)^d, 1 and 1.96 in 2D, 1 and 1.728 in 3D; wall particles 1; a plate
+        # particle the plate's mass L^(d-1) over their count.
+        masses = atoms.get_masses()
+        assert np.array_equal(masses, [float(r[col["masses"]]) for r in rows])
+        dim, L = int(kv["dim"]), float(kv["L"])
+        kind = atoms.arrays["kind"]
+        want = {2: {1.0, 1.96}, 3: {1.0, 1.728}}[dim]
+        grain_masses = {round(m, 12) for m in masses[kind == 0]}
+        assert grain_masses == want, (grain_masses, want)
+        assert set(masses[kind == 1]) == {1.0}
+        n_plate = int(np.sum(kind == 2))
+        assert np.allclose(masses[kind == 2], L ** (dim - 1) / n_plate, rtol=1e-15, atol=0)
         origin = np.asarray(atoms.info["Origin"], dtype=float)
         check_inside(np.diag(atoms.cell.array), origin, atoms.positions, atoms.arrays["radius"],
                      path)
-        for key in ("dim", "L", "plate_y", "outcome", "n_grains"):
+        for key in ("dim", "L", "step", "time", "strain", "plate_x", "plate_y", "plate_vx",
+                    "plate_vy", "outcome", "n_grains"):
             assert key in atoms.info, key
     return len(got)
 

@@ -14,15 +14,18 @@ trap 'rm -rf "$tmp"' EXIT
 for d in 2d 3d; do
   traj=$(ls "$tmp/$d"/*_trajectory.extxyz)
   [ "$(ls "$tmp/$d" | grep -c step || true)" -eq 0 ] || { echo "FAIL: per-step files in $d"; exit 1; }
-  # Frames in step order: the comment lines carry no step, so compare with the plate_x sequence
-  # (the plate only moves forward under Sigma = 0.3) and count them against shear_steps / 200.
+  # Frames in step order (their step= is 200, 400, ...; the plate only moves forward under
+  # Sigma = 0.3), one every 200 of the shear stage's steps.
   steps=$(/usr/bin/python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['shear']['steps'])" "$tmp/$d.json")
   n=$(grep -c 'Properties=' "$traj")
   [ "$n" -eq $(( steps / 200 )) ] || { echo "FAIL: $d: $n frames for $steps steps"; exit 1; }
   /usr/bin/python3 - "$traj" <<'PY'
 import re, sys
-xs = [float(m) for m in re.findall(r' plate_x=(\S+)', open(sys.argv[1]).read())]
+text = open(sys.argv[1]).read()
+xs = [float(m) for m in re.findall(r' plate_x=(\S+)', text)]
 assert xs == sorted(xs) and xs[0] < xs[-1], xs
+steps = [int(m) for m in re.findall(r' step=(\S+)', text)]
+assert steps == list(range(200, 200 * len(steps) + 1, 200)), steps
 PY
 done
 # The thermo time series: its columns, a row at step 0, every 150 steps and at the last step,

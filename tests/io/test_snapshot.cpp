@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <bit>
+#include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
@@ -99,9 +100,13 @@ void round_trip(int dim, int L) {
   EXPECT_EQ(std::stol(l1),
             static_cast<long>(k.n_grains()) + (dim == 2 ? nw + np : nw * nw + np * np));
   EXPECT_NE(
-      l2.find("Properties=species:S:1:radius:R:1:pos:R:3:velo:R:3:force:R:3:kind:I:1:class:S:1"),
+      l2.find("Properties=species:S:1:radius:R:1:masses:R:1:pos:R:3:velo:R:3:force:R:3:kind:I:1:"
+              "class:S:1"),
       std::string::npos);
   EXPECT_NE(l2.find("pbc=\"T F T\""), std::string::npos);
+  // A stored packing: step, time and strain 0, the plate at rest.
+  for (const char* f : {" step=0 ", " time=0 ", " strain=0 ", " plate_vx=0 ", " plate_vy=0 "})
+    EXPECT_NE(l2.find(f), std::string::npos) << f;
   // The cell at Origin holds every particle whole (the wall disks reach below y = 0).
   auto triple = [&](const std::string& key, int n) {
     const auto a = l2.find(key + "=\"");
@@ -124,9 +129,15 @@ void round_trip(int dim, int L) {
   while (std::getline(body, line)) {
     std::istringstream ls(line);
     std::string sp;
-    double r, x, y, z;
-    ls >> sp >> r >> x >> y >> z;
+    double r, m, x, y, z;
+    ls >> sp >> r >> m >> x >> y >> z;
     EXPECT_TRUE(sp == "S" || sp == "La" || sp == "W" || sp == "Pt") << sp;
+    // The masses column: a grain's (D_i/D)^d (1.4^2 = 1.96 in 2D, 1.2^3 in 3D), a plate
+    // particle's share of the plate's mass L^(d-1), a wall particle's 1.
+    const double area = dim == 3 ? L * L : L;
+    if (sp == "S" || sp == "W") EXPECT_EQ(m, 1.0) << sp;
+    if (sp == "La") EXPECT_DOUBLE_EQ(m, std::pow(2.0 * r, dim)) << sp;
+    if (sp == "Pt") EXPECT_DOUBLE_EQ(m, area / static_cast<double>(dim == 2 ? np : np * np));
     ymin = std::min(ymin, y - r);
     ymax = std::max(ymax, y + r);
     EXPECT_GE(x, 0.0);
@@ -137,11 +148,11 @@ void round_trip(int dim, int L) {
   EXPECT_LT(org[1], 0.0);  // the wall disks reach below y = 0
   if (dim == 2) {          // z column is 0
     std::istringstream ls(first);
-    std::string w[13];
+    std::string w[14];
     for (auto& x : w) ls >> x;
-    EXPECT_EQ(w[4], "0");
-    EXPECT_EQ(w[11], "0");
-    EXPECT_TRUE(w[12] == "small" || w[12] == "large") << w[12];
+    EXPECT_EQ(w[5], "0");
+    EXPECT_EQ(w[12], "0");
+    EXPECT_TRUE(w[13] == "small" || w[13] == "large") << w[13];
   }
 }
 
@@ -158,8 +169,8 @@ TEST(Snapshot, ShortestNumbers) {
   EXPECT_NE(t.find(" sigma=0.0875"), std::string::npos);
 }
 
-// A multi-frame file (a trajectory) reads as its first frame; files without the class column
-// (written before it existed) still read.
+// A multi-frame file (a trajectory) reads as its first frame; files without the masses column,
+// and without the class column too (written before they existed), still read.
 TEST(Snapshot, MultiFrameAndOldFormat) {
   const auto k = random_packing(2, 6, 13);
   const Params p = params_for(2, 6);
@@ -172,24 +183,33 @@ TEST(Snapshot, MultiFrameAndOldFormat) {
   }
   const auto back = io::read_snapshot(two.string());
   EXPECT_TRUE(same_bits(back.pos, k.pos));
-  // The old format: no class column, species small/large/wall/plate.
-  std::istringstream in(frame);
-  std::string line, text;
-  std::getline(in, line);
-  text += line + "\n";
-  std::getline(in, line);
-  line.replace(line.find(":class:S:1"), 10, "");
-  text += line + "\n";
-  while (std::getline(in, line)) {
-    line = line.substr(0, line.rfind(' '));
+  // The older formats: no masses column (v2), and no class column either (v1).
+  for (const bool no_class : {false, true}) {
+    std::istringstream in(frame);
+    std::string line, text;
+    std::getline(in, line);
     text += line + "\n";
+    std::getline(in, line);
+    line.replace(line.find(":masses:R:1"), 11, "");
+    if (no_class) line.replace(line.find(":class:S:1"), 10, "");
+    text += line + "\n";
+    while (std::getline(in, line)) {
+      std::istringstream ls(line);
+      std::vector<std::string> w;
+      for (std::string t; ls >> t;) w.push_back(t);
+      w.erase(w.begin() + 2);  // masses
+      if (no_class) w.pop_back();
+      std::string joined;
+      for (const auto& t : w) joined += (joined.empty() ? "" : " ") + t;
+      text += joined + "\n";
+    }
+    {
+      std::ofstream out(old, std::ios::binary);
+      out << text;
+    }
+    const auto back_old = io::read_snapshot(old.string());
+    EXPECT_TRUE(same_bits(back_old.pos, k.pos)) << (no_class ? "v1" : "v2");
   }
-  {
-    std::ofstream out(old, std::ios::binary);
-    out << text;
-  }
-  const auto back_old = io::read_snapshot(old.string());
-  EXPECT_TRUE(same_bits(back_old.pos, k.pos));
 }
 TEST(Snapshot, RoundTrip3D) { round_trip(3, 4); }
 
@@ -206,12 +226,12 @@ TEST(Snapshot, ForceColumnSumsToZero) {
   while (std::getline(in, line)) {
     std::istringstream ls(line);
     std::string s;
-    double v[11];
+    double v[12];  // radius, mass, pos, velo, force, kind
     ls >> s;
     for (double& x : v) ls >> x;
-    fx += v[7];
-    fy += v[8];
-    fmax = std::max(fmax, std::abs(v[7]));
+    fx += v[8];
+    fy += v[9];
+    fmax = std::max(fmax, std::abs(v[8]));
   }
   EXPECT_GT(fmax, 1.0);  // random packing overlaps
   EXPECT_NEAR(fx, 0.0, 1e-9 * fmax * 100);

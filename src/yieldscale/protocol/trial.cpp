@@ -195,7 +195,7 @@ TrialResult shear_g(const G& geo, const Params& p, const Packing& k, const Trial
   if (!stem.empty()) {
     if (sim.plate())  // the stored packing, rebuilt with its plate lattice
       snaps->packing(stem + "_initial", k, p);
-    else snaps->state(stem + "_initial", sim.system(), nullptr, p, to_string(k.prep.outcome));
+    else snaps->state(stem + "_initial", sim.system(), nullptr, p, to_string(k.prep.outcome), {});
   }
   const double x0 = k.plate_x, y0 = k.plate_y;
   // The geometry's strain measure (censored at gamma_max): the plate's strain, or the riverbed's
@@ -232,7 +232,8 @@ TrialResult shear_g(const G& geo, const Params& p, const Packing& k, const Trial
     hooks.every = [&](const ShearSim<D>& s) {
       if (profile_every > 0 && s.steps() % profile_every == 0) profile.sample(s);
       if (snap_every > 0 && s.steps() % snap_every == 0)
-        snaps->frame(traj, s.system(), s.plate() ? &*s.plate() : nullptr, p);
+        snaps->frame(traj, s.system(), s.plate() ? &*s.plate() : nullptr, p,
+                     {s.steps(), s.time(), strain(s)});
       if (thermo_every > 0 && s.steps() % thermo_every == 0)
         std::fputs(thermo_row(s, p, strain(s)).c_str(), thermo);
     };
@@ -258,7 +259,7 @@ TrialResult shear_g(const G& geo, const Params& p, const Packing& k, const Trial
   if (opt.measure && r.outcome == Outcome::ms) r.micro_final = measure_state<G>(sim, p);
   if (!stem.empty())
     snaps->state(stem + "_final", sim.system(), sim.plate() ? &*sim.plate() : nullptr, p,
-                 to_string(r.outcome));
+                 to_string(r.outcome), {sim.steps(), sim.time(), r.strain_ms});
   return r;
 }
 

@@ -59,6 +59,14 @@ struct TrialResult {
   bool censored() const { return outcome == Outcome::censored; }
 };
 
+// Where in its stage a snapshot was taken: the step count, simulated time and strain of the
+// stage's sim (the row of the --thermo CSV with the same step). A stored packing: all 0.
+struct FrameInfo {
+  long step = 0;
+  double time = 0.0;
+  double strain = 0.0;
+};
+
 // Writes a trial's snapshot files. The writers live in the snapshot room above this one
 // (snapshot/trial_files.hpp: io::snapshot_files(), extended XYZ + LAMMPS data), so the trial
 // says what to write through this interface. A null plate: the geometry has none.
@@ -69,14 +77,14 @@ class SnapshotWriter {
   virtual void packing(const std::string& stem, const Packing& k, const Params& p) const = 0;
   // <stem>.extxyz and <stem>.data of the system as it is.
   virtual void state(const std::string& stem, const System<2>& sys, const dynamics::Plate<2>* plate,
-                     const Params& p, const std::string& outcome) const = 0;
+                     const Params& p, const std::string& outcome, const FrameInfo& at) const = 0;
   virtual void state(const std::string& stem, const System<3>& sys, const dynamics::Plate<3>* plate,
-                     const Params& p, const std::string& outcome) const = 0;
+                     const Params& p, const std::string& outcome, const FrameInfo& at) const = 0;
   // One "running" frame appended to the multi-frame extended XYZ at path.
   virtual void frame(const std::string& path, const System<2>& sys, const dynamics::Plate<2>* plate,
-                     const Params& p) const = 0;
+                     const Params& p, const FrameInfo& at) const = 0;
   virtual void frame(const std::string& path, const System<3>& sys, const dynamics::Plate<3>* plate,
-                     const Params& p) const = 0;
+                     const Params& p, const FrameInfo& at) const = 0;
 };
 
 using Progress = std::function<void(const std::string& stage, double time, double strain,

@@ -16,8 +16,10 @@ namespace {
 using snapshot_detail::real;
 
 constexpr const char* kProperties =
+    "species:S:1:radius:R:1:masses:R:1:pos:R:3:velo:R:3:force:R:3:kind:I:1:class:S:1";
+// Files written before the masses column (v2) and before the class column (v1) still read.
+constexpr const char* kPropertiesV2 =
     "species:S:1:radius:R:1:pos:R:3:velo:R:3:force:R:3:kind:I:1:class:S:1";
-// Files written before the class column (and with species small/large/wall/plate) still read.
 constexpr const char* kPropertiesV1 = "species:S:1:radius:R:1:pos:R:3:velo:R:3:force:R:3:kind:I:1";
 
 std::string params_fields(const Params& p) {
@@ -46,12 +48,14 @@ std::string params_fields(const Params& p) {
 
 template <int D>
 std::string render(const System<D>& sys, const dynamics::Plate<D>* plate, const Params& p,
-                   const std::string& outcome, const std::vector<Vec<D>>& force) {
+                   const std::string& outcome, const std::vector<Vec<D>>& force,
+                   const protocol::FrameInfo& at) {
   const double L = sys.box.L;
   // The cell holds every particle whole: along y from the lowest particle's bottom to the highest
   // particle's top (the wall disks reach below y = 0), and at least up to the plate plus one.
   // Without a plate (riverbed) the plate fields are 0.
   const Vec<D> px = plate ? plate->x : Vec<D>{};
+  const Vec<D> pv = plate ? plate->v : Vec<D>{};
   // Origin gives its lower corner; in 2D the cell spans z in [-0.5, 0.5] around z = 0.
   double ylo = 0.0, yhi = px[1] + 1.0;
   for (std::size_t i = 0; i < sys.size(); ++i) {
@@ -67,9 +71,12 @@ std::string render(const System<D>& sys, const dynamics::Plate<D>* plate, const 
   std::string out = fmt::format("{}\n", sys.size());
   out += fmt::format(
       "Lattice=\"{} 0 0 0 {} 0 0 0 {}\" Origin=\"0 {} {}\" Properties={} pbc=\"T F T\" dim={} "
-      "L={} plate_x={} plate_y={} plate_z={} outcome={} n_grains={}",
+      "L={} step={} time={} strain={} plate_x={} plate_y={} plate_z={} plate_vx={} plate_vy={} "
+      "plate_vz={} outcome={} n_grains={}",
       real(L), real(Ly), real(Lz), real(ylo), D == 3 ? "0" : "-0.5", kProperties, D, real(L),
-      real(px[0]), real(px[1]), real(D == 3 ? px[D - 1] : 0.0), outcome, sys.n_grains);
+      at.step, real(at.time), real(at.strain), real(px[0]), real(px[1]),
+      real(D == 3 ? px[D - 1] : 0.0), real(pv[0]), real(pv[1]), real(D == 3 ? pv[D - 1] : 0.0),
+      outcome, sys.n_grains);
   out += params_fields(p);
   out += '\n';
   for (std::size_t i = 0; i < sys.size(); ++i) {
@@ -88,8 +95,12 @@ std::string render(const System<D>& sys, const dynamics::Plate<D>* plate, const 
       return fmt::format("{} {} {}", real(v[0]), real(v[1]),
                          D == 3 ? real(v[D == 3 ? 2 : 0]) : "0");
     };
-    out += fmt::format("{} {} {} {} {} {} {}\n", species, real(0.5 * sys.diameter[i]), v3(x),
-                       v3(sys.vel[i]), v3(force[i]), static_cast<int>(k), cls);
+    // The plate's particles share its mass (as in the LAMMPS data file): they move as one body.
+    const double m = plate && k == Kind::plate && sys.n_plate() > 0
+                         ? plate->mass / static_cast<double>(sys.n_plate())
+                         : sys.mass[i];
+    out += fmt::format("{} {} {} {} {} {} {} {}\n", species, real(0.5 * sys.diameter[i]), real(m),
+                       v3(x), v3(sys.vel[i]), v3(force[i]), static_cast<int>(k), cls);
   }
   return out;
 }
@@ -153,8 +164,9 @@ long to_long(const std::string& tok, const std::string& path, std::size_t line,
 
 template <int D>
 void write_extxyz(const std::string& path, const System<D>& sys, const dynamics::Plate<D>* plate,
-                  const Params& p, const std::string& outcome, bool append) {
-  snapshot_detail::write_text(path, render(sys, plate, p, outcome, sys.force), append);
+                  const Params& p, const std::string& outcome, bool append,
+                  const protocol::FrameInfo& at) {
+  snapshot_detail::write_text(path, render(sys, plate, p, outcome, sys.force, at), append);
 }
 
 void write_extxyz(const std::string& path, const protocol::Packing& k, const Params& p) {
@@ -169,7 +181,7 @@ void write_extxyz(const std::string& path, const protocol::Packing& k, const Par
         f[q.i] -= q.f;
       }
     snapshot_detail::write_text(
-        path, render(sys, b.plate ? &*b.plate : nullptr, p, to_string(k.prep.outcome), f));
+        path, render(sys, b.plate ? &*b.plate : nullptr, p, to_string(k.prep.outcome), f, {}));
   };
   if (k.dim == 2) go.template operator()<2>();
   else if (k.dim == 3) go.template operator()<3>();
@@ -191,10 +203,13 @@ protocol::Packing read_snapshot(const std::string& path, nlohmann::json* params)
     if (it == kv.end()) fail(path, 2, fmt::format("comment line lacks '{}'", key));
     return it->second;
   };
-  const bool v1 = need("Properties") == kPropertiesV1;
-  if (need("Properties") != kProperties && !v1)
-    fail(path, 2, fmt::format("Properties={} (expected {})", need("Properties"), kProperties));
-  const std::size_t n_cols = v1 ? 12 : 13;
+  const std::string& props = need("Properties");
+  const bool v1 = props == kPropertiesV1, v2 = props == kPropertiesV2;
+  if (props != kProperties && !v1 && !v2)
+    fail(path, 2, fmt::format("Properties={} (expected {})", props, kProperties));
+  // Columns: species radius [masses] pos*3 velo*3 force*3 kind [class].
+  const std::size_t n_cols = v1 ? 12 : v2 ? 13 : 14, c_pos = v1 || v2 ? 2 : 3;
+  const std::size_t c_kind = c_pos + 9;
   protocol::Packing k;
   k.dim = static_cast<int>(to_long(need("dim"), path, 2, "dim"));
   if (k.dim != 2 && k.dim != 3) fail(path, 2, fmt::format("dim {} is not 2 or 3", k.dim));
@@ -209,11 +224,15 @@ protocol::Packing read_snapshot(const std::string& path, nlohmann::json* params)
   k.prep.outcome = protocol::Outcome::ms;
   if (const auto it = kv.find("outcome"); it != kv.end()) {
     if (it->second == "ms") k.prep.outcome = protocol::Outcome::ms;
-    else if (it->second == "censored") k.prep.outcome = protocol::Outcome::censored;
-    else if (it->second == "failed") k.prep.outcome = protocol::Outcome::failed;
-    else if (it->second == "running") {  // a snapshot taken during a stage: not an MS packing
+    else if (it->second == "censored") {
       k.prep.outcome = protocol::Outcome::censored;
-      k.prep.reason = "snapshot taken during a stage, not at an MS packing";
+      k.prep.reason = "outcome=censored: the stage stopped at a limit, not at an MS packing";
+    } else if (it->second == "failed") {
+      k.prep.outcome = protocol::Outcome::failed;
+      k.prep.reason = "outcome=failed: the stage failed, not an MS packing";
+    } else if (it->second == "running") {  // a snapshot taken during a stage: not an MS packing
+      k.prep.outcome = protocol::Outcome::censored;
+      k.prep.reason = "outcome=running: a frame taken during a stage, not an MS packing";
     } else
       fail(path, 2, fmt::format("outcome '{}' is not ms, censored, failed or running", it->second));
   }
@@ -226,15 +245,17 @@ protocol::Packing read_snapshot(const std::string& path, nlohmann::json* params)
     for (std::string w; ls >> w;) t.push_back(w);
     if (t.size() != n_cols)
       fail(path, ln,
-           fmt::format("{} columns (expected {}: species radius pos*3 velo*3 force*3 kind{})",
-                       t.size(), n_cols, v1 ? "" : " class"));
-    const long kind = to_long(t[11], path, ln, "kind");
+           fmt::format("{} columns (expected {}: species radius{} pos*3 velo*3 force*3 kind{})",
+                       t.size(), n_cols, v1 || v2 ? "" : " masses", v1 ? "" : " class"));
+    const long kind = to_long(t[c_kind], path, ln, "kind");
     if (kind < 0 || kind > 2) fail(path, ln, fmt::format("kind {} is not 0, 1 or 2", kind));
     const double radius = to_double(t[1], path, ln, "radius");
     if (!(radius > 0.0)) fail(path, ln, fmt::format("radius {} is not positive", t[1]));
+    if (c_pos == 3) (void)to_double(t[2], path, ln, "mass");
     std::array<double, 3> x{};
-    for (int a = 0; a < 3; ++a) x[a] = to_double(t[2 + a], path, ln, "position");
-    for (int a = 5; a < 11; ++a) (void)to_double(t[a], path, ln, "velocity/force");
+    for (int a = 0; a < 3; ++a) x[a] = to_double(t[c_pos + a], path, ln, "position");
+    for (std::size_t a = c_pos + 3; a < c_kind; ++a)
+      (void)to_double(t[a], path, ln, "velocity/force");
     if (kind != 0) continue;
     for (int a = 0; a < k.dim; ++a) k.pos.push_back(x[a]);
     k.diameter.push_back(2.0 * radius);
@@ -256,8 +277,9 @@ protocol::Packing read_snapshot(const std::string& path, nlohmann::json* params)
     nlohmann::json j;
     for (const auto& [key, val] : kv) {
       if (key == "Lattice" || key == "Origin" || key == "Properties" || key == "pbc" ||
-          key == "plate_x" || key == "plate_y" || key == "plate_z" || key == "outcome" ||
-          key == "n_grains")
+          key == "plate_x" || key == "plate_y" || key == "plate_z" || key == "plate_vx" ||
+          key == "plate_vy" || key == "plate_vz" || key == "step" || key == "time" ||
+          key == "strain" || key == "outcome" || key == "n_grains")
         continue;
       char* end = nullptr;
       const long long iv = std::strtoll(val.c_str(), &end, 10);
@@ -275,8 +297,8 @@ protocol::Packing read_snapshot(const std::string& path, nlohmann::json* params)
 }
 
 template void write_extxyz<2>(const std::string&, const System<2>&, const dynamics::Plate<2>*,
-                              const Params&, const std::string&, bool);
+                              const Params&, const std::string&, bool, const protocol::FrameInfo&);
 template void write_extxyz<3>(const std::string&, const System<3>&, const dynamics::Plate<3>*,
-                              const Params&, const std::string&, bool);
+                              const Params&, const std::string&, bool, const protocol::FrameInfo&);
 
 }  // namespace ys::io

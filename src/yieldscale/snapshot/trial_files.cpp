@@ -14,27 +14,29 @@ class SnapshotFiles final : public protocol::SnapshotWriter {
     write_lammps_data(stem + ".data", k, p);
   }
   void state(const std::string& stem, const System<2>& sys, const dynamics::Plate<2>* plate,
-             const Params& p, const std::string& outcome) const override {
-    both<2>(stem, sys, plate, p, outcome);
+             const Params& p, const std::string& outcome,
+             const protocol::FrameInfo& at) const override {
+    both<2>(stem, sys, plate, p, outcome, at);
   }
   void state(const std::string& stem, const System<3>& sys, const dynamics::Plate<3>* plate,
-             const Params& p, const std::string& outcome) const override {
-    both<3>(stem, sys, plate, p, outcome);
+             const Params& p, const std::string& outcome,
+             const protocol::FrameInfo& at) const override {
+    both<3>(stem, sys, plate, p, outcome, at);
   }
   void frame(const std::string& path, const System<2>& sys, const dynamics::Plate<2>* plate,
-             const Params& p) const override {
-    write_extxyz<2>(path, sys, plate, p, "running", true);
+             const Params& p, const protocol::FrameInfo& at) const override {
+    write_extxyz<2>(path, sys, plate, p, "running", true, at);
   }
   void frame(const std::string& path, const System<3>& sys, const dynamics::Plate<3>* plate,
-             const Params& p) const override {
-    write_extxyz<3>(path, sys, plate, p, "running", true);
+             const Params& p, const protocol::FrameInfo& at) const override {
+    write_extxyz<3>(path, sys, plate, p, "running", true, at);
   }
 
  private:
   template <int D>
   static void both(const std::string& stem, const System<D>& sys, const dynamics::Plate<D>* plate,
-                   const Params& p, const std::string& outcome) {
-    write_extxyz<D>(stem + ".extxyz", sys, plate, p, outcome);
+                   const Params& p, const std::string& outcome, const protocol::FrameInfo& at) {
+    write_extxyz<D>(stem + ".extxyz", sys, plate, p, outcome, false, at);
     write_lammps_data<D>(stem + ".data", sys, plate);
   }
 };

@@ -92,16 +92,19 @@ def draw_two_branch(group):
     caption = (f"Two-branch collapse of <{group.obs_text}>^-1 with {which_fit(c)} ({window_text(c)}); "
                f"filled: the {len(c.fitted_x)} points "
                f"in the fit window (the fit reports n_points = {c.best.get('n_points')}). "
-               f"Inset: <{group.obs_text}>^-1 vs {group.S_text} per L, dashed: large-L limit.")
+               f"Inset: <{group.obs_text}>^-1 vs {group.S_text} per L, dashed: large-L limit "
+               f"(cut at the top of the data's range).")
     return Drawn(fig, n_data, caption)
 
 
 def draw_inset(ax, group, c):
     """<g>^-1 vs Sigma at constant L, and the large-L limit A_-|Sigma - Sigma_c|^beta."""
     colors = size_colors(group.sizes)
+    values = []
     for L in group.sizes:
         rows = sorted((p["sigma"], 1 / g) for p, g, _ in c.data if p["L"] == L)
         ax.plot(*zip(*rows), ".-", color=colors[L], ms=3, lw=0.8)
+        values += [v for _, v in rows]
     u_lo = c.u_range(-1)
     sigmas = np.array(group.sigmas)
     if u_lo:
@@ -109,6 +112,13 @@ def draw_inset(ax, group, c):
         s = np.linspace(sigmas.min(), c.sigma_c, 50)
         ax.plot(s, a_minus * (c.sigma_c - s) ** c.beta, "k--", lw=1)
         ax.plot([c.sigma_c, sigmas.max()], [0, 0], "k--", lw=1)
+    # The y range is the data's: the limit grows without bound as Sigma falls below Sigma_c
+    # (A_- |Sigma - Sigma_c|^beta with a large A_-), and left to autoscale it squashed the data
+    # into the bottom tenth of the inset. The dashed curve is cut at the top instead.
+    if values:
+        lo, hi = min(0.0, min(values)), max(values)
+        pad = 0.08 * (hi - lo) if hi > lo else 1.0
+        ax.set_ylim(lo - pad, hi + pad)
     ax.set_xlabel(f"${group.S}$", fontsize=7, labelpad=1)
     ax.set_ylabel(f"${group.mean_obs}^{{-1}}$", fontsize=7, labelpad=1)
     ax.tick_params(labelsize=6)

@@ -46,6 +46,26 @@ def value_range(scan, key, ref):
     return lo - pad, hi + pad
 
 
+def mark_beyond(ax, L, v, limits, color, row):
+    """Values outside the y range of a panel (poor fits, nu = 50 +- 200 and the like): a triangle
+    at the panel's edge, pointing out, with the value beside it (one text row per X_max, `row`,
+    so the values of several windows at one L_min do not overprint), so no fitted window
+    disappears. Returns how many were marked."""
+    lo, hi = limits
+    trans = ax.get_xaxis_transform()  # x in data, y in axes coordinates
+    n = 0
+    for x, y in zip(L, v):
+        if lo <= y <= hi:
+            continue
+        top = y > hi
+        ax.plot([x], [0.97 if top else 0.03], "^" if top else "v", ms=5, color=color,
+                mfc="none", transform=trans, clip_on=False, zorder=4)
+        ax.text(x, 0.89 - 0.07 * row if top else 0.11 + 0.07 * row, f"{y:.3g}", transform=trans,
+                fontsize=6, color=color, ha="center", va="center")
+        n += 1
+    return n
+
+
 def draw(group):
     scan = [e for e in (group.fss or {}).get("scan") or []
             if e.get("converged") and (e.get("dof") or 0) >= 1]
@@ -57,7 +77,10 @@ def draw(group):
     sizes = sorted({e["L_min"] for e in scan})
     fig, axes = new_figure(2, 2, size=(7.0, 5.2), sharex=True)
     n_data = 0
+    n_beyond = 0
     for ax, (key, label), letter in zip(axes.flat, panels(group), "abcd"):
+        ref = (group.reference or {}).get(key)
+        limits = value_range(scan, key, ref) if key != "chi2_per_n" else None
         if key != "chi2_per_n" and not any_accepted:
             ax.text(0.5, 0.5, "no acceptable fit in the scan\n(why: the scan table of the report)",
                     transform=ax.transAxes, ha="center", va="center", fontsize=8, color="0.3")
@@ -77,21 +100,20 @@ def draw(group):
             filled = [(Li * shift, vi) for Li, vi, oki in zip(L, v, ok) if oki]
             if filled:
                 ax.plot(*zip(*filled), MARKERS[i % len(MARKERS)], ms=4, color=color)
+            if limits:
+                n_beyond += mark_beyond(ax, np.array(L) * shift, v, limits, color, i)
             n_data += len(rows)
         if headline is not None and headline.get(key) is not None and (any_accepted or key == "chi2_per_n"):
             i = x_maxes.index(headline["x_max"])
             shift = 1 + 0.02 * (i - (len(x_maxes) - 1) / 2)
             ax.plot([headline["L_min"] * shift], [headline[key]], "*", ms=12, mfc="none", mec="k",
                     mew=1.2, label="headline window", zorder=5)
-        ref = (group.reference or {}).get(key)
         if ref:
             ax.axhspan(ref[0] - ref[1], ref[0] + ref[1], color="0.85", zorder=0, label="paper")
         if key == "chi2_per_n":
             ax.axhline(GOOD_CHI2, color="k", ls=":", lw=1)
-        else:
-            limits = value_range(scan, key, ref)
-            if limits:
-                ax.set_ylim(*limits)
+        elif limits:
+            ax.set_ylim(*limits)
         ax.set_ylabel(label)
         ax.set_title(f"({letter})", loc="left", fontsize=9)
     for ax in axes[1]:
@@ -106,8 +128,11 @@ def draw(group):
     caption = (f"Critical values and chi^2/n of the converged scan fits vs L_min per X_max "
                f"({group.estimator}); filled: acceptable windows, open: fitted but not acceptable, "
                f"star: the headline window; grey: paper value +- uncertainty; dotted: chi^2/n = "
-               f"{GOOD_CHI2}; the y ranges of (a)-(c) follow the acceptable fits and the paper's band, "
-               f"points and error bars beyond them are cut off.")
+               f"{GOOD_CHI2}; the y ranges of (a)-(c) follow the acceptable fits and the paper's band: "
+               f"a value beyond them is a triangle at the panel's edge with the value beside it, "
+               f"error bars beyond them run to the edge.")
+    if n_beyond:
+        caption += f" {n_beyond} value{'s' if n_beyond > 1 else ''} beyond the y range marked so."
     if not any_accepted:
         caption += " No window is acceptable, so (a)-(c) show no values (the scan table says why)."
     return Drawn(fig, n_data, caption)

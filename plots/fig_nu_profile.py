@@ -39,7 +39,7 @@ def draw(group):
     if not prof or not (prof.get("windows") or prof.get("reference_window")):
         raise Skip("no nu profile in analysis.json (fss.nu_profile: no window with dof >= 1)")
     nu = np.array(prof["nu"], dtype=float)
-    fig, ax = new_figure(size=(5.6, 3.8))
+    fig, ax = new_figure(size=(8.2, 3.8))
     n_data = 0
     for w in prof.get("windows") or []:
         d = delta(w)
@@ -67,7 +67,10 @@ def draw(group):
     ax.set_ylim(0, Y_MAX)
     ax.set_xlabel(r"$\nu$")
     ax.set_ylabel(r"$\Delta\chi^2 / s$")
-    ax.legend(fontsize=6, frameon=False, loc="upper right")
+    # The legend beside the axes, not over them: with ten windows it covered the curves' right
+    # half, where the profiles of the small-X_max windows rise.
+    ax.legend(fontsize=6, frameon=False, loc="upper left", bbox_to_anchor=(1.01, 1.0),
+              borderaxespad=0.0)
     ax.set_title(f"{group.title}: profile of $\\chi^2$ in $\\nu$", fontsize=10)
     fig.tight_layout()
     caption = (f"Profile of chi^2 in nu per fit window ({group.estimator}): at each nu, Sigma_c "

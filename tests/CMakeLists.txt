@@ -29,6 +29,18 @@ foreach(reader ovito ase)
     $<TARGET_FILE:yieldscale> ${reader})
   set_tests_properties(io.extxyz_${reader} PROPERTIES LABELS measure SKIP_RETURN_CODE 77)
 endforeach()
+# Logs and signals: progress in a log without '\r'; SIGINT / SIGTERM say what is stored, exit
+# 130 / 143, and the same command resumes (about 15 s).
+add_test(NAME cli.interrupt COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/interrupt.sh $<TARGET_FILE:yieldscale>)
+set_tests_properties(cli.interrupt PROPERTIES LABELS cli)
+# Trajectory frames line up with the thermo rows; --from-snapshot refuses what is not MS.
+add_test(NAME io.trajectory_fields COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/io/trajectory_fields.sh
+  $<TARGET_FILE:yieldscale>)
+set_tests_properties(io.trajectory_fields PROPERTIES LABELS measure)
+# analyze and report read campaign dumps directly (about 15 s: one is the committed 2D dump).
+add_test(NAME cli.dump_input COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/dump_input.sh $<TARGET_FILE:yieldscale>
+  ${PROJECT_SOURCE_DIR}/results/repro-2d/trials.jsonl.gz)
+set_tests_properties(cli.dump_input PROPERTIES LABELS cli)
 add_test(NAME cli.reliability COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/reliability.sh $<TARGET_FILE:yieldscale>)
 set_tests_properties(cli.reliability PROPERTIES LABELS cli)
 

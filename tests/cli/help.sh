@@ -47,6 +47,9 @@ refused "option '-o' given twice" analyze x.db -o a -o b
 refused "'keys' takes no arguments (got 'extra')" keys extra
 refused "'version' takes no arguments" version extra
 refused "help: unknown command 'trail' (did you mean 'trial'?)" help trail
+# An unknown subcommand exits 2 whatever follows it (it used to print the campaign help, exit 0).
+refused "unknown campaign command 'nosuch' (did you mean" campaign nosuch --help
+refused "unknown campaign command 'statsu' (did you mean 'status'?)" campaign statsu -h
 printf 'name = "c"\ndim = 2\nL = [4]\nsigma = [0.1]\ntrials = 2\nseed = 1\n' > "$tmp/c.toml"
 out=$("$ys" campaign status "$tmp/c.toml" 2>&1); rc=$?; n=$((n+1))
 if [ $rc -ne 0 ] || [[ "$out" != *"does not exist yet"*"0/2 done"* ]]; then

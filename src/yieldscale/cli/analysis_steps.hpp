@@ -8,12 +8,14 @@
 
 namespace ys::cli {
 
-// Analyses the databases (several as one study, campaign/store_union.hpp; or one .csv file of
-// trials) into out_dir (ConfigError for a missing/empty input, stores that cannot be combined,
+// Analyses the databases (several as one study, campaign/store_union.hpp; a dump, .jsonl.gz, is
+// read as the database it was dumped from; or one .csv file of trials) into out_dir (ConfigError for a missing/empty input, stores that cannot be combined,
 // a bad CSV row or a bad fit input; nothing is written then), then prints every warning and the
 // headline sentences on stderr.
 std::string run_analysis(const std::vector<std::string>& inputs, const std::string& out_dir,
                          const analysis::AnalysisOptions& opt);
+// The input's name without its suffixes (.db, .csv, .jsonl.gz): the default output's stem.
+std::string input_stem(const std::string& path);
 // Refuses (ConfigError) an output directory whose files would overwrite the database: the
 // directory itself, its analysis files, index.html, analysis/ and its files.
 void refuse_outputs_onto_db(const std::string& db, const std::string& out_dir);

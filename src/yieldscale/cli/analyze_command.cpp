@@ -1,13 +1,16 @@
-// yieldscale analyze campaign.db [more.db ...]|data.csv [-o DIR] [--estimator E] [--bootstrap N]
-//   [--seed N] [--covariance paired|diagonal|paired:SCALE]
+// yieldscale analyze campaign.db|dump.jsonl.gz [more ...]|data.csv [-o DIR] [--estimator E]
+//   [--bootstrap N] [--seed N] [--covariance paired|diagonal|paired:SCALE]
 // : ensemble statistics and scaling fits of a campaign database (or of several, as one
-// study: campaign/store_union.hpp), or of trials in a CSV file (analysis/csv_input.hpp), into DIR
+// study: campaign/store_union.hpp; a dump, campaign/store_dump.hpp, counts as the database it
+// was dumped from), or of trials in a CSV file (analysis/csv_input.hpp), into DIR
 // (analysis.json, points.csv, fss_scan.csv).
 #include <algorithm>
 #include <cctype>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <stdexcept>
 
 #include <unistd.h>
 
@@ -16,6 +19,7 @@
 #include "yieldscale/analysis/analyze.hpp"
 #include "yieldscale/analysis/csv_input.hpp"
 #include "yieldscale/campaign/store.hpp"
+#include "yieldscale/campaign/store_dump.hpp"
 #include "yieldscale/campaign/store_union.hpp"
 #include "yieldscale/cli/analysis_steps.hpp"
 #include "yieldscale/cli/command_registry.hpp"
@@ -81,14 +85,148 @@ std::vector<std::string> headline_sentences(const nlohmann::json& analysis) {
       line += k < 2 ? ";" : "";
     }
     if (h.at("reason").is_string()) line += "; " + h.at("reason").get<std::string>();
+    // The warnings are listed above the headline (all of them, run_analysis); say how many of
+    // them are about the model, in words that agree with the list.
     int n_model = 0;
     for (const auto& w : f.at("warnings")) n_model += w.value("model", false) ? 1 : 0;
-    if (n_model > 0)
-      line +=
-          "; " + std::to_string(n_model) + " warning(s) that the model may not describe the data";
+    const std::size_t n_all = analysis.contains("warnings") ? analysis.at("warnings").size() : 0;
+    if (n_model > 0) {
+      const std::string what = " the model may not describe the data";
+      if (n_all <= 1) line += "; the warning above says" + what;
+      else if (static_cast<std::size_t>(n_model) == n_all)
+        line += fmt::format("; all {} warnings above say{}", n_all, what);
+      else
+        line += fmt::format("; {} of the {} warnings above say{}{}", n_model, n_all,
+                            n_model == 1 ? "s" : "", what);
+    }
     out.push_back(line);
   }
   return out;
+}
+
+namespace {
+
+// A campaign dump (campaign/store_dump.hpp: gzip JSON lines, or plain JSON lines), told from a
+// database (which starts "SQLite format 3") by its first bytes.
+bool is_dump(const std::string& path) {
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  if (!f) return false;
+  unsigned char b[2] = {0, 0};
+  const std::size_t n = std::fread(b, 1, 2, f);
+  std::fclose(f);
+  return n == 2 && ((b[0] == 0x1f && b[1] == 0x8b) || b[0] == '{');
+}
+
+// A fresh temporary directory, removed with everything in it when this goes out of scope.
+class TempDir {
+ public:
+  TempDir() = default;
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+  ~TempDir() {
+    std::error_code ec;
+    if (!path_.empty()) std::filesystem::remove_all(path_, ec);
+  }
+  const std::string& path() {
+    if (path_.empty()) {
+      std::string tmpl = std::filesystem::temp_directory_path() / "yieldscale-dumps-XXXXXX";
+      if (!mkdtemp(tmpl.data()))
+        throw std::runtime_error("cannot create a temporary directory for reading dumps");
+      path_ = tmpl;
+    }
+    return path_;
+  }
+
+ private:
+  std::string path_;
+};
+
+// The stores of the inputs: a database as it is; the dumps (campaign/store_dump.hpp) imported
+// (`campaign import`) into temporary databases, removed when this goes out of scope. Dumps of
+// one configuration (one campaign: its per-size dumps, or the dumps of its cluster jobs) go into
+// one database, merged as `campaign import` merges them; dumps of configurations that differ
+// (in dt_frac or seed: analysed together as load_store_union allows) into one each.
+class InputStores {
+ public:
+  explicit InputStores(const std::vector<std::string>& inputs) {
+    std::vector<std::string> dumps;
+    for (const auto& in : inputs) {
+      if (is_dump(in)) {
+        dumps.push_back(in);
+      } else {
+        paths_.push_back(in);
+        labels_.push_back(in);
+      }
+    }
+    if (dumps.empty()) return;
+    // Each dump's configuration, from a database of its own; then one database per configuration.
+    std::vector<std::pair<nlohmann::json, std::vector<std::string>>> groups;
+    for (std::size_t i = 0; i < dumps.size(); ++i) {
+      const std::string db = db_path(fmt::format("dump{}", i));
+      const long n = import(db, {dumps[i]}).read;
+      std::cerr << fmt::format("{}: {} trials read from the dump\n", dumps[i], n);
+      const nlohmann::json config = campaign::Store::open(db, true)->config();
+      auto g = std::find_if(groups.begin(), groups.end(),
+                            [&](const auto& x) { return x.first == config; });
+      if (g == groups.end()) groups.push_back({config, {dumps[i]}});
+      else g->second.push_back(dumps[i]);
+      singles_.emplace_back(db, dumps[i]);
+    }
+    for (std::size_t k = 0; k < groups.size(); ++k) {
+      const auto& members = groups[k].second;
+      std::string label;
+      for (const auto& m : members) label += (label.empty() ? "" : " + ") + m;
+      std::string db =
+          singles_[static_cast<std::size_t>(std::find(dumps.begin(), dumps.end(), members[0]) -
+                                            dumps.begin())]
+              .first;
+      if (members.size() > 1) {
+        db = db_path(fmt::format("group{}", k));
+        import(db, members);
+      }
+      paths_.push_back(db);
+      labels_.push_back(label);
+      temp_labels_.emplace_back(db, label);
+    }
+  }
+  const std::vector<std::string>& paths() const { return paths_; }    // the stores to open
+  const std::vector<std::string>& labels() const { return labels_; }  // their names, same order
+  // text with every temporary database's path replaced by the name of its dumps.
+  std::string relabel(std::string text) const {
+    for (const auto* list : {&temp_labels_, &singles_})
+      for (const auto& [db, name] : *list)
+        for (std::size_t at; (at = text.find(db)) != std::string::npos;)
+          text.replace(at, db.size(), name);
+    return text;
+  }
+
+ private:
+  std::string db_path(const std::string& stem) {
+    return (std::filesystem::path(dir_.path()) / (stem + ".db")).string();
+  }
+  campaign::ImportSummary import(const std::string& db, const std::vector<std::string>& dumps) {
+    try {
+      return campaign::import_dumps(db, dumps);
+    } catch (const io::ConfigError& e) {
+      std::string names;
+      for (const auto& d : dumps) names += " " + d;
+      throw io::ConfigError(
+          fmt::format("{} (analyze reads dumps as `yieldscale campaign import NEW.db{}` would; "
+                      "the database it makes analyses the same)",
+                      relabel(e.what()), names));
+    }
+  }
+  TempDir dir_;  // first: removed last, also when the constructor throws
+  std::vector<std::string> paths_, labels_;
+  std::vector<std::pair<std::string, std::string>> singles_, temp_labels_;  // database, name
+};
+
+}  // namespace
+
+std::string input_stem(const std::string& path) {
+  std::filesystem::path p(path);
+  if (p.extension() == ".gz") p.replace_extension("");
+  return p.replace_extension("").string();
 }
 
 bool is_csv(const std::string& path) {
@@ -134,10 +272,23 @@ std::string run_analysis(const std::vector<std::string>& inputs, const std::stri
       if (!std::filesystem::exists(db)) throw io::ConfigError(db + ": no such campaign database");
       refuse_outputs_onto_db(db, out_dir);
     }
-    campaign::StoreUnion u = campaign::load_store_union(inputs);
+    const InputStores stores(inputs);  // dumps through temporary databases
+    campaign::StoreUnion u;
+    try {
+      u = campaign::load_store_union(stores.paths());
+    } catch (const io::ConfigError& e) {
+      std::string msg = stores.relabel(e.what());
+      if (msg.find("not a yieldscale campaign database") != std::string::npos)
+        msg +=
+            " (analyze reads campaign databases, dumps (.jsonl.gz, `campaign dump`) and CSV "
+            "files of trials (.csv); `yieldscale campaign import NEW.db DUMP` rebuilds a "
+            "database from dumps)";
+      throw io::ConfigError(msg);
+    }
     records = std::move(u.records);
+    for (std::size_t i = 0; i < u.sources.size(); ++i) u.sources[i]["path"] = stores.labels().at(i);
     opt.sources = std::move(u.sources);
-    opt.source = std::move(u.source);
+    opt.source = stores.relabel(u.source);
   }
   nlohmann::json result;
   try {
@@ -239,13 +390,11 @@ namespace {
 
 int analyze_command(const std::vector<std::string>& args) {
   const std::string usage =
-      "yieldscale analyze campaign.db [more.db ...]|data.csv [-o DIR] "
+      "yieldscale analyze campaign.db|dump.jsonl.gz [more ...]|data.csv [-o DIR] "
       "[--estimator mean_mle|mean|rmean_km] [--bootstrap N] [--seed N] "
       "[--covariance paired|diagonal|paired:SCALE]";
   const auto [inputs, opts] = parse_db_args(args, usage);
-  const std::string out =
-      option_or(opts, "output",
-                std::filesystem::path(inputs[0]).replace_extension("").string() + "_analysis");
+  const std::string out = option_or(opts, "output", input_stem(inputs[0]) + "_analysis");
   run_analysis(inputs, out, analysis_options(opts));
   std::cerr << "analysis written to " << out << "/analysis.json (points.csv, fss_scan.csv)\n";
   return 0;

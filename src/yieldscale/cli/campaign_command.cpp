@@ -146,6 +146,9 @@ int import(const std::vector<std::string>& args) {
   return 0;
 }
 
+const std::vector<std::string> kSubcommands{"run",  "status", "export",
+                                            "dump", "import", "estimate"};
+
 int campaign_command(const std::vector<std::string>& args) {
   if (args.empty() || args[0] == "help") {  // --help anywhere: main.cpp (cli/help_text.cpp)
     std::cout << usage_text(*find_command_help("campaign"));
@@ -158,14 +161,13 @@ int campaign_command(const std::vector<std::string>& args) {
   if (args[0] == "dump") return dump(rest);
   if (args[0] == "import") return import(rest);
   if (args[0] == "estimate") return estimate_command(rest);
-  throw io::ConfigError(
-      fmt::format("unknown campaign command '{}' (did you mean '{}'?)", args[0],
-                  io::closest(args[0], {"run", "status", "export", "dump", "import", "estimate"})));
+  throw io::ConfigError(fmt::format("unknown campaign command '{}' (did you mean '{}'?)", args[0],
+                                    io::closest(args[0], kSubcommands)));
 }
 
 const RegisterCommand reg(
     "campaign", "run|status|export|dump|import|estimate ...  a grid of trials in one database",
-    campaign_command);
+    campaign_command, kSubcommands);
 
 }  // namespace
 }  // namespace ys::cli

@@ -11,6 +11,9 @@ namespace ys::cli {
 struct Command {
   std::string summary;  // one line for `yieldscale --help`
   std::function<int(const std::vector<std::string>&)> run;
+  // A command with subcommands (campaign run|status|...) lists them: main.cpp refuses any other
+  // first word (exit 2) before it looks for --help.
+  std::vector<std::string> subcommands;
 };
 
 inline std::map<std::string, Command>& command_registry() {
@@ -20,8 +23,9 @@ inline std::map<std::string, Command>& command_registry() {
 
 struct RegisterCommand {
   RegisterCommand(const std::string& name, std::string summary,
-                  std::function<int(const std::vector<std::string>&)> run) {
-    command_registry()[name] = Command{std::move(summary), std::move(run)};
+                  std::function<int(const std::vector<std::string>&)> run,
+                  std::vector<std::string> subcommands = {}) {
+    command_registry()[name] = Command{std::move(summary), std::move(run), std::move(subcommands)};
   }
 };
 

@@ -14,10 +14,12 @@ const std::vector<CommandHelp>& command_help() {
       {"trial",
        {"trial [config.toml] [--key value ...] [--output FILE] [--quiet]",
         "trial ... [--snapshot-dir DIR [--snapshot-every K]] [--thermo FILE [--thermo-every K]]",
-        "trial --from-snapshot FILE [--key value ...]"},
+        "trial --from-snapshot FILE [--allow-non-ms] [--key value ...]"},
        "Runs one trial (preparation to a mechanically stable packing under the load p, then the "
        "shear stage under Sigma = tau/p until it stops or is censored) and prints its result as "
-       "JSON on stdout; progress goes to stderr. Every configuration key can be given as --key "
+       "JSON on stdout; progress goes to stderr (a line rewritten in place on a terminal, whole "
+       "lines at most every 30 s otherwise; Ctrl-C or SIGTERM exits 130 or 143). Every "
+       "configuration key can be given as --key "
        "value or --key=value (`yieldscale keys` lists them); a key given twice is refused.",
        {{"--output FILE", "write the JSON result to FILE instead of stdout"},
         {"--quiet", "no progress line on stderr"},
@@ -25,12 +27,16 @@ const std::vector<CommandHelp>& command_help() {
          "write the initial and final packings there (extended XYZ and LAMMPS data)"},
         {"--snapshot-every K",
          "with --snapshot-dir: also one frame every K shear steps, all in one multi-frame "
-         "<stem>_trajectory.extxyz"},
+         "<stem>_trajectory.extxyz (each frame's comment line carries step, time, strain and the "
+         "plate's position and velocity, as the --thermo row of that step)"},
         {"--thermo FILE",
          "write a CSV time series of the shear stage (step, time, strain, plate position and "
          "velocity, largest grain force, kinetic energy, contacts)"},
         {"--thermo-every K", "steps between thermo rows (default 100)"},
-        {"--from-snapshot FILE", "start the shear stage from a stored MS packing (extended XYZ)"},
+        {"--from-snapshot FILE",
+         "start the shear stage from a stored MS packing (extended XYZ); a file that is not MS "
+         "(a trajectory frame, a censored final state) is refused"},
+        {"--allow-non-ms", "with --from-snapshot: shear a state that is not MS anyway"},
         {"--help", "print this help"}}},
       {"campaign",
        {"campaign run campaign.toml [--jobs N] [--quiet]", "campaign status campaign.toml|file.db",
@@ -42,7 +48,8 @@ const std::vector<CommandHelp>& command_help() {
        "resumable and exact under any number of threads; `status` counts what is done, `export` "
        "writes one row per trial, `dump` the compact text form of the store that `import` "
        "rebuilds (or merges into) a database from, `estimate` the predicted CPU time of the "
-       "missing trials (docs/campaigns.md).",
+       "missing trials (docs/campaigns.md). Ctrl-C or SIGTERM stops a run at once, saying how "
+       "many trials are stored (exit 130 or 143); the same command resumes it.",
        {{"--jobs N", "run: threads (default: all cores)"},
         {"--quiet", "run: no progress lines"},
         {"--format csv|json", "export: the output format"},
@@ -52,12 +59,14 @@ const std::vector<CommandHelp>& command_help() {
         {"--from DB_OR_DUMP", "estimate: stored trials to calibrate the cost model with"},
         {"--help", "print this help"}}},
       {"analyze",
-       {"analyze campaign.db [more.db ...] [-o DIR] [--estimator mean_mle|mean|rmean_km] "
+       {"analyze campaign.db|dump.jsonl.gz [more ...] [-o DIR] [--estimator "
+        "mean_mle|mean|rmean_km] "
         "[--bootstrap N]"},
        "Ensemble statistics (with censoring) and finite-size-scaling fits of a campaign database, "
        "written to DIR (default: the database name + _analysis): analysis.json, points.csv, "
        "fss_scan.csv (docs/analysis-json.md). Several databases are analysed as one study when "
-       "they differ only in dt_frac and seed and no (L, Sigma) point is in two of them.",
+       "they differ only in dt_frac and seed and no (L, Sigma) point is in two of them. A dump "
+       "(`campaign dump`, .jsonl.gz) is read as the database it was dumped from.",
        {{"-o, --output DIR", "where to write"},
         {"--estimator E", "mean_mle (default), mean or rmean_km"},
         {"--bootstrap N", "bootstrap resamples of the fits (0..100000)"},
@@ -67,7 +76,7 @@ const std::vector<CommandHelp>& command_help() {
          "(0..1): the correlations times SCALE, a robustness check"},
         {"--help", "print this help"}}},
       {"report",
-       {"report campaign.db [more.db ...] [-o DIR] [--estimator E] [--bootstrap N] "
+       {"report campaign.db|dump.jsonl.gz [more ...] [-o DIR] [--estimator E] [--bootstrap N] "
         "[--covariance C]"},
        "The analysis plus the paper's figures and a self-contained HTML page, DIR/index.html "
        "(matplotlib; default DIR: the database name + _report).",

@@ -1,4 +1,5 @@
 // The yieldscale executable: dispatches to the registered subcommands (cli/*_command.cpp).
+#include <algorithm>
 #include <exception>
 #include <iostream>
 #include <string>
@@ -66,6 +67,15 @@ int main(int argc, char** argv) {
       }
       std::cout << ys::cli::usage_text(*h);
       return 0;
+    }
+    // An unknown subcommand is an error whatever follows it (`campaign nosuch --help` too).
+    if (const auto c = ys::cli::command_registry().find(cmd);
+        c != ys::cli::command_registry().end() && !c->second.subcommands.empty() && !args.empty() &&
+        args[0].rfind('-', 0) != 0 && args[0] != "help") {
+      const auto& subs = c->second.subcommands;
+      if (std::find(subs.begin(), subs.end(), args[0]) == subs.end())
+        throw ys::io::ConfigError("unknown " + cmd + " command '" + args[0] + "' (did you mean '" +
+                                  ys::io::closest(args[0], subs) + "'?)");
     }
     if (wants_help(args)) {
       if (const ys::cli::CommandHelp* h = ys::cli::find_command_help(cmd)) {

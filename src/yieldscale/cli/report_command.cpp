@@ -1,4 +1,4 @@
-// yieldscale report campaign.db [more.db ...] -o DIR: analysis plus the figures of docs/protocol.md and a
+// yieldscale report campaign.db|dump.jsonl.gz [more ...]|data.csv -o DIR: analysis plus the figures of docs/protocol.md and a
 // self-contained HTML page (DIR/index.html), drawn by plots/make_report.py with matplotlib.
 #include <cstdlib>
 #include <filesystem>
@@ -38,11 +38,11 @@ namespace {
 
 int report_command(const std::vector<std::string>& args) {
   const std::string usage =
-      "yieldscale report campaign.db [more.db ...] -o DIR [--estimator E] [--bootstrap N] "
+      "yieldscale report campaign.db|dump.jsonl.gz [more ...]|data.csv -o DIR [--estimator E] "
+      "[--bootstrap N] "
       "[--covariance paired|diagonal]";
   const auto [inputs, opts] = parse_db_args(args, usage);
-  const std::string out = option_or(
-      opts, "output", std::filesystem::path(inputs[0]).replace_extension("").string() + "_report");
+  const std::string out = option_or(opts, "output", input_stem(inputs[0]) + "_report");
   const std::string ana = out + "/analysis";
   for (const auto& db : inputs) refuse_outputs_onto_db(db, out);
   run_analysis(inputs, ana, analysis_options(opts));

@@ -1,5 +1,7 @@
 // yieldscale trial [config.toml] [--key value ...]: one trial, JSON result on stdout,
 // progress on stderr (its --help: cli/help_text.cpp).
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -8,6 +10,8 @@
 
 #include <fmt/format.h>
 
+#include "yieldscale/campaign/interrupt.hpp"
+#include "yieldscale/campaign/progress.hpp"
 #include "yieldscale/cli/command_registry.hpp"
 #include "yieldscale/cli/commands.hpp"
 #include "yieldscale/io/atomic_file.hpp"
@@ -22,8 +26,8 @@ namespace {
 int trial_command(const std::vector<std::string>& args) {
   const KeyArgs ka = parse_key_args(
       args, {"output", "snapshot-dir", "snapshot-every", "from-snapshot", "thermo", "thermo-every"},
-      {"quiet"});
-  bool quiet = false;
+      {"quiet", "allow-non-ms"});
+  bool quiet = false, allow_non_ms = false;
   std::string output, from_snapshot;
   protocol::TrialOptions opt;
   auto steps = [](const std::string& k, const std::string& v, long min) {
@@ -43,6 +47,7 @@ int trial_command(const std::vector<std::string>& args) {
   };
   for (const auto& [k, v] : ka.options) {
     if (k == "quiet") quiet = v != "false";
+    if (k == "allow-non-ms") allow_non_ms = v != "false";
     if (k == "output") output = v;
     if (k == "snapshot-dir") {
       opt.snapshot_dir = v;
@@ -55,6 +60,8 @@ int trial_command(const std::vector<std::string>& args) {
   }
   if (opt.snapshot_every > 0 && opt.snapshot_dir.empty())
     throw io::ConfigError("command line: '--snapshot-every' needs '--snapshot-dir DIR'");
+  if (allow_non_ms && from_snapshot.empty())
+    throw io::ConfigError("command line: '--allow-non-ms' needs '--from-snapshot FILE'");
   // A snapshot fixes dim and L unless the configuration sets them (then they must agree).
   Params p;
   std::optional<protocol::Packing> snapshot;
@@ -62,6 +69,21 @@ int trial_command(const std::vector<std::string>& args) {
     snapshot = io::read_snapshot(from_snapshot);
     p.dim = snapshot->dim;
     p.L = snapshot->L;
+    // The shear stage starts from a mechanically stable packing; a trajectory frame or the final
+    // state of a censored stage is not one, and sheared as a packing it would stop at once as
+    // "censored". Refused unless asked for: then it is sheared from that state, velocities zero.
+    if (snapshot->prep.outcome != protocol::Outcome::ms) {
+      if (!allow_non_ms)
+        throw io::ConfigError(fmt::format(
+            "{}: not a mechanically stable packing ({}); --from-snapshot starts the shear "
+            "stage from an MS packing: use the <stem>_initial.extxyz of a trial, or the "
+            "<stem>_final.extxyz of one that ended MS; --allow-non-ms shears this state anyway "
+            "(velocities set to zero)",
+            from_snapshot, snapshot->prep.reason));
+      snapshot->prep.reason =
+          fmt::format("from a snapshot that is not MS ({}), --allow-non-ms", snapshot->prep.reason);
+      snapshot->prep.outcome = protocol::Outcome::ms;
+    }
   }
   if (!ka.config_file.empty()) p = io::load_params_file(ka.config_file, p);
   for (const auto& [k, v] : ka.keys) io::set_param_text(p, k, v, "command line");
@@ -77,12 +99,28 @@ int trial_command(const std::vector<std::string>& args) {
     std::filesystem::create_directories(opt.snapshot_dir, ec);
     if (ec) throw io::ConfigError("--snapshot-dir: cannot create '" + opt.snapshot_dir + "'");
   }
+  // The progress line (campaign/progress.hpp: rewritten in place on a terminal, whole lines at
+  // most every 30 s in a log).
+  campaign::StatusLine status(!quiet);
   if (!quiet)
-    opt.progress = [](const std::string& stage, double t, double strain, double fg, double fp) {
-      std::fprintf(stderr, "\r[%s] t = %.4g  gamma = %.4g  residual grain %.2e plate %.2e   ",
-                   stage.c_str(), t, strain, fg, fp);
-      std::fflush(stderr);
+    opt.progress = [&status, gmax = p.gamma_max](const std::string& stage, double t, double strain,
+                                                 double fg, double fp) {
+      status.update(
+          fmt::format("[{}] t = {:.4g}  gamma = {:.4g}  residual grain {:.2e} plate {:.2e}", stage,
+                      t, strain, fg, fp),
+          stage == "shear" && gmax > 0.0 ? std::min(1.0, std::abs(strain) / gmax) : -1.0);
     };
+  // Ctrl-C or SIGTERM: nothing of the trial is stored until it ends; say so, exit 130 / 143.
+  campaign::InterruptExit on_interrupt([&](const char* sig) {
+    status.finish();
+    std::string partial;
+    if (!opt.thermo_path.empty()) partial += " " + opt.thermo_path;
+    if (!opt.snapshot_dir.empty()) partial += " " + opt.snapshot_dir + "/";
+    return fmt::format(
+        "trial: interrupted by {}: no result written (a trial's result is written when it "
+        "ends{}); rerun the same command to run it again",
+        sig, partial.empty() ? "" : "; these hold the steps up to now:" + partial);
+  });
   protocol::TrialResult r;
   if (snapshot) {
     const protocol::Packing& k = *snapshot;
@@ -95,7 +133,7 @@ int trial_command(const std::vector<std::string>& args) {
   } else {
     r = protocol::run_trial(p, opt);
   }
-  if (!quiet) std::fprintf(stderr, "\r%-90s\r", "");
+  status.finish(true);
   const std::string text = protocol::to_json(r).dump(2);
   if (!output.empty()) {
     io::AtomicFile out(output);

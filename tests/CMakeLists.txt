@@ -31,7 +31,8 @@ foreach(reader ovito ase)
 endforeach()
 # Logs and signals: progress in a log without '\r'; SIGINT / SIGTERM say what is stored, exit
 # 130 / 143, and the same command resumes (about 15 s).
-add_test(NAME cli.interrupt COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/interrupt.sh $<TARGET_FILE:yieldscale>)
+add_test(NAME cli.interrupt COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/interrupt.sh $<TARGET_FILE:yieldscale>
+  ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.interrupt PROPERTIES LABELS cli)
 # Trajectory frames line up with the thermo rows; --from-snapshot refuses what is not MS.
 add_test(NAME io.trajectory_fields COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/io/trajectory_fields.sh

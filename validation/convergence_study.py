@@ -22,6 +22,7 @@ import time
 from concurrent.futures import ThreadPoolExecutor
 
 from mle_errors import sem_mle_fisher, sem_mle_robust
+from progress import Progress
 
 
 def run_one(ys, dim, L, sigma, trial, f_tol, dt_frac, seed):
@@ -78,7 +79,7 @@ def main():
     rows, raw = [], {}
     t0 = time.time()
     total = len(settings) * a.trials
-    done = 0
+    progress = Progress(total, "convergence")
     with ThreadPoolExecutor(max_workers=a.jobs) as pool:
         for f_tol, dt_frac in settings:
             futs = [pool.submit(run_one, a.ys, a.dim, a.L, a.sigma, t, f_tol, dt_frac, a.seed)
@@ -86,15 +87,12 @@ def main():
             res = []
             for fu in futs:
                 res.append(fu.result())
-                done += 1
-                el = time.time() - t0
-                print(f"\r{done}/{total} trials, {60 * done / el:.1f}/min, "
-                      f"{el / done * (total - done):.0f} s left   ", end="", file=sys.stderr)
+                progress.tick()
             s = summarize(res)
             s.update({"f_tol": f_tol, "dt_frac": dt_frac})
             rows.append(s)
             raw[f"{f_tol:g}_{dt_frac:g}"] = res
-    print(file=sys.stderr)
+    progress.finish()
     header = (f"Convergence study: dim {a.dim}, L {a.L}, Sigma {a.sigma}, {a.trials} trials per "
               f"setting, seed {a.seed} ({time.time() - t0:.0f} s wall, {a.jobs} jobs)")
     out = a.out or f"validation/results/convergence_{a.dim}d_L{a.L}_S{a.sigma:g}"

@@ -38,6 +38,7 @@ import time
 from concurrent.futures import ThreadPoolExecutor
 
 from mle_errors import sem_mle_fisher, sem_mle_robust
+from progress import Progress
 
 TABLES = {
     "dt": ("dt_frac", [0.025, 0.05, 0.1], 0.05),
@@ -212,7 +213,7 @@ def main():
         todo = []
     t0 = time.time()
     total = len(todo) * a.trials
-    done = 0
+    progress = Progress(total, "robustness")
     with ThreadPoolExecutor(max_workers=a.jobs) as pool:
         for sid in todo:
             key, v = ("dt_frac", 0.05) if sid == default_id else sid.split("=", 1)
@@ -220,13 +221,10 @@ def main():
             rows = []
             for fu in futs:
                 rows.append(fu.result())
-                done += 1
-                el = time.time() - t0
-                print(f"\rrobustness: {done}/{total} trials ({sid}), {60 * done / el:.1f}/min, "
-                      f"{el / done * (total - done):.0f} s left   ", end="", file=sys.stderr)
+                progress.tick(f"({sid})")
             cache[sid] = rows
             json.dump({"base": base, "trials": a.trials, "raw": cache}, open(stem + ".json", "w"))
-    print(file=sys.stderr)
+    progress.finish()
 
     ref = summarize(cache[default_id])
     ref_g = [r["gamma_ms"] for r in cache[default_id] if r["status"] != "failed"]

@@ -3,9 +3,10 @@
 # '\r'; SIGINT / SIGTERM during `campaign run` say how many trials are stored and how to resume,
 # exit 130 / 143, and lose nothing stored: the count said is what `campaign status` finds, and
 # the same command then completes the grid; a trial interrupted says that nothing was written.
-# usage: interrupt.sh path/to/yieldscale
+# With the source folder, also the validation scripts' progress (validation/progress.py).
+# usage: interrupt.sh path/to/yieldscale [path/to/source]
 set -u
-ys=$1
+ys=$1 src=${2:-}
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 fails=0 n=0
@@ -96,5 +97,25 @@ n=$((n+1))
 "$ys" trial --L 6 --sigma 0.1 --output "$tmp/r6.json" 2> "$tmp/trial6.log"; rc=$?
 if [ $rc -ne 0 ] || has_cr "$tmp/trial6.log"; then fail "trial L 6: rc=$rc or a '\\r' in its log"
 else ok "trial to a log: no '\\r'"; fi
+# The validation scripts' progress line in a log: whole lines, the first, one per 5 %, the last.
+if [ -n "$src" ]; then
+  n=$((n+1))
+  if /usr/bin/python3 - "$src/validation" "$tmp/py.log" <<'PY'
+import sys
+sys.path.insert(0, sys.argv[1])
+from progress import Progress
+with open(sys.argv[2], "w") as log:
+    p = Progress(200, "study", stream=log)
+    for _ in range(200):
+        p.tick("(x)")
+    p.finish()
+text = open(sys.argv[2]).read()
+lines = text.splitlines()
+assert "\r" not in text, "a carriage return in the log"
+assert text.endswith("\n") and len(lines) == 21, lines  # 1/200, then 5 %, 10 %, ... 100 %
+assert lines[0].startswith("study: 1/200 trials (x), ") and lines[-1].startswith("study: 200/200"), lines
+PY
+  then ok "validation/progress.py: whole lines in a log"; else fail "validation/progress.py in a log"; fi
+fi
 echo "$(( n - fails )) passed, $fails failed"
 [ $fails -eq 0 ]

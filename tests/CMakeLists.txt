@@ -42,6 +42,11 @@ set_tests_properties(io.trajectory_fields PROPERTIES LABELS measure)
 add_test(NAME cli.dump_input COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/dump_input.sh $<TARGET_FILE:yieldscale>
   ${PROJECT_SOURCE_DIR}/results/repro-2d/trials.jsonl.gz)
 set_tests_properties(cli.dump_input PROPERTIES LABELS cli)
+# examples/lammps/in.continue follows the engine from a written data file (label lammps; skipped
+# without lmp; about 4 s).
+add_test(NAME io.lammps_continue COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/io/lammps_continue.sh
+  $<TARGET_FILE:yieldscale> ${PROJECT_SOURCE_DIR}/examples/lammps/in.continue)
+set_tests_properties(io.lammps_continue PROPERTIES LABELS lammps SKIP_RETURN_CODE 77)
 add_test(NAME cli.reliability COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/reliability.sh $<TARGET_FILE:yieldscale>)
 set_tests_properties(cli.reliability PROPERTIES LABELS cli)
 

@@ -25,7 +25,7 @@ struct StageResult {
   long steps = 0;
   double time = 0.0;            // simulated time of the stage
   double grain_residual = 0.0;  // largest grain net force at the end
-  double plate_residual = 0.0;  // plate net force per plate particle at the end
+  double plate_residual = 0.0;  // plate net force over its area L^(d-1) at the end
   long neighbor_builds = 0;
   double wall_s = 0.0;
   double max_inertial = 0.0;   // largest I = gamma_dot sqrt(m/p) seen (shear stage)

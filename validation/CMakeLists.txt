@@ -16,3 +16,9 @@ add_test(NAME validation.coverage
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/coverage_study.py --build ${CMAKE_BINARY_DIR}
           --out ${CMAKE_CURRENT_BINARY_DIR}/coverage)
 set_tests_properties(validation.coverage PROPERTIES LABELS validation TIMEOUT 3600)
+
+# docs/tutorial.md run end to end by docs/tutorial.sh: its 832-trial campaign, analyses, report,
+# CSV and Python (about 4 minutes on 2 busy cores; needs the Python module, build/python).
+add_test(NAME validation.tutorial
+  COMMAND ${PROJECT_SOURCE_DIR}/docs/tutorial.sh ${CMAKE_BINARY_DIR})
+set_tests_properties(validation.tutorial PROPERTIES LABELS validation TIMEOUT 1800)

@@ -4,7 +4,7 @@
 # together as their database; what cannot be read points to `campaign import`, exit 2, nothing
 # written; no temporary database is left behind.
 # With a committed dump (results/repro-2d/trials.jsonl.gz) also: its headline line counts the
-# warnings listed above it as they are listed ("1 of the 3 warnings above says ...", never
+# warnings listed above it as they are listed ("1 of the 3 warnings say ...", never
 # "2 warning(s)" after 5 listed).
 # usage: dump_input.sh path/to/yieldscale [path/to/a/real/dump.jsonl.gz]
 set -u
@@ -108,13 +108,13 @@ refused "yieldscale campaign import NEW.db bad.jsonl.gz" report bad.jsonl.gz -o 
 if [ -n "$real" ]; then
   n=$((n+1))
   "$ys" analyze "$real" -o real_analysis 2> real.log; rc=$?
-  listed=$(grep -c '^warning: ' real.log)
-  said=$(grep -o '[0-9]* of the [0-9]* warnings above say[s]* \|all [0-9]* warnings above say \|the warning above says ' real.log | head -1)
-  total=$(echo "$said" | sed -n 's/.* of the \([0-9]*\) warnings.*/\1/p; s/^all \([0-9]*\) .*/\1/p')
-  [ "$said" = "the warning above says " ] && total=1
+  # The headline's count of model warnings is over its group's (fss (shear, 2)) warnings.
+  listed=$(grep -c '^warning: fss (shear, 2)' real.log)
+  said=$(grep -o '[0-9]* of the [0-9]* warnings* says*' real.log | head -1)
+  total=$(echo "$said" | sed -n 's/.* of the \([0-9]*\) warning.*/\1/p')
   if [ $rc -ne 0 ] || grep -q 'warning(s)' real.log || [ -z "$said" ] || [ "$total" != "$listed" ]; then
     fail "$real: rc=$rc, $listed warnings listed, headline says '$said'"; cat real.log
-  else ok "$(basename "$real"): $listed warnings listed, the headline says '$said...'"; fi
+  else ok "$(basename "$real"): $listed warnings listed, the headline says '$said ...'"; fi
 fi
 n=$((n+1))
 left=$(ls -A "$TMPDIR")

@@ -105,21 +105,23 @@ RunSummary run_campaign(const std::string& campaign_file, const RunOptions& opts
   // the meter is declared first, so it outlives the handler.
   std::optional<ProgressMeter> meter;
   std::atomic<bool> counting{false};
-  InterruptExit on_interrupt([&](const char* sig) {
-    if (!counting) return fmt::format("campaign: interrupted by {} before any trial ran", sig);
-    meter->break_line();
-    return fmt::format(
-        "campaign: interrupted by {}: {} of {} trials stored in {} (a trial in flight is lost, "
-        "or continues from its last checkpoint); rerun the same command to resume",
-        sig, meter->stored(), meter->total(), spec.db_path);
-  });
+  std::optional<InterruptExit> on_interrupt;
+  if (opts.exit_on_interrupt)
+    on_interrupt.emplace([&](const char* sig) {
+      if (!counting) return fmt::format("campaign: interrupted by {} before any trial ran", sig);
+      meter->break_line();
+      return fmt::format(
+          "campaign: interrupted by {}: {} of {} trials stored in {} (a trial in flight is "
+          "lost, or continues from its last checkpoint); rerun the same command to resume",
+          sig, meter->stored(), meter->total(), spec.db_path);
+    });
   const auto store = open_for_run(spec);
   const WorkPlan plan(spec, store->done_trials(), store->stored_packings());
   RunSummary s;
   s.total = spec.total_trials();
   s.stored_before = s.total - plan.pending();
   ProgressMeter& progress = meter.emplace(s.stored_before, s.total, opts.progress);
-  on_interrupt.set_lock(&progress.store_mutex());
+  if (on_interrupt) on_interrupt->set_lock(&progress.store_mutex());
   counting = true;
   set_predicted_cost(progress, spec, *store);
   const PoolCounts c = run_threads(spec, *store, plan, opts.jobs, progress);

@@ -13,6 +13,10 @@ namespace ys::campaign {
 struct RunOptions {
   int jobs = 0;          // threads; <= 0: all cores. MPI: one trial per worker rank.
   bool progress = true;  // the progress line on stderr
+  // SIGINT / SIGTERM end the process with what is stored and how to resume, exit 130 / 143
+  // (campaign/interrupt.hpp). The command line sets it; a host process (the Python module, tests)
+  // keeps its own signal handling.
+  bool exit_on_interrupt = false;
 };
 
 struct RunSummary {

@@ -40,6 +40,7 @@ KeyArgs parse(const std::vector<std::string>& args, const std::vector<std::strin
 int run(const std::vector<std::string>& args) {
   const KeyArgs ka = parse(args, {"jobs"}, {"quiet"}, "run");
   campaign::RunOptions opts;
+  opts.exit_on_interrupt = true;  // Ctrl-C: what is stored, how to resume, exit 130
   for (const auto& [k, v] : ka.options) {
     if (k == "quiet") opts.progress = v == "false";
     if (k == "jobs") {

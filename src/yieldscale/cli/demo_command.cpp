@@ -70,6 +70,7 @@ int demo_command(const std::vector<std::string>& args) {
   }
   std::cerr << "[1/3] campaign " << toml << " -> " << out << "/campaign.db\n";
   campaign::RunOptions ro;
+  ro.exit_on_interrupt = true;  // Ctrl-C: what is stored, how to resume, exit 130
   ro.jobs = jobs;
   campaign::run_campaign(toml, ro);
   std::cerr << "[2/3] analysis -> " << out << "/report/analysis\n";

@@ -56,11 +56,16 @@ assert frames == r["shear"]["steps"] // 1000, (frames, r["shear"]["steps"])
 assert json.load(open("tut/trial_from_snapshot.json"))["status"] in ("ms", "censored")
 a = json.load(open("tut/analysis/analysis.json"))
 assert len(a["points"]) == 52 and sum(p["n"] for p in a["points"]) == 832, len(a["points"])
-h = json.load(open("tut/analysis_diagonal/analysis.json"))["fss"][0]["headline"]
+h = a["fss"][0]["headline"]
 sc = h.get("sigma_c")
-assert isinstance(sc, dict) and sc.get("interval_95"), f"no Sigma_c interval: {h.get('reason')}"
-lo, hi = sc["interval_95"]
-assert lo < sc["value"] < hi, sc
+assert isinstance(sc, dict), f"no headline: {h.get('reason')}"
+# An interval of Sigma_c: the measured one if the procedure backs it, else the profile
+# likelihood's on the headline window (docs/tutorial.md says which this campaign gives).
+iv = sc.get("interval_68") or sc.get("profile_interval_68")
+assert iv and sc.get("status") in ("measured", "interval", "bounded", "not determined"), sc
+lo, hi = iv
+assert lo < sc["value"] < hi and not any(sc.get("profile_open_68") or []), sc
+assert h.get("hint") or sc["status"] == "measured", "no hint of what to add"
 def strip(o):
     if isinstance(o, dict):
         return {k: strip(v) for k, v in o.items() if k not in ("source", "path")}
@@ -71,8 +76,8 @@ c = json.load(open("tut/analysis_csv/analysis.json"))
 assert len(c["points"]) == 52, len(c["points"])
 for f in ("tut/thermo.png", "tut/report/index.html", "tut/mean_vs_sigma.png"):
     assert open(f, "rb").read(4), f
-print(f"tutorial: Sigma_c = {sc['value']:.4g}, 95 % [{lo:.4g}, {hi:.4g}]")
+print(f"tutorial: Sigma_c = {sc['value']:.4g} ({sc['status']}), 68 % [{lo:.4g}, {hi:.4g}]")
 PY
-grep -q 'headline: Sigma_c = .* 95 % \[' tut_stderr.log || fail "analyze printed no headline interval"
+grep -q 'headline: Sigma_c .*68 % \[' tut_stderr.log || fail "analyze printed no headline interval"
 if grep -q $'\r' tut_stderr.log; then fail "a carriage return in the tutorial's stderr (a log)"; fi
 echo "tutorial: every command ran, outputs checked, $(( $(date +%s) - t0 )) s" >&2

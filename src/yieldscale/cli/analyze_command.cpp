@@ -298,7 +298,7 @@ std::string run_analysis(const std::vector<std::string>& inputs, const std::stri
     const InputStores stores(inputs);  // dumps through temporary databases
     campaign::StoreUnion u;
     try {
-      u = campaign::load_store_union(stores.paths());
+      u = campaign::load_store_union(stores.paths(), opt.allow_mixed);
     } catch (const io::ConfigError& e) {
       std::string msg = stores.relabel(e.what());
       if (msg.find("not a yieldscale campaign database") != std::string::npos)
@@ -308,6 +308,7 @@ std::string run_analysis(const std::vector<std::string>& inputs, const std::stri
             "database from dumps)";
       throw io::ConfigError(msg);
     }
+    opt.mixed_keys = u.mixed_keys;
     records = std::move(u.records);
     for (std::size_t i = 0; i < u.sources.size(); ++i) u.sources[i]["path"] = stores.labels().at(i);
     opt.sources = std::move(u.sources);
@@ -363,6 +364,19 @@ analysis::AnalysisOptions analysis_options(
       } else {
         throw io::ConfigError(bad);
       }
+    } else if (k == "allow-mixed") {
+      // Keys in which the stores of one study may differ (one protocol per analysis otherwise).
+      std::size_t from = 0;
+      while (from <= v.size()) {
+        const std::size_t comma = std::min(v.find(',', from), v.size());
+        const std::string key = v.substr(from, comma - from);
+        if (!io::find_param_key(key) || key == "seed")
+          throw io::ConfigError("--allow-mixed '" + key +
+                                "' is not allowed (allowed: physics keys of `yieldscale keys`, "
+                                "comma-separated, e.g. dt_frac; the seed may always differ)");
+        o.allow_mixed.push_back(key);
+        from = comma + 1;
+      }
     } else if (k == "seed") {
       try {
         std::size_t used = 0;
@@ -383,7 +397,7 @@ std::pair<std::vector<std::string>, std::vector<std::pair<std::string, std::stri
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     if (a == "-o" || a == "--output" || a == "--estimator" || a == "--bootstrap" || a == "--seed" ||
-        a == "--covariance") {
+        a == "--covariance" || a == "--allow-mixed") {
       if (i + 1 >= args.size()) throw io::ConfigError("option '" + a + "' needs a value");
       const std::string key = a == "-o" || a == "--output" ? "output" : a.substr(2);
       for (const auto& [k, v] : opts)
@@ -415,7 +429,7 @@ int analyze_command(const std::vector<std::string>& args) {
   const std::string usage =
       "yieldscale analyze campaign.db|dump.jsonl.gz [more ...]|data.csv [-o DIR] "
       "[--estimator mean_mle|mean|rmean_km] [--bootstrap N] [--seed N] "
-      "[--covariance paired|diagonal|paired:SCALE]";
+      "[--covariance paired|diagonal|paired:SCALE] [--allow-mixed KEY[,KEY]]";
   const auto [inputs, opts] = parse_db_args(args, usage);
   const std::string out = option_or(opts, "output", input_stem(inputs[0]) + "_analysis");
   run_analysis(inputs, out, analysis_options(opts));

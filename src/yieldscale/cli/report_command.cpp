@@ -39,8 +39,7 @@ namespace {
 int report_command(const std::vector<std::string>& args) {
   const std::string usage =
       "yieldscale report campaign.db|dump.jsonl.gz [more ...]|data.csv -o DIR [--estimator E] "
-      "[--bootstrap N] "
-      "[--covariance paired|diagonal]";
+      "[--bootstrap N] [--covariance paired|diagonal] [--allow-mixed KEY[,KEY]]";
   const auto [inputs, opts] = parse_db_args(args, usage);
   const std::string out = option_or(opts, "output", input_stem(inputs[0]) + "_report");
   const std::string ana = out + "/analysis";

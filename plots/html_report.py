@@ -221,7 +221,8 @@ def summary_section(group):
     if hh:
         where = hh.get("window")
         notes.append(f"Houdayer-Hartmann collapse quality S = {num(hh.get('S'))}"
-                     + (f" on the {esc(where)} points" if where else "")
+                     + ((" on all points" if where == "all points" else f" on the {esc(where)} window's points")
+                        if where else "")
                      + (", <b>at the edge of its search box</b>" if hh.get("at_bound") else ""))
     if boot:
         notes.append(f"bootstrap: {esc(boot.get('n_resamples'))} resamples")

@@ -84,6 +84,10 @@ def headline_value(u):
     status = u.get("status")
     iv = u.get("interval_68")
     if status == "not determined" or u.get("value") is None:
+        prof = u.get("profile_interval_68")
+        if prof:
+            return ("not determined (profile likelihood 68 % "
+                    + bound_interval(prof, u.get("profile_open_68")) + ")")
         return "not determined"
     if status == "bounded":
         return bound_interval(iv, u.get("open_68"))

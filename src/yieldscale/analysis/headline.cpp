@@ -206,12 +206,15 @@ std::string correction_rejection(const CorrectionFit& cf, const std::vector<Scal
 
 std::string headline_rule_text(const WindowRule& r) {
   return fmt::format(
-      "acceptable windows: converged fit with finite errors, settled point selection, >= {} "
+      "acceptable windows: converged fit with finite errors, a point selection that is a fixed "
+      "point, >= {} "
       "sizes, dof >= {}, chi2/n < {}, Sigma_c inside the sampled Sigma range, {} <= nu <= {}, "
       "{} <= beta/nu <= {}; headline: the acceptable window with the most dof (then larger "
       "X_max, smaller L_min) among those agreeing with every acceptable neighbouring window "
-      "within {} standard errors; stat: bootstrap over trials of the whole procedure; sys: "
-      "spread over the acceptable windows beyond statistics",
+      "within {} standard errors; stat: bootstrap over trials of the whole procedure, resamples "
+      "without a headline counted outside every interval; sys: spread over the acceptable "
+      "windows and fixed points beyond statistics; intervals never narrower than the profile "
+      "likelihood (docs/analysis-plan.md)",
       r.min_sizes, r.min_dof, r.good_chi2_max, r.nu_min, r.nu_max, r.bn_min, r.bn_max,
       r.agree_sigmas);
 }

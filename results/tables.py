@@ -58,8 +58,16 @@ def means_table(points, key, sizes):
 def value_cell(q):
     if not isinstance(q, dict) or q.get("value") is None:
         return "not determined"
-    if q.get("err") is None:  # no bootstrap interval (headline.reason says why)
-        return f"{q['value']:.3g} (no error: too few bootstrap resamples gave a headline)"
+    status = q.get("status")
+    if status == "not determined" or (status is None and q.get("err") is None):
+        # no interval that holds its coverage (headline.reason says why); the profile beside it
+        prof = q.get("profile_interval_68")
+        opn = q.get("profile_open_68") or [False, False]
+        if prof:
+            lo = f"{prof[0]:.3g}" + (" (open)" if opn[0] else "")
+            hi = f"{prof[1]:.3g}" + (" (open)" if opn[1] else "")
+            return f"not determined (profile likelihood 68 % {lo}-{hi}; fit {q['value']:.3g})"
+        return f"not determined (fit {q['value']:.3g}; too few bootstrap resamples gave a headline)"
     s = f"{q['value']:.3g} +- {q['err']:.2g}"
     if q.get("stat") is not None and q.get("sys") is not None:
         s += f" (stat {q['stat']:.2g}, sys {q['sys']:.2g})"

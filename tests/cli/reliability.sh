@@ -46,6 +46,9 @@ printf 'sigma = 0.1\n' > "$tmp/t.toml"
 check "refusing to overwrite an input" trial "$tmp/t.toml" --output "$tmp/t.toml"
 [ "$(cat "$tmp/t.toml")" = "sigma = 0.1" ] || { echo "FAIL: t.toml changed"; fails=$((fails+1)); }
 check "is a directory, not a campaign file" campaign status "$tmp"
+# --allow-mixed names a physics key (issue #34); refused before any store is opened.
+check "--allow-mixed 'kapa' is not allowed (allowed: physics keys" analyze none.db --allow-mixed kapa
+check "--allow-mixed 'seed' is not allowed" analyze none.db --allow-mixed dt_frac,seed
 # Stage limits: a step-limited trial is censored with its reason (exit 0, JSON on stdout).
 out=$("$ys" trial --L 4 --max_steps 500 --quiet --output "$tmp/r.json" 2>&1); rc=$?
 n=$((n+1))

@@ -219,63 +219,59 @@ std::string headline_rule_text(const WindowRule& r) {
       r.agree_sigmas);
 }
 
-nlohmann::json headline_json(const HeadlineInputs& in, std::vector<Warning>& warnings) {
-  const GslErrorsReturned gsl_errors;  // gsl_cdf_chisq_Q of a bad fit: NaN, not an abort
+namespace {
+
+// The headline of one (geometry, dim) as it is assembled: the inputs, the headline window, the
+// values and their uncertainties, and the block and warnings being written. Each step below
+// reads it and adds its part of analysis.json "headline" and its warnings, in this order.
+struct HeadlineContext {
+  const HeadlineInputs& in;
+  const std::vector<ScanEntry>& scan;
+  const std::vector<ScalingPoint>& pts;
+  const ScanEntry& h;
+  nlohmann::json& out;
+  std::vector<Warning>& warnings;
+  std::array<double, 3> v{}, fit_err{};
+  // Per scan window (then per other fixed point), the spread of its difference from the headline.
+  std::vector<std::array<double, 3>> diff_spread{};
+  std::array<Uncertainty, 3> u{};
+  bool have_boot = false;
+  SigmaRange range{};
+  std::vector<ScalingPoint> sel{};  // the headline window's points
+};
+
+// Why there is no headline, by code, and what to add.
+void no_headline(const HeadlineInputs& in, nlohmann::json& out, std::vector<Warning>& warnings) {
   const auto& scan = *in.scan;
-  const auto& pts = *in.pts;
   const WindowChoice& c = *in.choice;
   const std::string& label = in.label;
-  nlohmann::json out = {{"sigma_c", nullptr},
-                        {"nu", nullptr},
-                        {"beta_over_nu", nullptr},
-                        {"window", nullptr},
-                        {"consistent", false},
-                        {"n_acceptable_windows", static_cast<int>(c.accepted.size())},
-                        {"n_windows", static_cast<int>(scan.size())},
-                        {"bootstrap", nullptr},
-                        {"reference_comparison", nullptr},
-                        {"rule", headline_rule_text(in.rule)},
-                        {"correction_to_scaling", nullptr},
-                        {"reason", nullptr},
-                        {"hint", nullptr}};
-  int n_runaway = 0;
-  for (Rejection r : c.codes) n_runaway += is_runaway(r) ? 1 : 0;
-  if (n_runaway > 0) {
-    warn(warnings, "runaway_fits", false,
-         fmt::format("{}: {} of {} scan windows ran away (Sigma_c outside the sampled range or nu, "
-                     "beta/nu outside the physical range); they enter no estimate",
-                     label, n_runaway, scan.size()));
-  }
-  if (!c.headline) {
-    const std::string why = fmt::format(
-        "no headline estimate: none of the {} scan windows is acceptable ({})", scan.size(),
-        scan.empty() ? "no window could be formed" : reason_counts(c.codes));
-    std::map<std::string, int> by_code;
-    for (Rejection r : c.codes)
-      if (r != Rejection::none) ++by_code[rejection_code(r)];
-    out["reason"] = why;
-    out["rejections"] = by_code;
-    out["hint"] = what_to_add(by_code);
-    warn(warnings, "no_acceptable_window", true,
-         fmt::format("{}: {}; to get one, {}", label, why, what_to_add(by_code)));
-    return out;
-  }
-  const ScanEntry& h = scan[*c.headline];
-  out["window"] = scan_entry_json(h);
-  out["consistent"] = c.consistent;
-  if (!c.consistent) {
-    warn(warnings, "window_not_stable", true,
-         fmt::format("{}: no acceptable window agrees with its acceptable neighbours; the headline "
-                     "is the one with the most dof (X_max = {}, L_min = {}) and depends on the "
-                     "window",
-                     label, h.x_max, h.L_min));
-  }
-  const auto v = critical_values(h.fit.p);
-  const auto fit_err = critical_values(h.fit.err);
+  const std::string why =
+      fmt::format("no headline estimate: none of the {} scan windows is acceptable ({})",
+                  scan.size(), scan.empty() ? "no window could be formed" : reason_counts(c.codes));
+  std::map<std::string, int> by_code;
+  for (Rejection r : c.codes)
+    if (r != Rejection::none) ++by_code[rejection_code(r)];
+  out["reason"] = why;
+  out["rejections"] = by_code;
+  out["hint"] = what_to_add(by_code);
+  warn(warnings, "no_acceptable_window", true,
+       fmt::format("{}: {}; to get one, {}", label, why, what_to_add(by_code)));
+}
+
+// The systematic part: the spread of the other acceptable windows and of the headline window's
+// other acceptable fixed points beyond statistics (window_rule.hpp systematic_spread); writes
+// "other_fixed_points".
+std::array<double, 3> systematic_part(HeadlineContext& x) {
+  const HeadlineInputs& in = x.in;
+  const auto& scan = x.scan;
+  const auto& pts = x.pts;
+  const WindowChoice& c = *in.choice;
+  nlohmann::json& out = x.out;
   // The statistical spread of each window's difference from the headline: its standard
   // deviation over the bootstrap (at least 20 resamples with both windows fitted), else from the
   // fit errors.
-  std::vector<std::array<double, 3>> diff_spread(scan.size(), {kNaN, kNaN, kNaN});
+  auto& diff_spread = x.diff_spread;
+  diff_spread.assign(scan.size(), {kNaN, kNaN, kNaN});
   if (in.boot && in.boot->window_diffs.size() == scan.size()) {
     for (std::size_t w = 0; w < scan.size(); ++w) {
       for (std::size_t k = 0; k < 3; ++k) {
@@ -301,11 +297,23 @@ nlohmann::json headline_json(const HeadlineInputs& in, std::vector<Warning>& war
   }
   out["other_fixed_points"] = fixed_json;
   diff_spread.resize(with_fixed.size(), {kNaN, kNaN, kNaN});
-  const auto sys = systematic_spread(with_fixed, c_fixed, diff_spread);
-  std::array<Uncertainty, 3> u;
+  return systematic_spread(with_fixed, c_fixed, diff_spread);
+}
+
+// The statistical part and the intervals of the three values (docs/analysis-plan.md step 4):
+// "sigma_c", "nu", "beta_over_nu", "bootstrap", and the reason when there is no interval.
+void uncertainties(HeadlineContext& x, const std::array<double, 3>& sys) {
+  const HeadlineInputs& in = x.in;
+  const std::string& label = in.label;
+  nlohmann::json& out = x.out;
+  std::vector<Warning>& warnings = x.warnings;
+  const auto& v = x.v;
+  const auto& fit_err = x.fit_err;
+  auto& u = x.u;
   // No selection in the uncertainty (issue #32): every resample counts, those that gave no
   // headline as lying outside every interval (combine_uncertainty's n_total).
-  const bool have_boot = in.boot && in.boot->n_resamples > 0;
+  x.have_boot = in.boot && in.boot->n_resamples > 0;
+  const bool have_boot = x.have_boot;
   const int n_total = have_boot ? in.boot->n_resamples : 0;
   const Profile1D* prof[3] = {nullptr, nullptr, nullptr};
   if (in.profile && in.profile->ok) {
@@ -355,6 +363,19 @@ nlohmann::json headline_json(const HeadlineInputs& in, std::vector<Warning>& war
                      "fewer than 95 %, so there is no 95 % interval",
                      label, in.boot->n_ok, in.boot->n_resamples));
   }
+}
+
+// The fit's error against the bootstrap's, the model-light Sigma_c against the headline, each
+// value's status and the fit's parameter correlation.
+void cross_checks(HeadlineContext& x) {
+  const HeadlineInputs& in = x.in;
+  const ScanEntry& h = x.h;
+  const std::string& label = in.label;
+  nlohmann::json& out = x.out;
+  std::vector<Warning>& warnings = x.warnings;
+  const auto& v = x.v;
+  const auto& fit_err = x.fit_err;
+  const auto& u = x.u;
   // The fit's own error against the bootstrap's: a factor of 2 either way says one of them
   // misdescribes the data (issue #32).
   {
@@ -391,7 +412,19 @@ nlohmann::json headline_json(const HeadlineInputs& in, std::vector<Warning>& war
   for (std::size_t k = 0; k < 3; ++k) out[kKeys[k]]["status"] = value_status(u[k], v[k], k);
   out["parameter_correlation"] = {{"names", {"sigma_c", "nu", "beta_over_nu"}},
                                   {"matrix", num_array({h.fit.corr.begin(), h.fit.corr.end()})}};
+}
 
+// The fit's quality, Sigma_c at the sampled range's edge, the exponents not determined, and
+// nu against the disorder bound.
+void fit_quality_checks(HeadlineContext& x) {
+  const HeadlineInputs& in = x.in;
+  const ScanEntry& h = x.h;
+  const std::string& label = in.label;
+  nlohmann::json& out = x.out;
+  std::vector<Warning>& warnings = x.warnings;
+  const auto& v = x.v;
+  const auto& fit_err = x.fit_err;
+  const auto& u = x.u;
   // Fit quality of the headline window.
   const double p_fit = gsl_cdf_chisq_Q(h.fit.chi2, h.fit.dof);
   out["window"]["p_value"] = num(p_fit);
@@ -403,7 +436,7 @@ nlohmann::json headline_json(const HeadlineInputs& in, std::vector<Warning>& war
                      label, h.fit.chi2, h.fit.dof, p_fit));
   }
   // Sigma_c at the edge of the sampled range.
-  const SigmaRange range = sigma_range(pts);
+  const SigmaRange& range = x.range;
   const double e_sc = std::isfinite(u[0].err) ? u[0].err : fit_err[0];
   if (v[0] - e_sc <= range.lo || v[0] + e_sc >= range.hi) {
     warn(warnings, "sigma_c_at_edge", true,
@@ -415,9 +448,9 @@ nlohmann::json headline_json(const HeadlineInputs& in, std::vector<Warning>& war
   const double e_nu = std::isfinite(u[1].err) ? u[1].err : fit_err[1];
   // The half-width the reader sees: of the 68 % interval (with the profile's), NaN when that is
   // not determined or open on a side.
-  auto seen_half = [](const Uncertainty& x) {
-    if (x.open68[0] || x.open68[1]) return kNaN;
-    return 0.5 * (x.i68[1] - x.i68[0]);
+  auto seen_half = [](const Uncertainty& q) {
+    if (q.open68[0] || q.open68[1]) return kNaN;
+    return 0.5 * (q.i68[1] - q.i68[0]);
   };
   const double h_nu = std::isfinite(seen_half(u[1])) ? seen_half(u[1]) : fit_err[1];
   const double e_b = std::isfinite(seen_half(u[2])) ? seen_half(u[2]) : fit_err[2];
@@ -447,6 +480,14 @@ nlohmann::json headline_json(const HeadlineInputs& in, std::vector<Warning>& war
          fmt::format("{}: beta/nu = {:.3g} +- {:.2g}: the data do not determine beta/nu", label,
                      v[2], e_b));
   }
+}
+
+// The acceptable windows disagreeing beyond statistics.
+void systematic_check(HeadlineContext& x) {
+  const std::string& label = x.in.label;
+  std::vector<Warning>& warnings = x.warnings;
+  const auto& u = x.u;
+  const bool have_boot = x.have_boot;
   // Window dependence beyond statistics.
   if (have_boot) {
     std::string which;
@@ -463,6 +504,20 @@ nlohmann::json headline_json(const HeadlineInputs& in, std::vector<Warning>& war
                        label, which));
     }
   }
+}
+
+// The drift when the smallest sizes are dropped.
+void drift_check(HeadlineContext& x) {
+  const HeadlineInputs& in = x.in;
+  const auto& scan = x.scan;
+  const auto& pts = x.pts;
+  const ScanEntry& h = x.h;
+  const std::string& label = in.label;
+  nlohmann::json& out = x.out;
+  std::vector<Warning>& warnings = x.warnings;
+  const auto& v = x.v;
+  const auto& diff_spread = x.diff_spread;
+  const bool have_boot = x.have_boot;
   // Corrections to scaling: the headline against the window of the same X_max with the largest
   // L_min that still spans rule.min_sizes sizes (converged, settled, dof >= 1). The difference's
   // spread is its standard deviation over the bootstrap of the whole procedure (both windows
@@ -500,22 +555,33 @@ nlohmann::json headline_json(const HeadlineInputs& in, std::vector<Warning>& war
       }
     }
   }
-  // A leading correction to scaling on the headline window's points (not in the bootstrap: once
-  // on the headline window). The corrected fit adds log(1 + c L^-omega), omega fixed, and starts
-  // from the headline fit with c = 0. The warning fires when
-  //  (a) the correction is significant: the likelihood-ratio statistic of the nested fits,
-  //      delta chi2 = (chi2_headline - chi2_corrected) / max(1, chi2_corrected/dof), exceeds the
-  //      1-dof 95 % point 3.84 (the scale as for reference_comparison: a poor fit's scatter is not
-  //      evidence for c); or
-  //  (b) it moves a critical value by more than the headline's combined error while the move is
-  //      resolved: |shift| > 2 sqrt(e_corr^2 - e_head^2) with the two fits' errors on the same
-  //      points (the variance of the difference of nested fits). Without that condition (b) would
-  //      fire on most exact-model data sets, where the corrected fit is unbiased but much less
-  //      precise than the headline.
-  // A corrected fit that did not converge or ran away (the window rule's runaway ranges) gives
-  // converged = false and no warning.
-  std::vector<ScalingPoint> sel;
-  for (std::size_t i : h.selected) sel.push_back(pts[i]);
+}
+
+// A leading correction to scaling on the headline window's points (not in the bootstrap: once
+// on the headline window). The corrected fit adds log(1 + c L^-omega), omega fixed, and starts
+// from the headline fit with c = 0. The warning fires when
+//  (a) the correction is significant: the likelihood-ratio statistic of the nested fits,
+//      delta chi2 = (chi2_headline - chi2_corrected) / max(1, chi2_corrected/dof), exceeds the
+//      1-dof 95 % point 3.84 (the scale as for reference_comparison: a poor fit's scatter is not
+//      evidence for c); or
+//  (b) it moves a critical value by more than the headline's combined error while the move is
+//      resolved: |shift| > 2 sqrt(e_corr^2 - e_head^2) with the two fits' errors on the same
+//      points (the variance of the difference of nested fits). Without that condition (b) would
+//      fire on most exact-model data sets, where the corrected fit is unbiased but much less
+//      precise than the headline.
+// A corrected fit that did not converge or ran away (the window rule's runaway ranges) gives
+// converged = false and no warning.
+void correction_check(HeadlineContext& x) {
+  const HeadlineInputs& in = x.in;
+  const ScanEntry& h = x.h;
+  const std::string& label = in.label;
+  nlohmann::json& out = x.out;
+  std::vector<Warning>& warnings = x.warnings;
+  const auto& v = x.v;
+  const auto& fit_err = x.fit_err;
+  const auto& u = x.u;
+  const auto& sel = x.sel;
+  const SigmaRange& range = x.range;
   {
     const CorrectionFit cf = fit_scaling_correction(sel, h.fit.p, kCorrectionOmega);
     const std::string why_not = correction_rejection(cf, sel, range, in.rule);
@@ -586,6 +652,15 @@ nlohmann::json headline_json(const HeadlineInputs& in, std::vector<Warning>& war
     }
     out["correction_to_scaling"] = cj;
   }
+}
+
+void hh_check(HeadlineContext& x) {
+  const HeadlineInputs& in = x.in;
+  const std::string& label = in.label;
+  std::vector<Warning>& warnings = x.warnings;
+  const auto& v = x.v;
+  const auto& fit_err = x.fit_err;
+  const auto& u = x.u;
   // Houdayer-Hartmann, which does not assume a polynomial g.
   if (in.hh && in.hh->converged) {
     const std::array<double, 3> hv{in.hh->sigma_c, in.hh->nu, in.hh->beta_over_nu};
@@ -606,6 +681,15 @@ nlohmann::json headline_json(const HeadlineInputs& in, std::vector<Warning>& war
                label, which));
     }
   }
+}
+
+void reference_check_block(HeadlineContext& x) {
+  const HeadlineInputs& in = x.in;
+  const ScanEntry& h = x.h;
+  const std::string& label = in.label;
+  nlohmann::json& out = x.out;
+  std::vector<Warning>& warnings = x.warnings;
+  const auto& sel = x.sel;
   // The paper's values on the same points.
   if (in.reference) {
     if (const auto ref = fixed_values_fit(sel, *in.reference)) {
@@ -632,6 +716,14 @@ nlohmann::json headline_json(const HeadlineInputs& in, std::vector<Warning>& war
       }
     }
   }
+}
+
+void point_checks(HeadlineContext& x) {
+  const HeadlineInputs& in = x.in;
+  const auto& pts = x.pts;
+  const ScanEntry& h = x.h;
+  const std::string& label = in.label;
+  std::vector<Warning>& warnings = x.warnings;
   // The points of the headline window.
   if (in.flags) {
     std::vector<std::string> censored;
@@ -664,6 +756,66 @@ nlohmann::json headline_json(const HeadlineInputs& in, std::vector<Warning>& war
                        label, n_gof, n_tested, 0.01 * n_tested));
     }
   }
+}
+
+}  // namespace
+
+nlohmann::json headline_json(const HeadlineInputs& in, std::vector<Warning>& warnings) {
+  const GslErrorsReturned gsl_errors;  // gsl_cdf_chisq_Q of a bad fit: NaN, not an abort
+  const auto& scan = *in.scan;
+  const auto& pts = *in.pts;
+  const WindowChoice& c = *in.choice;
+  const std::string& label = in.label;
+  nlohmann::json out = {{"sigma_c", nullptr},
+                        {"nu", nullptr},
+                        {"beta_over_nu", nullptr},
+                        {"window", nullptr},
+                        {"consistent", false},
+                        {"n_acceptable_windows", static_cast<int>(c.accepted.size())},
+                        {"n_windows", static_cast<int>(scan.size())},
+                        {"bootstrap", nullptr},
+                        {"reference_comparison", nullptr},
+                        {"rule", headline_rule_text(in.rule)},
+                        {"correction_to_scaling", nullptr},
+                        {"reason", nullptr},
+                        {"hint", nullptr}};
+  int n_runaway = 0;
+  for (Rejection r : c.codes) n_runaway += is_runaway(r) ? 1 : 0;
+  if (n_runaway > 0) {
+    warn(warnings, "runaway_fits", false,
+         fmt::format("{}: {} of {} scan windows ran away (Sigma_c outside the sampled range or nu, "
+                     "beta/nu outside the physical range); they enter no estimate",
+                     label, n_runaway, scan.size()));
+  }
+  if (!c.headline) {
+    no_headline(in, out, warnings);
+    return out;
+  }
+  const ScanEntry& h = scan[*c.headline];
+  out["window"] = scan_entry_json(h);
+  out["consistent"] = c.consistent;
+  if (!c.consistent) {
+    warn(warnings, "window_not_stable", true,
+         fmt::format("{}: no acceptable window agrees with its acceptable neighbours; the headline "
+                     "is the one with the most dof (X_max = {}, L_min = {}) and depends on the "
+                     "window",
+                     label, h.x_max, h.L_min));
+  }
+  const auto v = critical_values(h.fit.p);
+  const auto fit_err = critical_values(h.fit.err);
+  HeadlineContext x{in, scan, pts, h, out, warnings, v, fit_err, {}, {}, false, {}, {}};
+  x.range = sigma_range(pts);
+  for (std::size_t i : h.selected) x.sel.push_back(pts[i]);
+  const auto sys = systematic_part(x);
+  uncertainties(x, sys);
+  cross_checks(x);
+  fit_quality_checks(x);
+  systematic_check(x);
+  drift_check(x);
+  correction_check(x);
+  hh_check(x);
+  reference_check_block(x);
+  point_checks(x);
   return out;
 }
 

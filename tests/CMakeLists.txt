@@ -12,6 +12,7 @@ add_executable(test_engine
   protocol/test_checkpoint.cpp
   protocol/test_incremental.cpp
   geometry/test_place_sparse.cpp
+  geometry/test_periodic_shear.cpp
 )
 target_link_libraries(test_engine PRIVATE ys_engine GTest::gtest_main)
 gtest_discover_tests(test_engine PROPERTIES LABELS engine DISCOVERY_TIMEOUT 60)

@@ -3,7 +3,7 @@
 # yieldscale binary (its trials are run) or a .jsonl that bitwise_trials.sh wrote. Exit 0 when
 # the files are byte-identical, or differ only by the riverbed strain's name (gamma_ms in builds
 # before issue #16, delta_ms since) and by parameters one build lacks (contact_law, sigma_step,
-# fluid_origin, added at their defaults): those are undone before comparing, and said. Exit 1
+# fluid_origin, grain_drag, added at their defaults): those are undone before comparing, and said. Exit 1
 # (with the first differing trial) otherwise.
 #   validation/bitwise_check.sh /work/bin/ys-before build/yieldscale
 #   validation/bitwise_check.sh before.jsonl after.jsonl
@@ -28,7 +28,8 @@ import json, sys
 a, b = (open(f).read().splitlines() for f in sys.argv[1:3])
 # Keys that one build has and the other lacks (a parameter added later, at its default: the
 # trial JSON lists every key) are dropped from params, and named.
-NEW_KEY_DEFAULTS = {"contact_law": "linear", "sigma_step": 0.0, "fluid_origin": 0.0}
+NEW_KEY_DEFAULTS = {"contact_law": "linear", "sigma_step": 0.0, "fluid_origin": 0.0,
+                    "grain_drag": "affine"}
 dropped = set()
 def norm(line, other):
     j = json.loads(line)

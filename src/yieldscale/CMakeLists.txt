@@ -52,7 +52,8 @@ ys_room(measure STATIC
   measure/packing_fraction.cpp
   measure/microstructure.cpp)
 target_link_libraries(ys_measure PUBLIC ys_contact ys_dynamics ys_io)
-ys_room(geometry STATIC geometry/grains.cpp geometry/simple_shear.cpp geometry/riverbed.cpp)
+ys_room(geometry STATIC geometry/grains.cpp geometry/simple_shear.cpp geometry/riverbed.cpp
+        geometry/periodic_shear.cpp)
 target_link_libraries(ys_geometry PUBLIC ys_dynamics ys_io)
 ys_room(protocol STATIC protocol/trial.cpp protocol/checkpoint.cpp)
 target_link_libraries(ys_protocol PUBLIC ys_geometry ys_measure)

@@ -71,7 +71,7 @@ TEST(CostModel, RiverbedAndShearAreSeparateModels) {
   std::vector<CostSample> rb;
   for (int L : {20, 40, 80}) {
     CostSample s;
-    s.riverbed = true;
+    s.geometry = "riverbed";
     s.L = L;
     s.sigma = 0.35;
     s.gamma = 5.0;

@@ -232,7 +232,8 @@ std::vector<TrialRecord> read_trials_csv(const std::string& path, std::ostream& 
     }
     if (c_geom != kNone) {
       r.geometry = fields[c_geom];
-      if (r.geometry != "shear" && r.geometry != "riverbed") throw bad(c_geom, "shear or riverbed");
+      if (r.geometry != "shear" && r.geometry != "riverbed" && r.geometry != "periodic_shear")
+        throw bad(c_geom, "shear, riverbed or periodic_shear");
     }
     int& next = next_trial[{r.geometry, r.dim, r.L, r.sigma}];
     if (c_trial != kNone) {

@@ -293,7 +293,7 @@ nlohmann::json fss_entry(const std::string& geometry, int dim,
   hi.reference = ref;
   hi.hh = &hh;
   hi.hh_err = hh_err;
-  hi.bound_dim = geometry == "shear" ? dim : 0;
+  hi.bound_dim = geometry == "shear" || geometry == "periodic_shear" ? dim : 0;
   out["headline"] = headline_json(hi, ws);
 
   out["hh_quality"]["window"] = choice.headline ? "headline" : "all points";

@@ -93,15 +93,19 @@ CostModel::CostModel() {
   rb.shear[0.30] = {std::log(4820.0), 1.00};
   rb.shear[0.35] = {std::log(1165.0), 1.68};
   rb.shear[0.40] = {std::log(6430.0), 1.43};
-  dims_[{false, 2}] = d2;
-  dims_[{false, 3}] = d3;
-  dims_[{true, 2}] = rb;
+  dims_[{"shear", 2}] = d2;
+  dims_[{"shear", 3}] = d3;
+  dims_[{"riverbed", 2}] = rb;
+  // Wall-free shear until its own trials exist: the walled box's constants (the same kernels,
+  // the same grains; no boundary particles).
+  dims_[{"periodic_shear", 2}] = d2;
+  dims_[{"periodic_shear", 3}] = d3;
 }
 
 CostModel::CostModel(const std::vector<CostSample>& samples, double gamma_max, double dt_frac)
     : CostModel() {
   std::map<Kind, std::vector<const CostSample*>> by_kind;
-  for (const auto& s : samples) by_kind[{s.riverbed, s.dim}].push_back(&s);
+  for (const auto& s : samples) by_kind[{s.geometry, s.dim}].push_back(&s);
   for (const auto& [kind, ss] : by_kind) {
     PerDim d = dims_.count(kind) ? dims_[kind] : PerDim{};
     double cpu = 0.0, work = 0.0;  // seconds and particle-steps of the samples
@@ -173,8 +177,8 @@ std::string CostModel::describe(const Params& p) const {
   std::string s = fmt::format(
       "{}D{}: {:.3g} us per particle-step; preparation {:.3g} L^{:.2f} steps; "
       "shear steps",
-      p.dim, p.riverbed() ? " riverbed" : "", 1e6 * d.sec_per_particle_step, std::exp(d.prep.log_a),
-      d.prep.exponent);
+      p.dim, p.geometry == "shear" ? "" : " " + p.geometry, 1e6 * d.sec_per_particle_step,
+      std::exp(d.prep.log_a), d.prep.exponent);
   for (const auto& [sigma, law] : d.shear)
     s += fmt::format(" {}{:.3g} L^{:.2f}",
                      d.shear.size() > 1 ? fmt::format("[Sigma {:g}] ", sigma) : "",
@@ -217,7 +221,7 @@ std::vector<CostSample> store_cost_samples(const Store& store) {
     s.cpu_s = st.column_double(7);
     s.gamma_max = gamma_max;
     s.dt_frac = dt_frac;
-    s.riverbed = q.riverbed();
+    s.geometry = q.geometry;
     q.L = s.L;
     q.dim = s.dim;
     s.particles = q.n_particles();
@@ -252,7 +256,7 @@ std::vector<CostSample> load_cost_samples(const std::string& path) {
       if (p.contains(k)) io::set_param(q, k, p[k].get<double>(), path);
       else io::set_param(q, k, 1.0, path);  // stores made before the keys: touching lattices
     s.particles = q.n_particles();
-    s.riverbed = q.riverbed();
+    s.geometry = q.geometry;
     out.push_back(s);
   };
   // A dump (gzip or plain JSONL) or a campaign database.

@@ -26,8 +26,8 @@
 
 namespace ys::campaign {
 
-struct CostSample {  // one stored trial, as the model reads it
-  bool riverbed = false;
+struct CostSample {                // one stored trial, as the model reads it
+  std::string geometry = "shear";  // Params::geometry
   int dim = 2, L = 10;
   double sigma = 0.1, gamma = 0.0, gamma_max = 10.0;
   bool censored = false;
@@ -73,8 +73,8 @@ class CostModel {
     std::map<double, std::map<int, double>> shear_measured;
     long n = 0;
   };
-  using Kind = std::pair<bool, int>;  // (riverbed, dim)
-  static Kind kind(const Params& p) { return {p.riverbed(), p.dim}; }
+  using Kind = std::pair<std::string, int>;  // (geometry, dim)
+  static Kind kind(const Params& p) { return {p.geometry, p.dim}; }
   const PerDim& at(const Kind& k) const;
   double particles(const Params& p) const;
   std::map<Kind, PerDim> dims_;

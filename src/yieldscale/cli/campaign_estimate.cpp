@@ -72,7 +72,7 @@ int estimate_command(const std::vector<std::string>& args) {
   // The same trial read twice (the campaign's own store and a dump of it, or two overlapping
   // dumps) counts once: equal in every field is the same stored result.
   const auto fields = [](const campaign::CostSample& c) {
-    return std::tie(c.riverbed, c.dim, c.L, c.sigma, c.gamma, c.gamma_max, c.censored, c.particles,
+    return std::tie(c.geometry, c.dim, c.L, c.sigma, c.gamma, c.gamma_max, c.censored, c.particles,
                     c.prep_steps, c.shear_steps, c.cpu_s, c.dt_frac);
   };
   std::sort(samples.begin(), samples.end(),

@@ -81,6 +81,35 @@ class DampedVerlet {
     return disp2;
   }
 
+  // The same with the drag relative to the affine flow of the wall-free cell (periodic_shear):
+  // -B (v - u(y)), u(y) = V y / H (V the cell's velocity: tilt rate, height rate), so
+  //   v(t+dt/2) = u + (v(t) - u)(1 - dt B/2m) + (dt/2m) F(t).
+  // u is continuous across the Lees-Edwards boundary (u(H) - u(0) = V, the image's velocity),
+  // so the drag is the same for a grain and its image (docs/protocol.md "Wall-free simple shear").
+  double kick_drift_grains_affine(System<D>& sys, const Vec<D>* ref, const Vec<D>& V, double H,
+                                  int threads = 1) const {
+    Vec<D>* pos = sys.pos.data();
+    Vec<D>* vel = sys.vel.data();
+    const Vec<D>* frc = sys.force.data();
+    const double* ex = explicit_.data();
+    const double* kk = kick_.data();
+    const long n = static_cast<long>(sys.n_grains);
+    const double dt = dt_;
+    const Vec<D> grad = V * (1.0 / H);
+    double disp2 = 0.0;
+#pragma omp parallel for schedule(static) num_threads(threads) reduction(max \
+                                                                         : disp2) if (threads > 1)
+    for (long i = 0; i < n; ++i) {
+      const Vec<D> u = grad * pos[i][1];
+      const Vec<D> v = u + (vel[i] - u) * ex[i] + frc[i] * kk[i];
+      vel[i] = v;
+      pos[i] += v * dt;
+      const double d2 = norm2(pos[i] - ref[i]);
+      disp2 = d2 > disp2 ? d2 : disp2;
+    }
+    return disp2;
+  }
+
   // The plate's first half kick and drift; moves its particles rigidly. Returns their largest
   // squared displacement from ref.
   double kick_drift_plate(System<D>& sys, Plate<D>& plate, const Vec<D>* ref) const {
@@ -98,6 +127,13 @@ class DampedVerlet {
   // Second half kick of grain i with F(t+dt) = f; returns |f|^2 for the MS residual.
   double kick_grain(std::size_t i, Vec<D>& v, const Vec<D>& f) const {
     v = (v + f * kick_[i]) * implicit_[i];
+    return norm2(f);
+  }
+
+  // The second half kick relative to the affine flow u at the grain (see
+  // kick_drift_grains_affine): v = u + (v(t+dt/2) - u + (dt/2m) F) / (1 + dt B/2m).
+  double kick_grain_affine(std::size_t i, Vec<D>& v, const Vec<D>& f, const Vec<D>& u) const {
+    v = u + (v - u + f * kick_[i]) * implicit_[i];
     return norm2(f);
   }
 

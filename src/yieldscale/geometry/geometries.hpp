@@ -4,6 +4,7 @@
 #pragma once
 #include <fmt/format.h>
 
+#include "yieldscale/geometry/periodic_shear.hpp"
 #include "yieldscale/geometry/riverbed.hpp"
 #include "yieldscale/geometry/simple_shear.hpp"
 #include "yieldscale/io/key_table.hpp"
@@ -19,6 +20,10 @@ decltype(auto) visit_geometry(const Params& p, F&& f) {
           "'riverbed' in 2D)",
           p.dim));
     return f(Riverbed{});
+  }
+  if (p.periodic_shear()) {
+    if (p.dim == 2) return f(PeriodicShear<2>{});
+    return f(PeriodicShear<3>{});
   }
   if (p.dim == 2) return f(SimpleShear<2>{});
   return f(SimpleShear<3>{});

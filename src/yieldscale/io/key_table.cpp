@@ -96,9 +96,11 @@ KeySpec choice_key(std::string name, std::string Params::*m, std::vector<std::st
 std::vector<KeySpec> make_keys() {
   constexpr double inf = std::numeric_limits<double>::infinity();
   std::vector<KeySpec> k;
-  k.push_back(choice_key("geometry", &Params::geometry, {"shear", "riverbed"},
+  k.push_back(choice_key("geometry", &Params::geometry, {"shear", "riverbed", "periodic_shear"},
                          "system geometry: 'shear' = stress-controlled simple shear, 'riverbed' = "
-                         "2D bed under gravity and a fluid shear flow (N = 5L, half small)"));
+                         "2D bed under gravity and a fluid shear flow (N = 5L, half small), "
+                         "'periodic_shear' = wall-free simple shear (Lees-Edwards cell whose tilt "
+                         "and height the stress drives)"));
   k.push_back(int_key("dim", &Params::dim, 2, 3, "spatial dimension"));
   k.push_back(int_key("L", &Params::L, 2, 4096, "box edge in small diameters, N = L^dim grains"));
   k.push_back(real_key("sigma", &Params::sigma, 0.0, 10.0, false, false, "Sigma = tau/p"));
@@ -117,6 +119,10 @@ std::vector<KeySpec> make_keys() {
                        "number fraction of small grains [2/3]"));
   k.push_back(choice_key("drag_scaling", &Params::drag_scaling, {"uniform", "diameter", "mass"},
                          "B_i = B x (1 | D_i/D | m_i/m)"));
+  k.push_back(choice_key("grain_drag", &Params::grain_drag, {"affine", "lab"},
+                         "periodic_shear only: the grains' drag -B (v - u(y)) relative to the "
+                         "cell's affine flow u = V y/H ('affine'), or -B v ('lab'); the walled "
+                         "geometries' drag is -B v (their wall is at rest)"));
   k.push_back(choice_key("contact_law", &Params::contact_law, {"linear", "hertz"},
                          "'linear' = F = K (1 - r/D_ij); 'hertz' = F = K (1 - r/D_ij)^(3/2) "
                          "(contact/contact_law.hpp)"));
@@ -323,6 +329,16 @@ void validate(const Params& p, const std::string& where) {
         "{}: key 'fluid_origin' = {} must be below 'fluid_height' = {} (the fluid is at rest at "
         "y0 and moves at v0 at H; allowed: 0 <= fluid_origin < fluid_height)",
         where, fmt_num(p.fluid_origin), fmt_num(p.fluid_height)));
+  if (p.periodic_shear() && p.bottom_wall_effective() == "no_slip")
+    throw ConfigError(fmt::format(
+        "{}: key 'bottom_wall' = 'no_slip' needs a wall; geometry 'periodic_shear' has none "
+        "(allowed there: 'rough', which is unused)",
+        where));
+  if (p.periodic_shear() && !(2.0 * (p.contact_max() + p.skin) < p.L))
+    throw ConfigError(fmt::format(
+        "{}: key 'L' = {} is too small for geometry 'periodic_shear' (the Lees-Edwards images "
+        "need L > 2 (largest diameter + skin) = {:g})",
+        where, p.L, 2.0 * (p.contact_max() + p.skin)));
   if (p.riverbed() && p.sigma_step != 0.0)
     throw ConfigError(fmt::format(
         "{}: key 'sigma_step' = {} applies only to geometry = 'shear' (the riverbed's stress "

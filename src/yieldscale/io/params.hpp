@@ -47,8 +47,11 @@ struct Params {
                                // machine-dependent, so not reproducible)
   std::uint64_t seed = 1;      // campaign seed
   int trial = 0;               // trial index: with (seed, dim, L) fixes the packing
-  double skin = 0.15;          // Verlet skin, units D
-  double prep_phi = 0.25;      // packing fraction of the sparse random start
+  // periodic_shear: the grains' drag, relative to the cell's affine flow ("affine": -B (v - u(y)))
+  // or to the lab frame ("lab": -B v); docs/protocol.md "Wall-free simple shear".
+  std::string grain_drag = "affine";
+  double skin = 0.15;      // Verlet skin, units D
+  double prep_phi = 0.25;  // packing fraction of the sparse random start
 
   // Derived quantities (p = 1, D = 1, m = 1).
   double K() const { return kappa; }
@@ -61,6 +64,8 @@ struct Params {
   double t_c() const { return std::numbers::pi * std::sqrt(0.5 / K()); }
   double dt() const { return dt_frac * t_c(); }
   bool riverbed() const { return geometry == "riverbed"; }
+  // Wall-free simple shear (geometry/periodic_shear.hpp): no wall, no plate particles.
+  bool periodic_shear() const { return geometry == "periodic_shear"; }
   // Riverbed (docs/protocol.md "Riverbed geometry"): g' = 1, fluid velocity v0 = Sigma'/Gamma' at y = H.
   // H = fluid_height (5 D by default). Only Sigma'/H enters the equations of motion, so a bed
   // run at (Sigma', H) is the bed at (Sigma' 5/H, 5): H relabels the Sigma' axis.
@@ -96,6 +101,7 @@ struct Params {
   // of L small disks, no plate).
   long n_particles() const {
     if (riverbed()) return n_grains() + L;
+    if (periodic_shear()) return n_grains();
     const long nw = lattice_count(wall_spacing_effective()),
                np = lattice_count(plate_spacing_effective());
     return n_grains() + (dim == 2 ? nw + np : nw * nw + np * np);

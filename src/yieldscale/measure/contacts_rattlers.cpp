@@ -62,6 +62,7 @@ ContactSet<D> find_contacts(const System<D>& sys, const contact::ContactLaw& law
   // Engine geometry: the cell list with explicit image shifts on wrapped positions.
   System<D> w;
   w.box = sys.box;
+  if (w.box.sheared) w.box.fold_tilt();
   w.pos = sys.pos;
   for (auto& x : w.pos) w.box.wrap(x);
   w.kind = sys.kind;

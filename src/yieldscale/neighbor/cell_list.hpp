@@ -28,6 +28,8 @@ class CellList {
   // Calls visit(cell, image code) for the 3^D cells around particle position p.
   template <class Visit>
   void for_stencil(const Box<D>& box, const Vec<D>& p, Visit&& visit) const;
+  template <class Visit>
+  void for_stencil_sheared(const Box<D>& box, const Vec<D>& p, Visit&& visit) const;
 
   std::array<int, D> nc_{};
   std::array<double, D> inv_w_{};

@@ -36,6 +36,14 @@ struct NeighborList {
   std::size_t n_pairs() const { return j.size(); }
 
   void set_shifts(const Box<D>& box) {
+    if (box.sheared) {  // Lees-Edwards: the y images carry the tilt (core/box.hpp)
+      for (int c = 0; c < n_codes; ++c) {
+        int o[D], rest = c;
+        for (int a = 0; a < D; ++a, rest /= 3) o[a] = rest % 3 - 1;
+        shift[c] = box.image_shift(o);
+      }
+      return;
+    }
     for (int c = 0; c < n_codes; ++c) {
       Vec<D> s{};
       int rest = c;
@@ -44,8 +52,12 @@ struct NeighborList {
       shift[c] = s;
     }
   }
-  // Whether code c is an image the box has (a y offset only in a bulk box).
-  static bool valid_code(const Box<D>& box, int c) { return box.bulk || (c / 3) % 3 == 1; }
+  // Whether code c is an image the box has (a y offset only in a bulk or sheared box).
+  static bool valid_code(const Box<D>& box, int c) {
+    return box.bulk || box.sheared || (c / 3) % 3 == 1;
+  }
+  // The y offset (-1, 0, 1) of image code c.
+  static constexpr int y_offset(int c) { return (c / 3) % 3 - 1; }
   // Image code of per-axis offsets o[a] in {-1, 0, 1}.
   static constexpr int code_of(const int (&o)[D]) {
     int c = 0;

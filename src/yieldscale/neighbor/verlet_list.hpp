@@ -51,6 +51,10 @@ class VerletList {
     return true;
   }
 
+  // The image shifts of the current box (a sheared box's tilt and height move between builds;
+  // the listed pairs and their image codes stay).
+  void set_shifts(const Box<D>& box) { list_.set_shifts(box); }
+
   const NeighborList<D>& list() const { return list_; }
   const Vec<D>* reference() const { return ref_.data(); }  // positions at the last build
   long n_builds() const { return n_builds_; }

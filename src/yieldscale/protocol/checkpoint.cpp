@@ -9,11 +9,11 @@ namespace {
 
 // Layout (native byte order, like campaign/packing_blob.cpp): "YSCK", u32 format 1, i32 dim,
 // u64 n_particles, u64 stage length + bytes, u64 version length + bytes, i64 steps, i64 n_builds,
-// f64 time, mean_dx, plate_x[3], plate_v[3], i64 builds0, f64 h0, inertial_sum, max_inertial,
+// f64 time, mean_dx, plate_x[3], plate_v[3], plate_ref[3], i64 builds0, f64 h0, inertial_sum, max_inertial,
 // wall_before, f64 pos[n dim], ref[n dim], vel[n dim].
 static_assert(std::endian::native == std::endian::little, "checkpoint blobs assume little-endian");
 constexpr char kMagic[4] = {'Y', 'S', 'C', 'K'};
-constexpr std::uint32_t kFormat = 1;
+constexpr std::uint32_t kFormat = 2;  // 2: plate_ref (the wall-free cell at the last build)
 
 template <class T>
 void put(std::vector<std::uint8_t>& out, const T& v) {
@@ -74,6 +74,7 @@ std::vector<std::uint8_t> encode_checkpoint(const Checkpoint& c) {
   put(out, c.mean_dx);
   for (double x : c.plate_x) put(out, x);
   for (double x : c.plate_v) put(out, x);
+  for (double x : c.plate_ref) put(out, x);
   put(out, static_cast<std::int64_t>(c.book.builds0));
   put(out, c.book.h0);
   put(out, c.book.inertial_sum);
@@ -107,6 +108,7 @@ Checkpoint decode_checkpoint(const std::vector<std::uint8_t>& bytes) {
   c.mean_dx = r.get<double>();
   for (double& x : c.plate_x) x = r.get<double>();
   for (double& x : c.plate_v) x = r.get<double>();
+  for (double& x : c.plate_ref) x = r.get<double>();
   c.book.builds0 = static_cast<long>(r.get<std::int64_t>());
   c.book.h0 = r.get<double>();
   c.book.inertial_sum = r.get<double>();

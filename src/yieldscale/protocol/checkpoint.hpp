@@ -3,7 +3,8 @@
 //   - the integrator's state: every particle's position and velocity (grains in their current,
 //     spatially sorted order), the plate's unwrapped position and velocity, time, step count,
 //     the riverbed's accumulated mean displacement;
-//   - the neighbour state: every particle's position at the last neighbour build (the list is
+//   - the neighbour state: every particle's position at the last neighbour build, and the
+//     wall-free cell's tilt and height then (periodic_shear; the list is
 //     rebuilt from those on restore, which gives the very list in use: the grain sort of sorted
 //     positions is the identity), and the build count;
 //   - run_to_ms's bookkeeping (StageBook): builds and plate height at the stage start, the
@@ -33,6 +34,7 @@ struct Checkpoint {
   int dim = 2;
   std::vector<double> pos, ref, vel;  // every particle, dim values each
   std::array<double, 3> plate_x{}, plate_v{};
+  std::array<double, 3> plate_ref{};  // the wall-free cell (tilt, height) at the last build
   double time = 0.0;
   double mean_dx = 0.0;
   long steps = 0;

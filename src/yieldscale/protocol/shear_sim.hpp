@@ -18,6 +18,12 @@
 // (and z) are set to zero, i.e. the wall supplies whatever tangential force holds it (infinite
 // wall friction); the normal (y) balance is unchanged and is all that such a grain contributes to
 // the MS residual.
+// Wall-free simple shear (geometry periodic_shear, a Lees-Edwards box: core/box.hpp): the plate
+// is the cell. Its x (and z) is the unwrapped tilt, its y the height H; it has no particles. Its
+// contact force is the sum, over the pairs that cross the y boundary, of o_y times the force on
+// the image partner (-dU/d(tilt, H): the force the grains exert on the image one period up), so
+// it integrates exactly like a plate; after its drift the box's tilt, height and the list's image
+// shifts follow, and the Verlet check adds half the change of the image shift since the build.
 // The contact law is the one contact_law names (contact/contact_law.hpp), chosen at
 // construction; each step resolves it once (std::visit around the force passes), so every law
 // runs its own inlined instantiation of the kernel.
@@ -49,6 +55,7 @@ class ShearSim {
         body_(body),
         law_(contact::make_law(p.contact_law, p.K())),
         no_slip_(p.no_slip_bottom()),
+        affine_drag_(sys_.box.sheared && plate_ && p.grain_drag == "affine"),
         verlet_(p.contact_max(), p.skin, neighbor::ListLayout::engine),
         integrator_(sys_, plate_, p.dt()) {
     rebuild();
@@ -60,8 +67,11 @@ class ShearSim {
 
   void step() {
     const Vec<D>* ref = verlet_.reference();
-    double disp2 = integrator_.kick_drift_grains(sys_, ref, threads_);
+    double disp2 = affine_drag_ ? integrator_.kick_drift_grains_affine(sys_, ref, plate_->v,
+                                                                       sys_.box.H, threads_)
+                                : integrator_.kick_drift_grains(sys_, ref, threads_);
     if (plate_) disp2 = std::max(disp2, integrator_.kick_drift_plate(sys_, *plate_, ref));
+    if (cell()) disp2 = follow_cell(disp2);
     if (body_.enabled) {
       // Mean x displacement of the grains: x moved by dt v(t+dt/2) this step. A sum over all
       // grains, so invariant under the spatial sort and the wrapping at rebuilds.
@@ -103,7 +113,7 @@ class ShearSim {
   // criterion does not change with the plate's particle spacing.
   double grain_residual() const { return std::sqrt(grain_fmax2_); }
   double plate_residual() const {
-    if (!plate_ || sys_.n_plate() == 0) return 0.0;  // riverbed: no plate
+    if (!plate_ || (sys_.n_plate() == 0 && !cell())) return 0.0;  // riverbed: no plate
     return norm(plate_->net_force()) / plate_->area;
   }
   // Mean unwrapped x displacement of the grains since construction (only with a body force).
@@ -116,6 +126,11 @@ class ShearSim {
   // The rigid plate, if the geometry has one.
   std::optional<dynamics::Plate<D>>& plate() { return plate_; }
   const std::optional<dynamics::Plate<D>>& plate() const { return plate_; }
+  // Whether the plate is the wall-free cell (periodic_shear).
+  bool cell() const { return sys_.box.sheared && plate_.has_value(); }
+  // Kinetic energy the Lees-Edwards velocity remaps added, and how many there were (tests).
+  double remap_work() const { return remap_work_; }
+  long n_remaps() const { return n_remaps_; }
   const contact::ContactLaw& law() const { return law_; }
   const neighbor::VerletList<D>& verlet() const { return verlet_; }
   double time() const { return time_; }
@@ -141,6 +156,7 @@ class ShearSim {
     for (int a = 0; a < D; ++a) {
       c.plate_x[a] = plate_ ? plate_->x[a] : 0.0;
       c.plate_v[a] = plate_ ? plate_->v[a] : 0.0;
+      c.plate_ref[a] = cell_ref_[a];
     }
     c.time = time_;
     c.mean_dx = mean_dx_;
@@ -163,6 +179,8 @@ class ShearSim {
         sys_.pos[i][a] = c.ref[i * D + a];
         sys_.vel[i][a] = 0.0;
       }
+    if (cell())  // the cell as it was at the last build
+      for (int a = 0; a < D; ++a) plate_->x[a] = c.plate_ref[a];
     rebuild();
     verlet_.set_n_builds(c.n_builds);
     for (std::size_t i = 0; i < n; ++i)
@@ -178,13 +196,73 @@ class ShearSim {
     time_ = c.time;
     mean_dx_ = c.mean_dx;
     steps_ = c.steps;
+    if (cell()) follow_cell(0.0);
     forces<false>();
   }
 
  private:
   void rebuild() {
+    if (cell()) remap_crossing_grains();
+    if (cell()) {  // fold the tilt, remember the cell as built
+      cell_ref_ = plate_->x;
+      const double L = sys_.box.L;
+      fold_x_ = L * std::nearbyint(plate_->x[0] / L);
+      if constexpr (D == 3) fold_z_ = L * std::nearbyint(plate_->x[2] / L);
+      set_box_from_cell();
+    }
     verlet_.rebuild(sys_);
+    if (cell()) list_crossing_pairs();
     prepare_kernel();
+  }
+
+  // Lees-Edwards: a grain that left through the top (bottom) comes back as its image one period
+  // down (up), at x - tilt and with velocity v - V (v + V), V the cell's velocity, so the
+  // image trajectory stays continuous; Box::wrap in the rebuild then moves the position. The
+  // kinetic energy this changes is summed (remap_work(), for the energy test).
+  void remap_crossing_grains() {
+    const double H = sys_.box.H;
+    for (std::size_t i = 0; i < sys_.n_grains; ++i) {
+      const double n = std::floor(sys_.pos[i][1] / H);
+      if (n == 0.0) continue;
+      const Vec<D> v0 = sys_.vel[i];
+      sys_.vel[i] -= plate_->v * n;
+      remap_work_ += 0.5 * sys_.mass[i] * (norm2(sys_.vel[i]) - norm2(v0));
+      ++n_remaps_;
+    }
+  }
+
+  // The box's tilt and height from the cell's (unwrapped tilt less the fold of the last build).
+  void set_box_from_cell() {
+    sys_.box.tilt_x = plate_->x[0] - fold_x_;
+    sys_.box.H = plate_->x[1];
+    if constexpr (D == 3) sys_.box.tilt_z = plate_->x[2] - fold_z_;
+  }
+  // After the cell's drift: box and image shifts follow; returns the squared displacement the
+  // Verlet check reads, (max grain displacement + |image shift change| / 2)^2, so no crossing
+  // pair closer than its contact distance is missed (relative motion <= 2 d + |ds| <= skin).
+  double follow_cell(double disp2) {
+    set_box_from_cell();
+    verlet_.set_shifts(sys_.box);
+    const double ds = norm(plate_->x - cell_ref_);
+    const double d = std::sqrt(disp2) + 0.5 * ds;
+    return d * d;
+  }
+  // The pairs of the list across the y boundary, with their y offset (the cell's force).
+  void list_crossing_pairs() {
+    const auto& nl = verlet_.list();
+    crossing_.clear();
+    for (std::size_t k = 0; k < nl.n_pairs(); ++k) {
+      const int oy = neighbor::NeighborList<D>::y_offset(nl.image[k]);
+      if (oy != 0) crossing_.push_back({static_cast<std::uint32_t>(k), oy});
+    }
+  }
+  // The cell's contact force: sum over crossing pairs of o_y times the force on the partner's
+  // image (pass A stores the force on j, in pair order: the same sum for any thread count).
+  Vec<D> cell_contact_force() const {
+    const Vec<D>* fv = kernel_.pair_force();
+    Vec<D> f{};
+    for (const auto& c : crossing_) f += fv[c.k] * static_cast<double>(c.oy);
+    return f;
   }
   // The kernel's per-pair data for the current list (after a rebuild, or a new thread count or
   // pass-A path).
@@ -197,9 +275,14 @@ class ShearSim {
   // per particle, either split over threads without changing any addition.
   template <bool Kick>
   void forces() {
-    std::visit([this](const auto& law) { forces<Kick>(law); }, law_);
+    std::visit(
+        [this](const auto& law) {
+          if (affine_drag_) forces<Kick, true>(law);  // the wall-free cell's affine drag
+          else forces<Kick, false>(law);
+        },
+        law_);
   }
-  template <bool Kick, class Law>
+  template <bool Kick, bool Affine, class Law>
   void forces(const Law& law) {
     const auto& nl = verlet_.list();
     const Vec<D>* pos = sys_.pos.data();
@@ -214,6 +297,7 @@ class ShearSim {
     const long n = static_cast<long>(sys_.size());
     double fmax2 = 0.0, min_ratio = 1.0;
     const bool no_slip = no_slip_;
+    const Vec<D> grad = Affine ? plate_->v * (1.0 / sys_.box.H) : Vec<D>{};
     // Pass B's end for particle i, whose contact forces sum to fc: the physics of one grain, in
     // order, fused into the sum so F is not read back from memory (docs/performance.md, which
     // also says why the lambda captures by value). Returns |F_i|^2 for the MS residual.
@@ -225,7 +309,10 @@ class ShearSim {
       Vec<D> f = body.enabled ? fc + body.at<D>(mass[i], drag[i], pos[i]) : fc;  // 1. body force
       if (no_slip) hold_if_on_wall(i, vel[i], f);  // 2. the bottom wall's boundary condition
       frc[i] = f;                                  // 3. F(t + dt)
-      // 4. the second half kick (not in the first force pass of a stage); 5. the MS residual.
+      // 4. the second half kick (not in the first force pass of a stage; the wall-free cell's
+      // affine drag relative to u(y) = V y / H); 5. the MS residual.
+      if constexpr (Kick && Affine)
+        return integrator_.kick_grain_affine(i, vel[i], f, grad * pos[i][1]);
       return Kick ? integrator_.kick_grain(i, vel[i], f) : norm2(f);
     };
     if (threads_ <= 1) {  // the default path (campaign threads): no OpenMP region
@@ -258,7 +345,8 @@ class ShearSim {
     grain_fmax2_ = fmax2;
     min_gap_ratio_ = min_ratio;
     if (plate_) {
-      plate_->gather_contact_force(sys_);
+      if (cell()) plate_->f_contact = cell_contact_force();
+      else plate_->gather_contact_force(sys_);
       if constexpr (Kick) integrator_.kick_plate(*plate_);
     }
   }
@@ -284,6 +372,7 @@ class ShearSim {
   dynamics::BodyForce body_;
   contact::ContactLaw law_;
   bool no_slip_ = false;
+  bool affine_drag_ = false;  // periodic_shear with grain_drag = "affine": -B (v - u(y))
   neighbor::VerletList<D> verlet_;
   dynamics::DampedVerlet<D> integrator_;
   contact::PairKernel<D> kernel_;
@@ -293,6 +382,17 @@ class ShearSim {
   double time_ = 0.0;
   double mean_dx_ = 0.0;
   long steps_ = 0;
+  // The wall-free cell (cell()): its state at the last build, the fold of its tilt then, the
+  // pairs across the y boundary.
+  struct Crossing {
+    std::uint32_t k;
+    int oy;
+  };
+  Vec<D> cell_ref_{};
+  double remap_work_ = 0.0;
+  long n_remaps_ = 0;
+  double fold_x_ = 0.0, fold_z_ = 0.0;
+  std::vector<Crossing> crossing_;
 };
 
 }  // namespace ys::protocol

@@ -119,9 +119,9 @@ StageResult run_to_ms(ShearSim<D>& sim, const StageLimits& lim,
           Outcome::censored,
           fmt::format("max_wall_s = {:g} reached (wall clock: not reproducible)", lim.max_wall_s));
     sim.step();
-    // Inertial number from the plate: gamma_dot = v_x / h, I = gamma_dot sqrt(m/p), m = p = 1
-    // (0 without a plate: riverbed).
-    const double inertial = !sim.plate() || sim.system().n_plate() == 0
+    // Inertial number from the plate (or the wall-free cell's tilt rate): gamma_dot = v_x / h,
+    // I = gamma_dot sqrt(m/p), m = p = 1 (0 without a plate: riverbed).
+    const double inertial = !sim.plate() || (sim.system().n_plate() == 0 && !sim.cell())
                                 ? 0.0
                                 : std::abs(sim.plate()->v[0]) / (0.5 * (h0 + sim.plate()->x[1]));
     book.inertial_sum += inertial;

@@ -69,19 +69,29 @@ std::string render(const System<D>& sys, const dynamics::Plate<D>* plate, const 
   for (std::size_t i = 0; i < sys.n_grains; ++i)
     dmin = i == 0 ? sys.diameter[i] : std::min(dmin, sys.diameter[i]);
   std::string out = fmt::format("{}\n", sys.size());
+  std::string lattice = fmt::format("Lattice=\"{} 0 0 0 {} 0 0 0 {}\" Origin=\"0 {} {}\"", real(L),
+                                    real(Ly), real(Lz), real(ylo), D == 3 ? "0" : "-0.5");
+  const char* pbc = "T F T";
+  Box<D> box = sys.box;
+  if (box.sheared) {  // periodic_shear: the cell itself, its y edge tilted (tilt_x, H, tilt_z)
+    box.fold_tilt();
+    lattice = fmt::format("Lattice=\"{} 0 0 {} {} {} 0 0 {}\" Origin=\"0 0 {}\"", real(L),
+                          real(box.tilt_x), real(box.H), real(D == 3 ? box.tilt_z : 0.0), real(Lz),
+                          D == 3 ? "0" : "-0.5");
+    pbc = D == 3 ? "T T T" : "T T F";
+  }
   out += fmt::format(
-      "Lattice=\"{} 0 0 0 {} 0 0 0 {}\" Origin=\"0 {} {}\" Properties={} pbc=\"T F T\" dim={} "
+      "{} Properties={} pbc=\"{}\" dim={} "
       "L={} step={} time={} strain={} plate_x={} plate_y={} plate_z={} plate_vx={} plate_vy={} "
       "plate_vz={} outcome={} n_grains={}",
-      real(L), real(Ly), real(Lz), real(ylo), D == 3 ? "0" : "-0.5", kProperties, D, real(L),
-      at.step, real(at.time), real(at.strain), real(px[0]), real(px[1]),
-      real(D == 3 ? px[D - 1] : 0.0), real(pv[0]), real(pv[1]), real(D == 3 ? pv[D - 1] : 0.0),
-      outcome, sys.n_grains);
+      lattice, kProperties, pbc, D, real(L), at.step, real(at.time), real(at.strain), real(px[0]),
+      real(px[1]), real(D == 3 ? px[D - 1] : 0.0), real(pv[0]), real(pv[1]),
+      real(D == 3 ? pv[D - 1] : 0.0), outcome, sys.n_grains);
   out += params_fields(p);
   out += '\n';
   for (std::size_t i = 0; i < sys.size(); ++i) {
     Vec<D> x = sys.pos[i];
-    sys.box.wrap(x);
+    box.wrap(x);
     const Kind k = sys.kind[i];
     const bool large = k == Kind::grain && sys.diameter[i] > dmin;
     // Stand-in chemical symbols (ASE and OVITO type particles by element): S small grain,

@@ -28,12 +28,26 @@ void write_lammps_data(const std::string& path, const System<D>& sys,
       "LAMMPS data file (yieldscale snapshot, dim {}, L {}, plate_x {}, plate_y {}; atom_style "
       "sphere; density = m / (pi d^3 / 6) in 2D too)\n\n{} atoms\n4 atom types\n\n",
       D, real(L), real(plate ? plate->x[0] : 0.0), real(plate ? plate->x[1] : 0.0), sys.size());
+  Box<D> box = sys.box;
+  if (box.sheared) {  // periodic_shear: a triclinic box, the y edge tilted by (xy, 0, yz)
+    box.fold_tilt();
+    ylo = 0.0;
+    yhi = box.H;
+  }
   out += fmt::format("0 {} xlo xhi\n{} {} ylo yhi\n", real(L), real(ylo), real(yhi));
   out += D == 3 ? fmt::format("0 {} zlo zhi\n", real(L)) : std::string("-0.5 0.5 zlo zhi\n");
+  if (box.sheared) {
+    if (box.tilt_z != 0.0)
+      throw ConfigError(fmt::format(
+          "LAMMPS data '{}': the cell's y edge has a z tilt ({}), which a LAMMPS triclinic box "
+          "cannot hold (its b vector lies in the xy plane)",
+          path, real(box.tilt_z)));
+    out += fmt::format("{} 0 0 xy xz yz\n", real(box.tilt_x));
+  }
   out += "\nAtoms # sphere\n\n";
   for (std::size_t i = 0; i < sys.size(); ++i) {
     Vec<D> x = sys.pos[i];
-    sys.box.wrap(x);
+    box.wrap(x);
     const double d = sys.diameter[i];
     const int type = sys.kind[i] == Kind::wall    ? 3
                      : sys.kind[i] == Kind::plate ? 4

@@ -36,6 +36,7 @@
 #include "yieldscale/contact/spring_law_batch.hpp"
 #include "yieldscale/measure/microstructure.hpp"
 #include "yieldscale/protocol/shear_sim.hpp"
+#include "yieldscale/protocol/trial.hpp"
 #include "yieldscale/snapshot/lammps_data.hpp"
 
 namespace ys {
@@ -125,7 +126,9 @@ LmpResult run_lammps(const System<D>& sys, const dynamics::Plate<D>& plate, doub
   fs::create_directories(dir);
   io::write_lammps_data<D>((dir / "pk.data").string(), sys, plate);
   std::ofstream in(dir / "in.check");
-  in << "units lj\ndimension " << D << "\nboundary p f p\natom_style sphere\n"
+  // A wall-free cell (periodic_shear) is a triclinic box periodic in y too, its y edge tilted.
+  in << "units lj\ndimension " << D << "\nboundary p " << (sys.box.sheared ? "p" : "f")
+     << " p\natom_style sphere\n"
      << "atom_modify map array\ncomm_modify vel yes\n"
      << "read_data " << (dir / "pk.data").string() << "\n"
      << type_diameters_input(sys, K, table, dir)
@@ -398,6 +401,43 @@ void trajectory(int L) {
   EXPECT_LT(err, kTrajTol * moved);
   EXPECT_LT(perr, kTrajTol * pmoved);
 }
+
+// The wall-free cell (periodic_shear): its MS packing under Sigma = 0.1, and the same packing
+// sheared affinely by 0.3 (x += 0.3 y, tilt += 0.3 H: large forces and a tilt far from 0, so
+// the contacts across the tilted y boundary carry the Lees-Edwards shift), forces, pair forces
+// and virial against LAMMPS's triclinic box (change of the cell: the data file's xy tilt).
+template <int D>
+void crosscheck_periodic(int L) {
+  if (!have_lmp()) GTEST_SKIP() << "lmp (LAMMPS) is not on PATH";
+  Params p = testing_ms::small_params(D, L);
+  p.geometry = "periodic_shear";
+  p.f_tol = 1e-6;
+  p.sigma = 0.1;
+  const protocol::Packing k = protocol::prepare(p);
+  ASSERT_EQ(k.prep.outcome, protocol::Outcome::ms);
+  const protocol::TrialResult r = protocol::shear(p, k);
+  ASSERT_EQ(r.outcome, protocol::Outcome::ms);
+  geometry::Built<D> b = protocol::build_packing<D>(p, k, p.sigma);
+  ASSERT_TRUE(b.system.box.sheared);
+  if constexpr (D == 3) {
+    // A LAMMPS triclinic box keeps its b vector in the xy plane: the cell's z tilt is sheared
+    // away affinely (z -= (Z/H) y), a configuration as good as any for comparing forces (the z
+    // tilt's code path is the x tilt's; the cell-list test covers both).
+    const double g = b.plate->x[2] / b.plate->x[1];
+    for (auto& x : b.system.pos) x[2] -= g * x[1];
+    b.plate->x[2] = 0.0;
+    b.system.box.tilt_z = 0.0;
+  }
+  compare<D>(p, b.system, *b.plate, false, fmt::format("periodic{}d_L{}_ms", D, L), 1e-10);
+  System<D> s = b.system;
+  dynamics::Plate<D> cell = *b.plate;
+  for (auto& x : s.pos) x[0] += 0.3 * x[1];
+  cell.x[0] += 0.3 * cell.x[1];
+  compare<D>(p, s, cell, false, fmt::format("periodic{}d_L{}_sheared", D, L), 1e-10);
+}
+
+TEST(Lammps, PeriodicShear2D) { crosscheck_periodic<2>(8); }
+TEST(Lammps, PeriodicShear3D) { crosscheck_periodic<3>(5); }
 
 TEST(Lammps, Granular2D) { crosscheck<2>(6, false, 1e-10); }
 TEST(Lammps, Granular3D) { crosscheck<3>(4, false, 1e-10); }

@@ -14,9 +14,19 @@ declare -A STUDY=(
   [repro-3d]="repro-3d"
   [repro-3d-L10]="repro-3d repro-3d-L10"
   [repro-3d-L12]="repro-3d repro-3d-L10 repro-3d-L12"
+  [repro-2d-dt01]="repro-2d-dt01"
+  [repro-2d-dt01-L28]="repro-2d-dt01 repro-2d-L28"
+  [repro-3d-dt01]="repro-3d-dt01"
+  [repro-3d-dt01-L12]="repro-3d-dt01 repro-3d-L10 repro-3d-L12"
+  [periodic-2d]="periodic-2d"
+  [periodic-3d]="periodic-3d periodic-3d-L8"
 )
+# The studies whose stores mix dt_frac 0.05 and 0.1 (the first reproduction; issue #34 reran
+# their small sizes at 0.1 in the *-dt01 studies, which are one protocol each).
+declare -A MIXED=([repro-2d-L28]=1 [repro-3d-L10]=1 [repro-3d-L12]=1)
 names=("$@")
-[ ${#names[@]} -eq 0 ] && names=(repro-2d repro-2d-L28 repro-3d repro-3d-L10 repro-3d-L12)
+[ ${#names[@]} -eq 0 ] && names=(repro-2d repro-2d-L28 repro-3d repro-3d-L10 repro-3d-L12 repro-2d-dt01
+  repro-2d-dt01-L28 repro-3d-dt01 repro-3d-dt01-L12 periodic-2d periodic-3d)
 for name in "${names[@]}"; do
   dbs=()
   for s in ${STUDY[$name]}; do
@@ -25,9 +35,9 @@ for name in "${names[@]}"; do
     dbs+=("$db")
   done
   tmp=$(mktemp -d)
-  # The committed studies mix dt_frac 0.05 and 0.1 between stores (issue #34 reruns the small
-  # sizes at 0.1): analysed as one study only when asked, and recorded (mixed_keys).
-  mixed=(); [ ${#dbs[@]} -gt 1 ] && mixed=(--allow-mixed dt_frac)
+  # Stores that differ in dt_frac are analysed as one study only when asked, and recorded
+  # (mixed_keys).
+  mixed=(); [ -n "${MIXED[$name]:-}" ] && mixed=(--allow-mixed dt_frac)
   $ys report "${dbs[@]}" -o "$tmp/report" "${mixed[@]}" 2>"$tmp/stderr" || { cat "$tmp/stderr"; exit 1; }
   grep "headline" "$tmp/stderr" | sed "s|^|$name: |"
   cp "$tmp/report/analysis/analysis.json" "results/$name/analysis.json"

@@ -29,7 +29,7 @@ a, b = (open(f).read().splitlines() for f in sys.argv[1:3])
 # Keys that one build has and the other lacks (a parameter added later, at its default: the
 # trial JSON lists every key) are dropped from params, and named.
 NEW_KEY_DEFAULTS = {"contact_law": "linear", "sigma_step": 0.0, "fluid_origin": 0.0,
-                    "grain_drag": "affine"}
+                    "grain_drag": "lab"}
 dropped = set()
 def norm(line, other):
     j = json.loads(line)

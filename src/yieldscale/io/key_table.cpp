@@ -119,10 +119,10 @@ std::vector<KeySpec> make_keys() {
                        "number fraction of small grains [2/3]"));
   k.push_back(choice_key("drag_scaling", &Params::drag_scaling, {"uniform", "diameter", "mass"},
                          "B_i = B x (1 | D_i/D | m_i/m)"));
-  k.push_back(choice_key("grain_drag", &Params::grain_drag, {"affine", "lab"},
-                         "periodic_shear only: the grains' drag -B (v - u(y)) relative to the "
-                         "cell's affine flow u = V y/H ('affine'), or -B v ('lab'); the walled "
-                         "geometries' drag is -B v (their wall is at rest)"));
+  k.push_back(choice_key("grain_drag", &Params::grain_drag, {"lab", "affine"},
+                         "periodic_shear only: the grains' drag -B v ('lab', the walled "
+                         "geometries' drag: their wall is at rest), or -B (v - u(y)) relative to "
+                         "the cell's affine flow u = V y/H ('affine')"));
   k.push_back(choice_key("contact_law", &Params::contact_law, {"linear", "hertz"},
                          "'linear' = F = K (1 - r/D_ij); 'hertz' = F = K (1 - r/D_ij)^(3/2) "
                          "(contact/contact_law.hpp)"));

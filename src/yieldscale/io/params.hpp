@@ -47,9 +47,10 @@ struct Params {
                                // machine-dependent, so not reproducible)
   std::uint64_t seed = 1;      // campaign seed
   int trial = 0;               // trial index: with (seed, dim, L) fixes the packing
-  // periodic_shear: the grains' drag, relative to the cell's affine flow ("affine": -B (v - u(y)))
-  // or to the lab frame ("lab": -B v); docs/protocol.md "Wall-free simple shear".
-  std::string grain_drag = "affine";
+  // periodic_shear: the grains' drag, relative to the lab frame ("lab": -B v, the walled
+  // geometries' drag) or to the cell's affine flow ("affine": -B (v - u(y)));
+  // docs/protocol.md "Wall-free simple shear".
+  std::string grain_drag = "lab";
   double skin = 0.15;      // Verlet skin, units D
   double prep_phi = 0.25;  // packing fraction of the sparse random start
 

@@ -51,7 +51,11 @@ class Group:
 
     @property
     def title(self):
-        return "2D riverbed" if self.riverbed else f"{self.dim}D simple shear"
+        if self.riverbed:
+            return "2D riverbed"
+        if self.geometry == "periodic_shear":
+            return f"{self.dim}D wall-free simple shear"
+        return f"{self.dim}D simple shear"
 
     # --- symbols (mathtext, without the surrounding $) ---
     @property

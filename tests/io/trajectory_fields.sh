@@ -76,5 +76,25 @@ n=$((n+1))
 err=$("$ys" trial --allow-non-ms --quiet 2>&1 >/dev/null); rc=$?
 [ $rc -eq 2 ] && [[ "$err" == *"'--allow-non-ms' needs '--from-snapshot FILE'"* ]] &&
   ok "--allow-non-ms alone: $err" || fail "--allow-non-ms alone: rc=$rc $err"
+# A wall-free packing's snapshot (a tilted periodic cell) starts a trial of its own geometry,
+# bitwise the trial that wrote it; another geometry is refused.
+n=$((n+1))
+mkdir -p "$tmp/p"
+"$ys" trial --geometry periodic_shear --dim 2 --L 8 --sigma 0.1 --snapshot-dir "$tmp/p" --quiet \
+  --output "$tmp/p1.json" &&
+  "$ys" trial --from-snapshot "$tmp"/p/*_initial.extxyz --sigma 0.1 --quiet --output "$tmp/p2.json"
+rc=$?
+if [ $rc -eq 0 ] && /usr/bin/python3 -c '
+import json, sys
+a, b = (json.load(open(f)) for f in sys.argv[1:3])
+assert b["params"]["geometry"] == "periodic_shear", b["params"]["geometry"]
+assert a["gamma_ms"] == b["gamma_ms"], (a["gamma_ms"], b["gamma_ms"])
+' "$tmp/p1.json" "$tmp/p2.json"; then ok "a periodic_shear snapshot restarts its trial bitwise"
+else fail "periodic_shear --from-snapshot: rc=$rc"; fi
+n=$((n+1))
+err=$("$ys" trial --from-snapshot "$tmp"/p/*_initial.extxyz --geometry shear --quiet 2>&1 >/dev/null)
+rc=$?
+[ $rc -eq 2 ] && [[ "$err" == *"cannot be sheared as geometry 'shear'"* ]] &&
+  ok "another geometry refused: $err" || fail "geometry mismatch: rc=$rc $err"
 echo "$(( n - fails )) passed, $fails failed"
 [ $fails -eq 0 ]

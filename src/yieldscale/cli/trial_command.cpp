@@ -62,13 +62,21 @@ int trial_command(const std::vector<std::string>& args) {
     throw io::ConfigError("command line: '--snapshot-every' needs '--snapshot-dir DIR'");
   if (allow_non_ms && from_snapshot.empty())
     throw io::ConfigError("command line: '--allow-non-ms' needs '--from-snapshot FILE'");
-  // A snapshot fixes dim and L unless the configuration sets them (then they must agree).
+  // A snapshot fixes dim, L and the geometry unless the configuration sets them (then they must
+  // agree).
   Params p;
   std::optional<protocol::Packing> snapshot;
+  std::string snapshot_geometry;
   if (!from_snapshot.empty()) {
-    snapshot = io::read_snapshot(from_snapshot);
+    nlohmann::json snap_params;
+    snapshot = io::read_snapshot(from_snapshot, &snap_params);
     p.dim = snapshot->dim;
     p.L = snapshot->L;
+    if (snap_params.is_object() && snap_params.contains("geometry") &&
+        snap_params["geometry"].is_string()) {
+      snapshot_geometry = snap_params["geometry"].get<std::string>();
+      io::set_param_text(p, "geometry", snapshot_geometry, from_snapshot);
+    }
     // The shear stage starts from a mechanically stable packing; a trajectory frame or the final
     // state of a censored stage is not one, and sheared as a packing it would stop at once as
     // "censored". Refused unless asked for: then it is sheared from that state, velocities zero.
@@ -88,6 +96,11 @@ int trial_command(const std::vector<std::string>& args) {
   if (!ka.config_file.empty()) p = io::load_params_file(ka.config_file, p);
   for (const auto& [k, v] : ka.keys) io::set_param_text(p, k, v, "command line");
   io::validate(p, ka.config_file.empty() ? "command line" : ka.config_file);
+  if (!snapshot_geometry.empty() && p.geometry != snapshot_geometry)
+    throw io::ConfigError(fmt::format(
+        "{}: a packing of geometry '{}' cannot be sheared as geometry '{}' (its grains sit where "
+        "that geometry's boundaries would be); drop the 'geometry' key or set it to '{}'",
+        from_snapshot, snapshot_geometry, p.geometry, snapshot_geometry));
 
   // Checked before the trial runs: a bad output path fails now, not after hours of work.
   if (!output.empty()) {

@@ -8,7 +8,7 @@ analysed with plan v1) and writes, as Markdown:
   - the verdict on the paper's boundary claim by the Addendum's rule: "consistent" when both
     Sigma_c profile 68 % intervals are closed and overlap, "inconsistent" when both 95 %
     intervals are closed and disjoint, "not determined" otherwise (the same for nu and beta/nu
-    where both are determined);
+    where both studies determine them; otherwise their overlap is shown, without a verdict);
   - phi_ms per size (the preparation's MS packings) and the nu_J fit of each;
   - the local slopes d ln<gamma_ms>/d ln L between consecutive sizes at Sigma <= 0.10.
 
@@ -52,14 +52,24 @@ def verdict(a, b):
     return "not determined (a profile interval is open or missing)"
 
 
-def value_line(name, a, b):
+def overlap68(a, b):
+    if not (closed(a, 68) and closed(b, 68)):
+        return "a 68 % profile interval is open or missing"
+    x, y = a["profile_interval_68"], b["profile_interval_68"]
+    return "68 % profile intervals overlap" if x[0] <= y[1] and y[0] <= x[1] else "68 % profile intervals disjoint"
+
+
+def value_line(name, a, b, rule_always):
     def one(e):
         v = e.get("value")
         vs = f"{v:.4g}" if isinstance(v, (int, float)) else "-"
         return (f"{e.get('status', '?')}, fit {vs}; profile 68 % {iv(e.get('profile_interval_68'))}"
                 f"{' (open)' if any(e.get('profile_open_68') or []) else ''}, 95 % "
                 f"{iv(e.get('profile_interval_95'))}")
-    return f"| {name} | {one(a)} | {one(b)} | {verdict(a, b)} |"
+    determined = all(e.get("status") not in (None, "not determined") for e in (a, b))
+    v = verdict(a, b) if rule_always or determined else \
+        f"no verdict: not determined in both ({overlap68(a, b)}, shown only)"
+    return f"| {name} | {one(a)} | {one(b)} | {v} |"
 
 
 def means(j):
@@ -102,7 +112,9 @@ def main():
              f"{J[1].get('analysis_plan')}.", "",
              "| quantity | walled | wall-free | verdict (Addendum A) |", "|---|---|---|---|"]
     for k, name in (("sigma_c", "Sigma_c"), ("nu", "nu"), ("beta_over_nu", "beta/nu")):
-        lines.append(value_line(name, H[0].get(k, {}), H[1].get(k, {})))
+        # Addendum A: Sigma_c by its profile intervals always; nu and beta/nu only where both
+        # studies determine them.
+        lines.append(value_line(name, H[0].get(k, {}), H[1].get(k, {}), k == "sigma_c"))
     ml = [f.get("model_light", {}) for f in F]
     def mls(m):
         s = m.get("sigma_c")

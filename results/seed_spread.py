@@ -47,7 +47,7 @@ def main():
     a = ap.parse_args()
     (sa, A), (sb, B) = read(a.a), read(a.b)
     keys = sorted(set(A) & set(B))
-    lines = [f"# Two packing sets: seed {sa} (`{a.a}`) against seed {sb} (`{a.b}`)", "",
+    lines = [f"# `{a.b}` (B, seed {sb}) against `{a.a}` (A, seed {sa}), independent packings", "",
              "| point | n | <g> seed A | <g> seed B | B/A | z |", "|---|---|---|---|---|---|"]
     zs = defaultdict(list)
     for k in keys:

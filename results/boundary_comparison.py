@@ -9,7 +9,7 @@ analysed with plan v1) and writes, as Markdown:
     Sigma_c profile 68 % intervals are closed and overlap, "inconsistent" when both 95 %
     intervals are closed and disjoint, "not determined" otherwise (the same for nu and beta/nu
     where both studies determine them; otherwise their overlap is shown, without a verdict);
-  - phi_ms per size (the preparation's MS packings) and the nu_J fit of each;
+  - phi_ms per size (the analysis's: MS packings pooled over every Sigma) and the nu_J fit of each;
   - the local slopes d ln<gamma_ms>/d ln L between consecutive sizes at Sigma <= 0.10.
 
   results/boundary_comparison.py WALLED.json WALLFREE.json [--out FILE.md]
@@ -123,7 +123,8 @@ def main():
                 "resamples give one)")
     lines.append(f"| model-light Sigma_c (shown, not used for the verdict) | {mls(ml[0])} | "
                  f"{mls(ml[1])} | |")
-    lines += ["", "## phi_ms against L (preparation's MS packings)", "",
+    lines += ["", "## phi_ms against L (the analysis's nu_J input: MS packings pooled over every Sigma; the "
+              "preparation's packings alone: results/systematics.py)", "",
               "| L | walled | wall-free |", "|---|---|---|"]
     nj = [j.get("nu_J", [{}])[0] if j.get("nu_J") else {} for j in J]
     by = [dict(zip(n.get("L", []), zip(n.get("phi_ms", []), n.get("phi_ms_sem", [])))) for n in nj]

@@ -8,7 +8,7 @@ curve moving as one shows as z's of one sign); and per seed the ratio <g>(L2)/<g
 consecutive sizes at each Sigma, the quantity the 2D L = 14 anomaly was seen in. MS trials only
 (the 2D window points have no censored trial).
 
-  results/seed_spread.py FOLDER_A FOLDER_B [--out FILE.md]
+  results/seed_spread.py FOLDER_A[,FOLDER...] FOLDER_B[,FOLDER...] [--out FILE.md]
 """
 import argparse
 import glob
@@ -21,10 +21,11 @@ from collections import defaultdict
 import numpy as np
 
 
-def read(folder):
+def read(folders):
     g = defaultdict(list)
     seed = None
-    for path in sorted(glob.glob(os.path.join(folder, "*.jsonl.gz"))):
+    paths = [p for folder in folders.split(",") for p in glob.glob(os.path.join(folder, "*.jsonl.gz"))]
+    for path in sorted(paths):
         with gzip.open(path, "rt") as f:
             head = json.loads(f.readline())
             seed = head.get("config", {}).get("seed", seed)

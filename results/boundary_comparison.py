@@ -19,6 +19,8 @@ import json
 import math
 import os
 
+from mdout import emit
+
 
 def fss(j):
     if not j.get("fss"):
@@ -146,12 +148,7 @@ def main():
                 txt = ", ".join(f"{Ls[k]}-{Ls[k + 1]}: {x:+.2f}" if x is not None else "-"
                                 for k, x in enumerate(row))
                 lines.append(f"- Sigma = {s:g}, {tag}: {txt} ({sign_changes(row)} sign changes)")
-    text = "\n".join(lines) + "\n"
-    if a.out:
-        with open(a.out + ".tmp", "w") as f:
-            f.write(text)
-        os.replace(a.out + ".tmp", a.out)
-    print(text, end="")
+    emit("\n".join(lines) + "\n", a.out)
 
 
 if __name__ == "__main__":

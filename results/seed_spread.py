@@ -20,6 +20,8 @@ from collections import defaultdict
 
 import numpy as np
 
+from mdout import emit
+
 
 def read(folders):
     g = defaultdict(list)
@@ -71,12 +73,7 @@ def main():
             for D in (A, B):
                 cells.append(f"{D[(y, s)].mean() / D[(x, s)].mean():.3f}" if (x, s) in D and (y, s) in D else "-")
         lines.append(f"| {s:g} | " + " | ".join(cells) + " |")
-    text = "\n".join(lines) + "\n"
-    if a.out:
-        with open(a.out + ".tmp", "w") as f:
-            f.write(text)
-        os.replace(a.out + ".tmp", a.out)
-    print(text, end="")
+    emit("\n".join(lines) + "\n", a.out)
 
 
 if __name__ == "__main__":

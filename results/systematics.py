@@ -23,6 +23,8 @@ from collections import defaultdict
 
 import numpy as np
 
+from mdout import emit
+
 
 def dumps(folder):
     files = sorted(glob.glob(os.path.join(folder, "*.jsonl.gz")))
@@ -92,12 +94,7 @@ def main():
              "trials with <I> / peak > 1e-4 | wall / plate spacing | height | phi_ms | over |",
              "|---|---|---|---|---|---|---|---|---|---|"]
     lines += [row(L, by_L[L], geometry) for L in sorted(by_L)]
-    text = "\n".join(lines) + "\n"
-    if a.out:
-        with open(a.out + ".tmp", "w") as f:
-            f.write(text)
-        os.replace(a.out + ".tmp", a.out)
-    print(text, end="")
+    emit("\n".join(lines) + "\n", a.out)
 
 
 if __name__ == "__main__":

@@ -17,7 +17,6 @@ analysed with plan v1) and writes, as Markdown:
 import argparse
 import json
 import math
-import os
 
 from mdout import emit
 

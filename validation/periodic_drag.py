@@ -10,7 +10,7 @@ identical.
 
   validation/periodic_drag.py [--jobs N] [--out validation/results/periodic_drag.md]
 """
-import argparse, json, os, subprocess, sys, tempfile
+import argparse, json, os, subprocess, tempfile
 import numpy as np
 from scipy import stats
 

@@ -72,4 +72,15 @@ both = ys.analyze([work / "nb.db", work / "nb_L8.db"], work / "nb_both", allow_m
 assert both["json"]["mixed_keys"] == ["dt_frac"]
 assert len(both["points"]) == 8 and set(both["points"].L) == {4, 5, 6, 8}
 assert [s["dt_frac"] for s in both["json"]["sources"]] == [0.05, 0.1]
+
+# %% The options are the command line's (one parser): paired:SCALE, seed, a bad value refused
+scaled = ys.analyze(work / "nb.db", work / "nb_scaled", covariance="paired:0.5", seed=3,
+                    bootstrap=20)
+assert scaled["json"]["fss"][0]["bootstrap"]["n_resamples"] == 20
+assert scaled["json"]["fss"][0]["point_correlation"]["scale"] == 0.5
+try:
+    ys.analyze(work / "nb.db", work / "nb_bad", covariance="paired:2")
+    raise AssertionError("covariance paired:2 was accepted")
+except ValueError as e:
+    assert "covariance 'paired:2' is not allowed" in str(e), e
 print(f"example done in {time.time() - t_start:.1f} s")

@@ -9,6 +9,7 @@
 #include <variant>
 
 #include "yieldscale/analysis/analyze.hpp"
+#include "yieldscale/campaign/analysis_options.hpp"
 #include "yieldscale/campaign/report.hpp"
 #include "yieldscale/campaign/run_campaign.hpp"
 #include "yieldscale/campaign/store.hpp"
@@ -118,21 +119,12 @@ PYBIND11_MODULE(_yieldscale, m) {
   m.def(
       "analyze",
       [](const std::vector<std::string>& dbs, const std::string& out_dir,
-         const std::string& estimator, int bootstrap, const std::string& covariance,
-         const std::vector<std::string>& allow_mixed) {
+         const std::vector<std::pair<std::string, std::string>>& options) {
         return checked([&] {
-          ys::analysis::AnalysisOptions o;
-          if (estimator != "mean_mle" && estimator != "mean" && estimator != "rmean_km")
-            throw ys::io::ConfigError("estimator '" + estimator +
-                                      "' is not allowed (allowed: mean_mle, mean, rmean_km)");
-          o.estimator = estimator;
-          o.bootstrap_resamples = bootstrap;
-          if (covariance != "paired" && covariance != "diagonal")
-            throw ys::io::ConfigError("covariance '" + covariance +
-                                      "' is not allowed (allowed: paired, diagonal)");
-          o.correlated_points = covariance == "paired";
+          // The options as `yieldscale analyze` parses them (campaign/analysis_options.hpp).
+          ys::analysis::AnalysisOptions o = ys::campaign::parse_analysis_options(options, "");
           // One store or several as one study (campaign/store_union.hpp), as `yieldscale analyze`.
-          ys::campaign::StoreUnion u = ys::campaign::load_store_union(dbs, allow_mixed);
+          ys::campaign::StoreUnion u = ys::campaign::load_store_union(dbs, o.allow_mixed);
           o.mixed_keys = u.mixed_keys;
           o.sources = std::move(u.sources);
           o.source = std::move(u.source);
@@ -146,7 +138,5 @@ PYBIND11_MODULE(_yieldscale, m) {
           return a.dump();
         });
       },
-      py::arg("dbs"), py::arg("out_dir"), py::arg("estimator") = "mean_mle",
-      py::arg("bootstrap") = 0, py::arg("covariance") = "paired",
-      py::arg("allow_mixed") = std::vector<std::string>{});
+      py::arg("dbs"), py::arg("out_dir"), py::arg("options"));
 }

@@ -62,11 +62,21 @@ def load_analysis(folder):
     return out
 
 
-def analyze(db, out_dir, estimator="mean_mle", bootstrap=0, covariance="paired", allow_mixed=()):
+def analyze(db, out_dir, estimator="mean_mle", bootstrap=200, covariance="paired", allow_mixed=(),
+            seed=None):
     """Analyses a campaign database, or a list of them as one study (they may differ only in
     the seed, or in the keys of allow_mixed such as "dt_frac"; each (L, Sigma) point from one
-    store), into out_dir (as `yieldscale analyze`; covariance="diagonal" fits every point as
-    independent, as `--covariance diagonal`), then loads it."""
+    store), into out_dir, then loads it. The options are `yieldscale analyze`'s, parsed by the
+    same code with the same defaults: estimator (mean_mle, mean, rmean_km), bootstrap (resamples
+    of the whole procedure, 0..100000), covariance ("paired", "diagonal" or "paired:SCALE"),
+    allow_mixed (keys), seed (the resampling streams' seed; None: the command line's default).
+    The files are written as the command line writes them (all finished before any is renamed)."""
     dbs = [os.fspath(d) for d in db] if isinstance(db, (list, tuple)) else [os.fspath(db)]
-    _core.analyze(dbs, os.fspath(out_dir), estimator, bootstrap, covariance, list(allow_mixed))
+    opts = [("estimator", str(estimator)), ("bootstrap", str(bootstrap)),
+            ("covariance", str(covariance))]
+    if allow_mixed:
+        opts.append(("allow-mixed", ",".join(allow_mixed)))
+    if seed is not None:
+        opts.append(("seed", str(seed)))
+    _core.analyze(dbs, os.fspath(out_dir), opts)
     return load_analysis(out_dir)

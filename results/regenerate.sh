@@ -20,6 +20,8 @@ declare -A STUDY=(
   [repro-3d-dt01-L12]="repro-3d-dt01 repro-3d-L10 repro-3d-L12"
   [periodic-2d]="periodic-2d"
   [periodic-3d]="periodic-3d periodic-3d-L8"
+  [repro-3d-dt01-hi]="repro-3d-dt01 repro-3d-dt01-hi"
+  [periodic-3d-hi]="periodic-3d periodic-3d-L8 periodic-3d-hi"
 )
 # The studies whose stores mix dt_frac 0.05 and 0.1 (the first reproduction; issue #34 reran
 # their small sizes at 0.1 in the *-dt01 studies, which are one protocol each).

@@ -91,6 +91,32 @@ TEST(PeriodicShear, CellListMatchesBruteForce3D) {
   cell_list_matches_brute_force<3>(6, 7.2, 1.9);
 }
 
+// Box::wrap of a sheared box: a grain below the cell comes back one period up, moved by the tilt;
+// a y that only rounds below 0 is left alone (no tilt shift), and the velocity remap counts the
+// same periods (y_periods).
+TEST(PeriodicShear, WrapMovesByTheTiltAndOnlyThen) {
+  Box<2> b;
+  b.L = 8;
+  b.sheared = true;
+  b.H = 10.0;
+  b.tilt_x = 3.0;
+  Vec<2> p{5.0, -1e-3};
+  EXPECT_EQ(b.y_periods(p[1]), -1.0);
+  b.wrap(p);
+  EXPECT_DOUBLE_EQ(p[1], 10.0 - 1e-3);
+  EXPECT_DOUBLE_EQ(p[0], 8.0 - 8.0);  // 5 + 3 = 8, wrapped into [0, 8)
+  Vec<2> q{5.0, -1e-17};
+  EXPECT_EQ(b.y_periods(q[1]), 0.0);
+  b.wrap(q);
+  EXPECT_EQ(q[0], 5.0);
+  EXPECT_EQ(q[1], -1e-17);
+  Vec<2> r{1.0, 23.0};  // two periods up: x - 2 tilt
+  EXPECT_EQ(b.y_periods(r[1]), 2.0);
+  b.wrap(r);
+  EXPECT_DOUBLE_EQ(r[1], 3.0);
+  EXPECT_DOUBLE_EQ(r[0], 1.0 - 6.0 + 8.0);
+}
+
 // The MS packing's virial against the applied load: sigma_yy = p = 1 and -sigma_xy = tau. With
 // every grain force below f_tol the virial differs from the force across the boundary (the
 // cell's, itself within f_tol of the load per area) by at most sum_i |x_i| |F_i| / V.

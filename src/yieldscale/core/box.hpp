@@ -39,6 +39,16 @@ struct Box {
     return s;
   }
 
+  // The periods of H a sheared box's wrap moves y by (what the Lees-Edwards remap of the
+  // velocity must use too): floor(y / H), plus one where y - floor(y/H) H rounds to H, so that
+  // y = -tiny is left where it is (a rounding below 0) instead of landing on y = H with x moved
+  // by the tilt.
+  double y_periods(double y) const {
+    double n = std::floor(y / H);
+    if (n != 0.0 && y - n * H >= H) n += 1.0;
+    return n;
+  }
+
   // Folds the tilt into [-L/2, L/2] (the same images: x and z are periodic with L); the cell
   // list needs it folded (neighbor/cell_list.cpp).
   void fold_tilt() {
@@ -51,10 +61,10 @@ struct Box {
   Vec<D> wrap(Vec<D>& p) const {
     Vec<D> shift{};
     if (sheared) {  // y first: crossing it moves x (and z) by the tilt
-      const double n = std::floor(p[1] / H);
+      const double n = y_periods(p[1]);
       if (n != 0.0) {
         p[1] -= n * H;
-        if (p[1] >= H) p[1] -= H;
+        if (p[1] >= H) p[1] -= H;  // rounding guard (y_periods already counts a y that rounds to H)
         p[0] -= n * tilt_x;
         shift[0] += n * tilt_x;
         shift[1] = n * H;

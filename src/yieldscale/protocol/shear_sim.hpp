@@ -220,9 +220,8 @@ class ShearSim {
   // image trajectory stays continuous; Box::wrap in the rebuild then moves the position. The
   // kinetic energy this changes is summed (remap_work(), for the energy test).
   void remap_crossing_grains() {
-    const double H = sys_.box.H;
     for (std::size_t i = 0; i < sys_.n_grains; ++i) {
-      const double n = std::floor(sys_.pos[i][1] / H);
+      const double n = sys_.box.y_periods(sys_.pos[i][1]);  // as Box::wrap will move it
       if (n == 0.0) continue;
       const Vec<D> v0 = sys_.vel[i];
       sys_.vel[i] -= plate_->v * n;

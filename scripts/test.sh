@@ -1,6 +1,6 @@
 #!/bin/bash
 # The test command: set up, build, run every test except the long validations and benchmarks
-# (CTest labels slow|validation; run those with `ctest --preset all` or `ctest -L validation`).
+# (CTest label validation; run those with `ctest --preset all` or `ctest -L validation`).
 # In CI (CI=true) or with YS_SANITIZE=1 also the fast tests under ASan + UBSan
 # (scripts/test_sanitizers.sh) and the clang-format check (scripts/check_format.sh; also run by
 # YS_CHECK_FORMAT=1).

@@ -1,5 +1,5 @@
 find_package(GTest REQUIRED)
-include(GoogleTest)
+include(${PROJECT_SOURCE_DIR}/cmake/ys_discover_tests.cmake)
 
 # Engine unit and physics tests (fast; label engine).
 add_executable(test_engine
@@ -15,7 +15,12 @@ add_executable(test_engine
   geometry/test_periodic_shear.cpp
 )
 target_link_libraries(test_engine PRIVATE ys_engine GTest::gtest_main)
-gtest_discover_tests(test_engine PROPERTIES LABELS engine DISCOVERY_TIMEOUT 60)
+# Over a minute each under ASan (measured 2026-12-16: 60-350 s; each has a 2D or shorter sibling
+# that goes through the same code): label slow, left out of the sanitizer run only.
+ys_discover_tests(test_engine engine SLOW PlaceSparse.GridEqualsBruteForce3D
+  Incremental.OneStepToSigmaIsTheOneStepTrialBitwise
+  Incremental.StepsEndMechanicallyStableAtTheFinalSigma
+  Checkpoint.ShearStageResumesBitwise3D Trial.MsForceBalance3D)
 
 add_test(NAME cli.bad_input COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input.sh $<TARGET_FILE:yieldscale>)
 set_tests_properties(cli.bad_input PROPERTIES LABELS cli)
@@ -28,7 +33,7 @@ set_tests_properties(cli.help PROPERTIES LABELS cli)
 foreach(reader ovito ase)
   add_test(NAME io.extxyz_${reader} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/io/extxyz_readers.sh
     $<TARGET_FILE:yieldscale> ${reader})
-  set_tests_properties(io.extxyz_${reader} PROPERTIES LABELS measure SKIP_RETURN_CODE 77)
+  set_tests_properties(io.extxyz_${reader} PROPERTIES LABELS "measure;program" SKIP_RETURN_CODE 77)
 endforeach()
 # Logs and signals: progress in a log without '\r'; SIGINT / SIGTERM say what is stored, exit
 # 130 / 143, and the same command resumes (about 15 s).
@@ -38,7 +43,7 @@ set_tests_properties(cli.interrupt PROPERTIES LABELS cli)
 # Trajectory frames line up with the thermo rows; --from-snapshot refuses what is not MS.
 add_test(NAME io.trajectory_fields COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/io/trajectory_fields.sh
   $<TARGET_FILE:yieldscale>)
-set_tests_properties(io.trajectory_fields PROPERTIES LABELS measure)
+set_tests_properties(io.trajectory_fields PROPERTIES LABELS "measure;program")
 # analyze and report read campaign dumps directly (about 15 s: one is the committed 2D dump).
 add_test(NAME cli.dump_input COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/dump_input.sh $<TARGET_FILE:yieldscale>
   ${PROJECT_SOURCE_DIR}/results/repro-2d/trials.jsonl.gz)

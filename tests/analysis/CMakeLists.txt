@@ -1,4 +1,3 @@
-include(GoogleTest)
 add_executable(test_analysis
   test_analyze.cpp
   test_bootstrap.cpp
@@ -15,4 +14,4 @@ add_executable(test_analysis
   test_csv_input.cpp
   test_intervals.cpp)
 target_link_libraries(test_analysis PRIVATE ys_analysis GTest::gtest_main ys_warnings)
-gtest_discover_tests(test_analysis PROPERTIES LABELS analysis)
+ys_discover_tests(test_analysis analysis SLOW Analyze.SyntheticCampaignEndToEnd)

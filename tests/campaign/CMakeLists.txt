@@ -8,7 +8,7 @@ add_executable(test_campaign test_campaign_spec.cpp test_store.cpp test_store_du
 target_link_libraries(test_campaign PRIVATE ys_campaign_test_util GTest::gtest_main ys_warnings)
 target_compile_definitions(test_campaign PRIVATE YS_EXE="$<TARGET_FILE:yieldscale>")
 add_dependencies(test_campaign yieldscale)
-gtest_discover_tests(test_campaign PROPERTIES LABELS campaign DISCOVERY_TIMEOUT 60)
+ys_discover_tests(test_campaign campaign)
 
 if(MPI_CXX_FOUND AND MPIEXEC_EXECUTABLE)
   add_executable(test_campaign_mpi test_mpi.cpp)

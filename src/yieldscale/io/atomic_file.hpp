@@ -5,9 +5,10 @@
 // full disk (ENOSPC, at a write, the close or the fsync) is an error, never a truncated output.
 // Several files that belong together (an analysis directory) call finish() on each before
 // commit() on any: a failure then leaves all the old files.
-// Every output of the CLI goes through it (trial --output, campaign export -o, the analysis
-// files of analyze and report). A target that exists and is not a regular file (/dev/stdout, a
-// FIFO) is written in place.
+// Every output the CLI writes whole goes through it (trial --output, snapshots, campaign export
+// -o, the analysis files of analyze and report); a trial's --thermo series and a trajectory are
+// streams, written as the run goes. A target that exists and is not a regular file
+// (/dev/stdout, a FIFO) is written in place.
 #pragma once
 #include <fstream>
 #include <string>

@@ -12,6 +12,7 @@ add_executable(test_analysis
   test_window_rule.cpp
   test_headline.cpp
   test_csv_input.cpp
-  test_intervals.cpp)
+  test_intervals.cpp
+  test_trial_plan.cpp)
 target_link_libraries(test_analysis PRIVATE ys_analysis GTest::gtest_main ys_warnings)
 ys_discover_tests(test_analysis analysis SLOW Analyze.SyntheticCampaignEndToEnd)

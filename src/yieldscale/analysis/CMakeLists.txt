@@ -24,6 +24,7 @@ add_library(ys_analysis STATIC
   profile_likelihood.cpp
   curvature_sigma_c.cpp
   scaling_fit.cpp
+  trial_plan.cpp
   reference_check.cpp
   weighted_lsq.cpp
   write_analysis.cpp)

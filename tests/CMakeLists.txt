@@ -53,6 +53,10 @@ set_tests_properties(cli.dump_input PROPERTIES LABELS cli)
 add_test(NAME io.lammps_continue COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/io/lammps_continue.sh
   $<TARGET_FILE:yieldscale> ${PROJECT_SOURCE_DIR}/examples/lammps/in.continue)
 set_tests_properties(io.lammps_continue PROPERTIES LABELS lammps SKIP_RETURN_CODE 77)
+# campaign plan on the committed 2D dt_frac 0.1 study (about 15 s).
+add_test(NAME cli.campaign_plan COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/campaign_plan.sh $<TARGET_FILE:yieldscale>
+  ${PROJECT_SOURCE_DIR}/results/repro-2d-dt01)
+set_tests_properties(cli.campaign_plan PROPERTIES LABELS cli)
 add_test(NAME cli.reliability COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/reliability.sh $<TARGET_FILE:yieldscale>)
 set_tests_properties(cli.reliability PROPERTIES LABELS cli)
 

@@ -3,6 +3,9 @@ add_executable(riverbed_profile riverbed_profile.cpp)
 target_link_libraries(riverbed_profile PRIVATE ys_engine)
 add_executable(shear_profile shear_profile.cpp)
 target_link_libraries(shear_profile PRIVATE ys_engine ys_analysis)
+# `campaign plan` against the uniform grid on synthetic campaigns (docs/campaigns.md).
+add_executable(plan_study plan_study.cpp)
+target_link_libraries(plan_study PRIVATE ys_campaign fmt::fmt)
 
 # Validation: the default wall and plate do not slip in flow (docs/boundaries.md; ~2 min).
 add_test(NAME validation.boundary_slip

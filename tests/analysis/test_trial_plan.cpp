@@ -73,10 +73,10 @@ TEST(TrialPlan, PredictedErrorsAreTheFitsSpread) {
   }
   ASSERT_GE(sc.size(), 55u);
   const auto sd = [](const std::vector<double>& v) {
-    const double m = std::accumulate(v.begin(), v.end(), 0.0) / v.size();
+    const double m = std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
     double s = 0;
     for (double x : v) s += (x - m) * (x - m);
-    return std::sqrt(s / (v.size() - 1));
+    return std::sqrt(s / static_cast<double>(v.size() - 1));
   };
   EXPECT_NEAR(sd(sc) / pred.sd_sigma_c, 1.0, 0.3) << sd(sc) << " vs " << pred.sd_sigma_c;
   EXPECT_NEAR(sd(nu) / pred.sd_nu, 1.0, 0.3) << sd(nu) << " vs " << pred.sd_nu;
@@ -97,7 +97,7 @@ TEST(TrialPlan, CorrelationAndTrialsScaleThePrediction) {
   const double rho = 0.7;
   for (auto& u : units) {
     u.rho.begin()->second = rho;
-    for (std::size_t i = 0; i < u.points.size(); ++i) u.points[i].cv = 0.8 + 0.05 * i;
+    for (std::size_t i = 0; i < u.points.size(); ++i) u.points[i].cv = 0.8 + 0.05 * static_cast<double>(i);
   }
   const PlanPrediction c = predict_design(p, units, none);
   // Direct: F = sum_L n J^T (D R D)^-1 J with GSL's inverse of the dense matrix.

@@ -91,8 +91,8 @@ int next_step(const PlanUnit& u, int added, const PlanOptions& opt) {
   return u.trials + added == 0 ? opt.first_step : opt.step;
 }
 
-PlanPrediction prediction(const ScalingParams& p, const std::vector<PlanUnit>& units,
-                          const std::vector<Info>& g, const std::vector<int>& add) {
+PlanPrediction prediction(const std::vector<PlanUnit>& units, const std::vector<Info>& g,
+                          const std::vector<int>& add) {
   PlanPrediction out;
   out.add = add;
   for (std::size_t u = 0; u < units.size(); ++u) out.cost_s += add[u] * units[u].cost_per_trial_s;
@@ -164,16 +164,16 @@ std::array<double, kScalingParams> scaling_gradient(const ScalingParams& p, int 
 
 PlanPrediction predict_design(const ScalingParams& p, const std::vector<PlanUnit>& units,
                               const std::vector<int>& add) {
-  return prediction(p, units, unit_information(p, units), add);
+  return prediction(units, unit_information(p, units), add);
 }
 
 TrialPlan plan_trials(const ScalingParams& p, const std::vector<PlanUnit>& units,
                       const PlanOptions& opt) {
   const std::vector<Info> g = unit_information(p, units);
   TrialPlan out;
-  out.now = prediction(p, units, g, std::vector<int>(units.size(), 0));
-  out.planned = prediction(p, units, g, greedy(p, units, g, opt));
-  out.uniform = prediction(p, units, g, uniform(units, opt));
+  out.now = prediction(units, g, std::vector<int>(units.size(), 0));
+  out.planned = prediction(units, g, greedy(p, units, g, opt));
+  out.uniform = prediction(units, g, uniform(units, opt));
   return out;
 }
 

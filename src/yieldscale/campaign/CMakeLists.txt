@@ -1,5 +1,6 @@
 # The campaign room: grids of trials in one SQLite database, run by threads or MPI ranks.
 add_library(ys_campaign STATIC
+  campaign_plan.cpp
   campaign_spec.cpp
   cost_model.cpp
   packing_blob.cpp

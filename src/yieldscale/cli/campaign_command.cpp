@@ -147,8 +147,8 @@ int import(const std::vector<std::string>& args) {
   return 0;
 }
 
-const std::vector<std::string> kSubcommands{"run",  "status", "export",
-                                            "dump", "import", "estimate"};
+const std::vector<std::string> kSubcommands{"run",    "status",   "export", "dump",
+                                            "import", "estimate", "plan"};
 
 int campaign_command(const std::vector<std::string>& args) {
   if (args.empty() || args[0] == "help") {  // --help anywhere: main.cpp (cli/help_text.cpp)
@@ -162,12 +162,13 @@ int campaign_command(const std::vector<std::string>& args) {
   if (args[0] == "dump") return dump(rest);
   if (args[0] == "import") return import(rest);
   if (args[0] == "estimate") return estimate_command(rest);
+  if (args[0] == "plan") return plan_command(rest);
   throw io::ConfigError(fmt::format("unknown campaign command '{}' (did you mean '{}'?)", args[0],
                                     io::closest(args[0], kSubcommands)));
 }
 
 const RegisterCommand reg(
-    "campaign", "run|status|export|dump|import|estimate ...  a grid of trials in one database",
+    "campaign", "run|status|export|dump|import|estimate|plan ...  a grid of trials in one database",
     campaign_command, kSubcommands);
 
 }  // namespace

@@ -28,4 +28,5 @@ int parse_jobs(const std::string& value);
 // `campaign estimate` (cli/campaign_estimate.cpp): the predicted cost of a campaign's missing
 // trials before anything runs.
 int estimate_command(const std::vector<std::string>& args);
+int plan_command(const std::vector<std::string>& args);  // campaign plan
 }  // namespace ys::cli

@@ -43,12 +43,17 @@ const std::vector<CommandHelp>& command_help() {
         "campaign export file.db [--format csv|json] [-o FILE]",
         "campaign dump file.db -o FILE.jsonl.gz [--size L]",
         "campaign import file.db DUMP [DUMP ...]",
-        "campaign estimate campaign.toml [--jobs N] [--from DB_OR_DUMP ...]"},
+        "campaign estimate campaign.toml [--jobs N] [--from DB_OR_DUMP ...]",
+        "campaign plan campaign.toml [more ...] --budget CPU_HOURS [--add-size L ...] "
+        "[--write DIR]"},
        "Runs a grid of trials (sizes L x stresses Sigma x trials) into one SQLite database, "
        "resumable and exact under any number of threads; `status` counts what is done, `export` "
        "writes one row per trial, `dump` the compact text form of the store that `import` "
        "rebuilds (or merges into) a database from, `estimate` the predicted CPU time of the "
-       "missing trials (docs/campaigns.md). Ctrl-C or SIGTERM stops a run at once, saying how "
+       "missing trials, `plan` the next chunk of a study (its campaign files analysed together) "
+       "placed "
+       "where it narrows Sigma_c and nu most per CPU-hour, beside the uniform chunk of the same "
+       "budget (docs/campaigns.md). Ctrl-C or SIGTERM stops a run at once, saying how "
        "many trials are stored (exit 130 or 143); the same command resumes it.",
        {{"--jobs N", "run: threads (default: all cores)"},
         {"--quiet", "run: no progress lines"},
@@ -58,6 +63,11 @@ const std::vector<CommandHelp>& command_help() {
          "export: write to FILE instead of stdout; dump: the file (.gz: gzip)"},
         {"--size L", "dump: only the trials of size L (one file per size)"},
         {"--from DB_OR_DUMP", "estimate: stored trials to calibrate the cost model with"},
+        {"--budget CPU_HOURS", "plan: the CPU time the next chunk may take"},
+        {"--add-size L", "plan: a size not run yet that the plan may add (repeatable)"},
+        {"--step N, --first N",
+         "plan: trials per point added at a time (default 10), and a new size's first (20)"},
+        {"--write DIR", "plan: write the campaign files that run the plan"},
         {"--help", "print this help"}}},
       {"analyze",
        {"analyze campaign.db|dump.jsonl.gz [more ...] [-o DIR] [--estimator "

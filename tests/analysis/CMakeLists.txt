@@ -13,6 +13,7 @@ add_executable(test_analysis
   test_window_rule.cpp
   test_headline.cpp
   test_csv_input.cpp
-  test_intervals.cpp)
+  test_intervals.cpp
+  test_gp_scaling.cpp)
 target_link_libraries(test_analysis PRIVATE ys_analysis GTest::gtest_main ys_warnings)
 gtest_discover_tests(test_analysis PROPERTIES LABELS analysis)

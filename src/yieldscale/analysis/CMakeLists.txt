@@ -22,6 +22,8 @@ add_library(ys_analysis STATIC
   points.cpp
   point_correlation.cpp
   profile_likelihood.cpp
+  gp_scaling.cpp
+  gp_scaling_json.cpp
   curvature_sigma_c.cpp
   scaling_fit.cpp
   reference_check.cpp

@@ -38,6 +38,14 @@ struct GpTruth {
 
 double cubic_f(double u) { return 0.3 - 3.0 * u + 0.5 * u * u + 0.3 * u * u * u; }
 double tanh_f(double u) { return 0.3 - 2.5 * std::tanh(3.0 * u); }
+// A kink: flat on one side, linear on the other (softplus).
+double softplus_f(double u) { return -1.0 + std::log1p(std::exp(6.0 * u)); }
+
+std::vector<double> stresses(int n, double half) {
+  std::vector<double> X;
+  for (int i = 0; i < n; ++i) X.push_back(-half + 2.0 * half * i / (n - 1.0));
+  return X;
+}
 
 std::vector<int> iota_ids(int n) {
   std::vector<int> v(static_cast<std::size_t>(n));
@@ -170,6 +178,27 @@ TEST(GpScaling, RecoversTruthWhereTheCubicFails) {
             << " nu=" << cubic.p.nu << " +- " << cubic.err.nu << " b/nu=" << cubic.p.beta_over_nu
             << " +- " << cubic.err.beta_over_nu << " chi2/dof=" << red << "\n";
   EXPECT_GT(red, 3.0);
+  EXPECT_GT(std::abs(cubic.p.nu - t.nu), 1.96 * cubic.err.nu);  // measured: 3.66 +- 0.66
+}
+
+// (b') Another truth and a softplus kink on 5 sizes x 14 stresses (70 points).
+TEST(GpScaling, RecoversTruthOfSoftplusScalingFunction) {
+  GpTruth t{0.06, 0.8, 1.2, softplus_f};
+  t.X = stresses(14, 0.25);
+  const std::vector<ScalingPoint> pts = gp_points(t, 9);
+  ASSERT_EQ(pts.size(), 70u);
+  const GpScalingResult r = timed_fit("softplus", pts);
+  expect_truth(r, t, 0.002, 0.15, 0.2);
+  const ScalingFit cubic = fit_scaling(pts, grid_start(pts));
+  ASSERT_TRUE(cubic.converged);
+  std::cout << "cubic on softplus: sigma_c=" << cubic.p.sigma_c << " +- " << cubic.err.sigma_c
+            << " nu=" << cubic.p.nu << " +- " << cubic.err.nu << " b/nu=" << cubic.p.beta_over_nu
+            << " +- " << cubic.err.beta_over_nu << " chi2/dof=" << cubic.chi2 / cubic.dof << "\n";
+  // Measured: the cubic misses every critical value by > 4 of its own errors (Sigma_c
+  // 0.0551 +- 0.0011, nu 1.13 +- 0.08, beta/nu 1.46 +- 0.06) at a chi2/dof of only 2.2.
+  EXPECT_GT(std::abs(cubic.p.sigma_c - t.sigma_c), 3.0 * cubic.err.sigma_c);
+  EXPECT_GT(std::abs(cubic.p.nu - t.nu), 3.0 * cubic.err.nu);
+  EXPECT_GT(std::abs(cubic.p.beta_over_nu - t.b), 3.0 * cubic.err.beta_over_nu);
 }
 
 // (c) Points of one size correlated through shared packings: the GP with the correlation finds
@@ -206,28 +235,57 @@ TEST(GpScaling, JsonBlock) {
   EXPECT_TRUE(empty.at("sigma_c").is_null());
 }
 
+// The runtime on 130 points (5 sizes x 26 stresses; YS_GP_TIMING=1).
+TEST(GpScaling, RuntimeOn130Points) {
+  if (!std::getenv("YS_GP_TIMING")) GTEST_SKIP() << "set YS_GP_TIMING=1";
+  GpTruth t{0.095, 1.3, 0.6, tanh_f};
+  t.X = stresses(26, 0.25);
+  t.shared = 0.5;
+  t.influence = true;
+  const GpScalingResult r = timed_fit("130 points", gp_points(t, 4));
+  expect_truth(r, t, 0.004, 0.35, 0.2);
+}
+
 // Coverage of the 95 % profile intervals across seeds (a validation run, not a unit test:
-// YS_GP_COVERAGE=N runs N seeds of (b) and (c)).
+// YS_GP_COVERAGE=N runs N seeds of (a), (b) and (c); beside (b) the cubic fit's +-1.96 err).
 TEST(GpScaling, CoverageAcrossSeeds) {
   const char* env = std::getenv("YS_GP_COVERAGE");
   if (!env) GTEST_SKIP() << "set YS_GP_COVERAGE=N to run N seeds";
   const int n = std::atoi(env);
-  for (double shared : {0.0, 0.7}) {
-    GpTruth t{0.14, 2.2, 0.35, tanh_f};
-    t.shared = shared;
-    t.influence = shared > 0.0;
-    int in_sc = 0, in_nu = 0, in_b = 0, in68_sc = 0, ok = 0;
+  const GpTruth cases[3] = {{0.095, 1.3, 0.6, cubic_f},
+                            {0.14, 2.2, 0.35, tanh_f},
+                            {0.095, 1.3, 0.6, tanh_f, {8, 12, 16, 24, 32}, {}, 200, 0.7, true}};
+  for (int c = 0; c < 3; ++c) {
+    GpTruth t = cases[c];
+    if (t.X.empty()) t.X = cases[0].X;
+    int in[3] = {0, 0, 0}, in68[3] = {0, 0, 0}, ok = 0, cubic_in[3] = {0, 0, 0};
+    double width[3] = {0, 0, 0}, ms = 0.0;
     for (int s = 0; s < n; ++s) {
-      const GpScalingResult r = gp_scaling_fit(gp_points(t, 1000 + static_cast<std::uint64_t>(s)));
+      const std::vector<ScalingPoint> pts = gp_points(t, 1000 + static_cast<std::uint64_t>(s));
+      const auto t0 = std::chrono::steady_clock::now();
+      const GpScalingResult r = gp_scaling_fit(pts);
+      ms +=
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
       if (!r.converged) continue;
       ++ok;
-      in_sc += holds(r.sigma_c.i95, t.sigma_c);
-      in68_sc += holds(r.sigma_c.i68, t.sigma_c);
-      in_nu += holds(r.nu.i95, t.nu);
-      in_b += holds(r.beta_over_nu.i95, t.b);
+      const Profile1D* p[3] = {&r.sigma_c, &r.nu, &r.beta_over_nu};
+      const double truth[3] = {t.sigma_c, t.nu, t.b};
+      for (int k = 0; k < 3; ++k) {
+        in[k] += holds(p[k]->i95, truth[k]);
+        in68[k] += holds(p[k]->i68, truth[k]);
+        width[k] += p[k]->i95[1] - p[k]->i95[0];
+      }
+      const ScalingFit f = fit_scaling(pts, grid_start(pts));
+      const double est[3] = {f.p.sigma_c, f.p.nu, f.p.beta_over_nu};
+      const double err[3] = {f.err.sigma_c, f.err.nu, f.err.beta_over_nu};
+      for (int k = 0; k < 3; ++k)
+        cubic_in[k] += f.converged && std::abs(est[k] - truth[k]) <= 1.96 * err[k];
     }
-    std::cout << "coverage shared=" << shared << ": converged " << ok << "/" << n
-              << ", 95 %: sigma_c " << in_sc << " nu " << in_nu << " b/nu " << in_b
-              << ", 68 % sigma_c " << in68_sc << "\n";
+    std::cout << "coverage case " << c << ": converged " << ok << "/" << n << ", mean " << ms / n
+              << " ms; GP 95 % (68 %) sigma_c " << in[0] << " (" << in68[0] << ") nu " << in[1]
+              << " (" << in68[1] << ") b/nu " << in[2] << " (" << in68[2] << "); mean 95 % widths "
+              << width[0] / ok << " " << width[1] / ok << " " << width[2] / ok
+              << "; cubic +-1.96 err " << cubic_in[0] << " " << cubic_in[1] << " " << cubic_in[2]
+              << "\n";
   }
 }

@@ -3,6 +3,7 @@
 // correlated through shared packings.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
@@ -171,6 +172,14 @@ TEST(GpScaling, RecoversTruthWhereTheCubicFails) {
   const std::vector<ScalingPoint> pts = gp_points(t, 5);
   const GpScalingResult r = timed_fit("tanh", pts);
   expect_truth(r, t, 0.004, 0.5, 0.15);
+  // The posterior mean of F at the crossing (x = 0) and halfway out, against the truth.
+  for (double u : {0.0, 0.5}) {
+    double sd = kNaN;
+    const double f = gp_scaling_predict(pts, r.ml, u * t.span(), &sd);
+    std::cout << "F(" << u << "): " << f << " +- " << sd << ", truth " << tanh_f(u) << "\n";
+    EXPECT_GT(sd, 0.0);
+    EXPECT_NEAR(f, tanh_f(u), std::max(0.1, 3.0 * sd));
+  }
   const ScalingFit cubic = fit_scaling(pts, grid_start(pts));
   ASSERT_TRUE(cubic.converged);
   const double red = cubic.chi2 / cubic.dof;

@@ -166,6 +166,21 @@ TEST(GpScaling, RecoversTruthOfCubicScalingFunction) {
   EXPECT_EQ(again.log_likelihood, r.log_likelihood);
 }
 
+// A searched range that cuts into the interval: that side is the range's edge, flagged open.
+TEST(GpScaling, IntervalOpenAtTheSearchedRangesEdge) {
+  const GpTruth t{0.095, 1.3, 0.6, cubic_f};
+  GpScalingOptions opt;
+  opt.sigma_c_lo = 0.092;  // the full range's 95 % interval: 0.0893-0.0995 (seed 11)
+  opt.sigma_c_hi = 0.11;
+  const GpScalingResult r = gp_scaling_fit(gp_points(t, 11), opt);
+  ASSERT_TRUE(r.converged);
+  EXPECT_TRUE(r.sigma_c.open_lo95);
+  EXPECT_EQ(r.sigma_c.i95[0], 0.092);
+  EXPECT_FALSE(r.sigma_c.open_hi95);
+  EXPECT_NEAR(r.sigma_c.i95[1], 0.0995, 0.001);
+  EXPECT_TRUE(holds(r.sigma_c.i95, t.sigma_c));
+}
+
 // (b) F = a + b tanh(c x): the cubic cannot follow the saturation; the GP can.
 TEST(GpScaling, RecoversTruthWhereTheCubicFails) {
   const GpTruth t{0.14, 2.2, 0.35, tanh_f};
@@ -268,7 +283,7 @@ TEST(GpScaling, CoverageAcrossSeeds) {
     GpTruth t = cases[c];
     if (t.X.empty()) t.X = cases[0].X;
     int in[3] = {0, 0, 0}, in68[3] = {0, 0, 0}, ok = 0, cubic_in[3] = {0, 0, 0};
-    double width[3] = {0, 0, 0}, ms = 0.0;
+    double width[3] = {0, 0, 0}, bias[3] = {0, 0, 0}, ms = 0.0;
     for (int s = 0; s < n; ++s) {
       const std::vector<ScalingPoint> pts = gp_points(t, 1000 + static_cast<std::uint64_t>(s));
       const auto t0 = std::chrono::steady_clock::now();
@@ -283,6 +298,7 @@ TEST(GpScaling, CoverageAcrossSeeds) {
         in[k] += holds(p[k]->i95, truth[k]);
         in68[k] += holds(p[k]->i68, truth[k]);
         width[k] += p[k]->i95[1] - p[k]->i95[0];
+        bias[k] += p[k]->best - truth[k];
       }
       const ScalingFit f = fit_scaling(pts, grid_start(pts));
       const double est[3] = {f.p.sigma_c, f.p.nu, f.p.beta_over_nu};
@@ -293,8 +309,8 @@ TEST(GpScaling, CoverageAcrossSeeds) {
     std::cout << "coverage case " << c << ": converged " << ok << "/" << n << ", mean " << ms / n
               << " ms; GP 95 % (68 %) sigma_c " << in[0] << " (" << in68[0] << ") nu " << in[1]
               << " (" << in68[1] << ") b/nu " << in[2] << " (" << in68[2] << "); mean 95 % widths "
-              << width[0] / ok << " " << width[1] / ok << " " << width[2] / ok
-              << "; cubic +-1.96 err " << cubic_in[0] << " " << cubic_in[1] << " " << cubic_in[2]
-              << "\n";
+              << width[0] / ok << " " << width[1] / ok << " " << width[2] / ok << "; mean bias "
+              << bias[0] / ok << " " << bias[1] / ok << " " << bias[2] / ok << "; cubic +-1.96 err "
+              << cubic_in[0] << " " << cubic_in[1] << " " << cubic_in[2] << "\n";
   }
 }

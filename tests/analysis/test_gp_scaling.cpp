@@ -243,6 +243,34 @@ TEST(GpScaling, RecoversTruthWithCorrelatedPoints) {
   EXPECT_NE(d.log_likelihood, r.log_likelihood);
 }
 
+// Points noisier than their errors say (an extra N(0, 0.12^2) on y, e = 0.071): the nugget
+// option finds the extra noise and widens the intervals to hold the truth.
+TEST(GpScaling, NuggetFindsNoiseTheErrorsMiss) {
+  const GpTruth t{0.14, 2.2, 0.35, tanh_f};
+  std::vector<ScalingPoint> pts = gp_points(t, 21);
+  Rng rng(77);
+  for (auto& q : pts) {  // Box-Muller
+    const double u1 = 1.0 - rng.uniform(), u2 = rng.uniform();
+    q.y += 0.12 * std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * M_PI * u2);
+  }
+  const GpScalingResult plain = timed_fit("extra noise, no nugget", pts);
+  GpScalingOptions opt;
+  opt.nugget = true;
+  const GpScalingResult r = timed_fit("extra noise, nugget", pts, opt);
+  std::cout << "nugget " << r.ml.nugget << "\n";
+  EXPECT_EQ(plain.ml.nugget, 0.0);
+  // Measured: without the nugget the 95 % intervals of Sigma_c (0.1360-0.1396) and nu
+  // (1.75-2.12) miss the truth; with it they hold it (0.1342-0.1411, 1.66-2.42).
+  EXPECT_FALSE(holds(plain.sigma_c.i95, t.sigma_c));
+  EXPECT_FALSE(holds(plain.nu.i95, t.nu));
+  EXPECT_NEAR(r.ml.nugget, 0.12, 0.05);
+  EXPECT_FALSE(r.at_bound_nugget);
+  expect_truth(r, t, 0.01, 1.0, 0.3);
+  EXPECT_GT(r.sigma_c.i95[1] - r.sigma_c.i95[0], plain.sigma_c.i95[1] - plain.sigma_c.i95[0]);
+  EXPECT_GT(r.nu.i95[1] - r.nu.i95[0], plain.nu.i95[1] - plain.nu.i95[0]);
+  EXPECT_GT(r.log_likelihood, plain.log_likelihood);
+}
+
 TEST(GpScaling, JsonBlock) {
   const GpTruth t{0.095, 1.3, 0.6, cubic_f};
   GpScalingOptions opt;

@@ -18,7 +18,7 @@ namespace ys::analysis {
 namespace {
 
 constexpr double kBad = 1e30;  // -ln L outside the bounds or where C is not positive definite
-constexpr int kDim = 5;        // s, ln nu, beta/nu, ln t0, ln r
+constexpr int kDim = 6;        // s, ln nu, beta/nu, ln t0, ln r, ln nugget
 using Theta = std::array<double, kDim>;
 
 // The noise covariance D R D, n x n row-major, block-diagonal by size (point_correlation.hpp).
@@ -95,14 +95,17 @@ GpScalingParams to_params(const Problem& pr, const Theta& t) {
     xmax = std::max(xmax, x);
   }
   p.t1 = std::exp(t[4]) * std::max(xmax - xmin, 1e-12);
+  p.nugget = pr.opt.nugget ? std::exp(t[5]) : 0.0;
   return p;
 }
 
 bool in_bounds(const Problem& pr, const Theta& t) {
   const GpScalingOptions& o = pr.opt;
   const double nu = std::exp(t[1]), t0 = std::exp(t[3]), r = std::exp(t[4]);
+  const double tn = std::exp(t[5]);
   return t[0] >= 0.0 && t[0] <= 1.0 && nu >= o.nu_min && nu <= o.nu_max && t[2] >= o.bn_min &&
-         t[2] <= o.bn_max && t0 >= o.t0_min && t0 <= o.t0_max && r >= o.r_min && r <= o.r_max;
+         t[2] <= o.bn_max && t0 >= o.t0_min && t0 <= o.t0_max && r >= o.r_min && r <= o.r_max &&
+         (!o.nugget || (tn >= o.nugget_min && tn <= o.nugget_max));
 }
 
 // The factor of C (lower, in place) for the parameters; false when not positive definite.
@@ -111,11 +114,11 @@ bool factor_c(const std::vector<ScalingPoint>& pts, const std::vector<double>& n
   const std::size_t n = pts.size();
   std::vector<double> x(n);
   for (std::size_t i = 0; i < n; ++i) x[i] = scaled_x(p.sigma_c, p.nu, pts[i].L, pts[i].sigma);
-  const double a2 = p.t0 * p.t0, inv = 1.0 / (2.0 * p.t1 * p.t1);
+  const double a2 = p.t0 * p.t0, inv = 1.0 / (2.0 * p.t1 * p.t1), tn2 = p.nugget * p.nugget;
   for (std::size_t i = 0; i < n; ++i) {
     for (std::size_t j = 0; j <= i; ++j) {
       const double d = x[i] - x[j];
-      const double v = a2 * std::exp(-d * d * inv) + noise[i * n + j];
+      const double v = a2 * std::exp(-d * d * inv) + noise[i * n + j] + (i == j ? tn2 : 0.0);
       gsl_matrix_set(C, i, j, v);
       gsl_matrix_set(C, j, i, v);
     }
@@ -170,7 +173,12 @@ double objective_theta(const Problem& pr, const Theta& t) {
   return neg_log_l(pr.pts, pr.noise.n, to_params(pr, t), nullptr, nullptr);
 }
 
-// Nelder-Mead over the coordinates other than `fixed` (-1: all).
+// Coordinate k is fitted unless it is `fixed` (-1: none) or the nugget while that is off.
+bool is_free(const Problem& pr, int k, int fixed) {
+  return k != fixed && (k != 5 || pr.opt.nugget);
+}
+
+// Nelder-Mead over the free coordinates.
 struct NmRun {
   const Problem* pr;
   Theta base;
@@ -181,7 +189,7 @@ double nm_f(const gsl_vector* v, void* params) {
   const NmRun& run = *static_cast<const NmRun*>(params);
   Theta t = run.base;
   for (int k = 0, j = 0; k < kDim; ++k)
-    if (k != run.fixed) t[k] = gsl_vector_get(v, static_cast<std::size_t>(j++));
+    if (is_free(*run.pr, k, run.fixed)) t[k] = gsl_vector_get(v, static_cast<std::size_t>(j++));
   return objective_theta(*run.pr, t);
 }
 
@@ -193,13 +201,14 @@ struct NmResult {
 
 NmResult nelder_mead(const Problem& pr, const Theta& start, int fixed, int max_iter) {
   NmRun run{&pr, start, fixed};
-  const std::size_t dim = fixed < 0 ? kDim : kDim - 1;
-  constexpr Theta kStep{0.1, 0.15, 0.15, 0.4, 0.4};
+  std::size_t dim = 0;
+  for (int k = 0; k < kDim; ++k) dim += is_free(pr, k, fixed) ? 1 : 0;
+  constexpr Theta kStep{0.1, 0.15, 0.15, 0.4, 0.4, 0.5};
   const GslErrorsReturned gsl_errors;
   gsl_vector* x = gsl_vector_alloc(dim);
   gsl_vector* step = gsl_vector_alloc(dim);
   for (int k = 0, j = 0; k < kDim; ++k) {
-    if (k == fixed) continue;
+    if (!is_free(pr, k, fixed)) continue;
     gsl_vector_set(x, static_cast<std::size_t>(j), start[k]);
     gsl_vector_set(step, static_cast<std::size_t>(j++), kStep[k]);
   }
@@ -215,7 +224,7 @@ NmResult nelder_mead(const Problem& pr, const Theta& start, int fixed, int max_i
   NmResult r;
   r.t = start;
   for (int k = 0, j = 0; k < kDim; ++k)
-    if (k != fixed) r.t[k] = gsl_vector_get(s->x, static_cast<std::size_t>(j++));
+    if (is_free(pr, k, fixed)) r.t[k] = gsl_vector_get(s->x, static_cast<std::size_t>(j++));
   r.f = s->fval;
   r.converged = status == GSL_SUCCESS && r.f < kBad;
   gsl_multimin_fminimizer_free(s);
@@ -257,6 +266,10 @@ double spread_y(const std::vector<ScalingPoint>& pts, double bn) {
 // The grid of starts, the n_starts best ones minimised.
 NmResult global_max(const Problem& pr) {
   const GpScalingOptions& o = pr.opt;
+  std::vector<double> e;
+  for (const auto& q : pr.pts) e.push_back(q.e);
+  std::nth_element(e.begin(), e.begin() + static_cast<std::ptrdiff_t>(e.size() / 2), e.end());
+  const double ln_tn = std::log(std::clamp(0.5 * e[e.size() / 2], o.nugget_min, o.nugget_max));
   std::vector<std::pair<double, Theta>> nodes;
   for (int i = 0; i < o.start_sigma_c; ++i) {
     for (int j = 0; j < o.start_nu; ++j) {
@@ -265,8 +278,11 @@ NmResult global_max(const Problem& pr) {
         const double t0 = std::clamp(spread_y(pr.pts, bn), o.t0_min, o.t0_max);
         for (double r : {0.3, 1.0}) {
           const Theta t{lerp(0.0, 1.0, i, o.start_sigma_c),
-                        lerp_log(o.nu_min, o.nu_max, j, o.start_nu), bn, std::log(t0),
-                        std::log(std::clamp(r, o.r_min, o.r_max))};
+                        lerp_log(o.nu_min, o.nu_max, j, o.start_nu),
+                        bn,
+                        std::log(t0),
+                        std::log(std::clamp(r, o.r_min, o.r_max)),
+                        ln_tn};
           nodes.emplace_back(objective_theta(pr, t), t);
         }
       }
@@ -396,6 +412,7 @@ void fill_ml(const Problem& pr, const NmResult& best, GpScalingResult& r) {
   r.at_bound_bn = near(r.ml.beta_over_nu, o.bn_min, o.bn_max);
   r.at_bound_t0 = near(best.t[3], std::log(o.t0_min), std::log(o.t0_max));
   r.at_bound_t1 = near(best.t[4], std::log(o.r_min), std::log(o.r_max));
+  r.at_bound_nugget = o.nugget && near(best.t[5], std::log(o.nugget_min), std::log(o.nugget_max));
 }
 
 }  // namespace

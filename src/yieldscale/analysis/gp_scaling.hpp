@@ -20,10 +20,12 @@
 // Y is a shift of y by (beta/nu) log L (unit Jacobian), so ln L is a density of the data y for
 // every beta/nu and the likelihoods at different beta/nu compare directly.
 //
+// With the nugget option C = K + D R D + tn^2 I, tn fitted (ln tn a sixth coordinate).
+//
 // Parametrisation. The optimiser works on (Sigma_c, ln nu, beta/nu, ln t0, ln r) with the
 // length scale t1 = r * span(x), span the range of the scaled x at the current (Sigma_c, nu):
 // r is then scale-free (Harada normalises X for the same reason). Box bounds (options) are
-// enforced by an infinite penalty: Sigma_c in [sigma_c_lo, sigma_c_hi] (default: the data's
+// enforced by a penalty (-ln L = 1e30 outside): Sigma_c in [sigma_c_lo, sigma_c_hi] (default: the data's
 // Sigma range), nu in [nu_min, nu_max] (nu > 0), beta/nu in [bn_min, bn_max], r in [r_min,
 // r_max], t0 in [t0_min, t0_max].
 //
@@ -64,6 +66,10 @@ struct GpScalingOptions {
   double bn_min = -1.0, bn_max = 3.0;  // beta/nu
   double r_min = 0.03, r_max = 10.0;   // t1 / span(x)
   double t0_min = 1e-3, t0_max = 1e3;  // the GP amplitude (units of y)
+  // A fitted white-noise term tn^2 on the diagonal of C (Harada's later kernel, theta0 of
+  // BSA's CC2): errors the points' e_i do not carry. Off by default (C = K + D R D exactly).
+  bool nugget = false;
+  double nugget_min = 1e-4, nugget_max = 1.0;  // tn (units of y), when on
   // Starts of the maximisation: a grid over (Sigma_c, nu, beta/nu) (nu log-spaced).
   int start_sigma_c = 9, start_nu = 7, start_bn = 5;
   int n_starts = 4;
@@ -78,6 +84,7 @@ struct GpScalingParams {
   double sigma_c = kNaN, nu = kNaN, beta_over_nu = kNaN;
   double t0 = kNaN, t1 = kNaN;  // kernel amplitude and length scale (units of x)
   double mu = kNaN;             // the profiled constant mean of F
+  double nugget = 0.0;          // tn (0 when the option is off)
 };
 
 struct GpScalingResult {
@@ -90,7 +97,7 @@ struct GpScalingResult {
   // Which bounds the maximum sits on (within 1e-6 of the range): a hyperparameter on its bound
   // means the kernel wants more freedom than the options allow.
   bool at_bound_sigma_c = false, at_bound_nu = false, at_bound_bn = false;
-  bool at_bound_t0 = false, at_bound_t1 = false;
+  bool at_bound_t0 = false, at_bound_t1 = false, at_bound_nugget = false;
   std::array<double, 2> sigma_c_range{kNaN, kNaN};
   Profile1D sigma_c, nu, beta_over_nu;  // delta = -2 Delta ln L; empty when !profiles
   int n_evaluations = 0;                // likelihood evaluations in all

@@ -166,6 +166,19 @@ TEST(GpScaling, RecoversTruthOfCubicScalingFunction) {
   EXPECT_EQ(again.log_likelihood, r.log_likelihood);
 }
 
+// A precise data set (3000 trials a point): the adaptive nodes still resolve the intervals.
+TEST(GpScaling, ProfileResolvesAPreciseDataSet) {
+  GpTruth t{0.095, 1.3, 0.6, cubic_f};
+  t.trials = 3000;
+  const GpScalingResult r = timed_fit("precise", gp_points(t, 13));
+  expect_truth(r, t, 0.001, 0.08, 0.08);
+  for (const Profile1D* p : {&r.sigma_c, &r.nu, &r.beta_over_nu}) {
+    int inside = 0;
+    for (double x : p->x) inside += holds(p->i68, x);
+    EXPECT_GE(inside, 3);  // the maximum and at least one node on each side
+  }
+}
+
 // A searched range that cuts into the interval: that side is the range's edge, flagged open.
 TEST(GpScaling, IntervalOpenAtTheSearchedRangesEdge) {
   const GpTruth t{0.095, 1.3, 0.6, cubic_f};

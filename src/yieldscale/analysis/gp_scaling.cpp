@@ -347,21 +347,33 @@ void sweep_side(const Problem& pr, int k, int dir, double h, const NmResult& ml,
   }
 }
 
-// The profile of parameter k: the maximum, a probe at +-0.01 (internal) whose rise sets the
-// step (half the quadratic standard deviation), and both sides. Nodes sorted by value.
+// A node next to the maximum at offset h (internal, toward the inside of the range), added to
+// `nodes`; returns its delta (NaN when it failed).
+double probe(const Problem& pr, int k, double h, const NmResult& ml, NmResult& best,
+             std::vector<Node>& nodes) {
+  const double hi = internal_range(pr, k)[1];
+  const double v = ml.t[k] + h <= hi ? ml.t[k] + h : ml.t[k] - h;
+  const NmResult r = profile_node(pr, k, v, ml.t);
+  if (!(r.f < kBad)) return kNaN;
+  nodes.push_back({v, r.f});
+  if (r.f < best.f) best = r;
+  return std::max(2.0 * (r.f - ml.f), 1e-6);
+}
+
+// The profile of parameter k: the maximum, a probe at 0.01 (internal) whose rise sets the
+// step (half the quadratic standard deviation; a probe beyond 3 of them is repeated at about 2),
+// and both sides. Nodes sorted by value.
 std::vector<Node> profile_nodes(const Problem& pr, int k, NmResult& best) {
   const NmResult ml = best;
   const auto [lo, hi] = internal_range(pr, k);
   std::vector<Node> nodes{{ml.t[k], ml.f}};
-  const double h0 = 0.01, probe = ml.t[k] + h0 <= hi ? ml.t[k] + h0 : ml.t[k] - h0;
-  const NmResult r = profile_node(pr, k, probe, ml.t);
-  double step = 0.25 * (hi - lo);
-  if (r.f < kBad) {
-    nodes.push_back({probe, r.f});
-    if (r.f < best.f) best = r;
-    const double d = std::max(2.0 * (r.f - ml.f), 1e-6);
-    step = std::clamp(0.5 * h0 / std::sqrt(d), 0.002, 0.25 * (hi - lo));
+  double h = 0.01, d = probe(pr, k, h, ml, best, nodes);
+  if (d > 9.0) {
+    h *= 2.0 / std::sqrt(d);
+    d = probe(pr, k, h, ml, best, nodes);
   }
+  const double step = std::isfinite(d) ? std::clamp(0.5 * h / std::sqrt(d), 1e-5, 0.25 * (hi - lo))
+                                       : 0.25 * (hi - lo);
   sweep_side(pr, k, +1, step, ml, best, nodes);
   sweep_side(pr, k, -1, step, ml, best, nodes);
   std::stable_sort(nodes.begin(), nodes.end(),

@@ -40,7 +40,8 @@
 // the other four parameters are maximised (Nelder-Mead), delta = -2 (ln L_profile - ln L_max).
 // The nodes adapt to the data (a fixed grid over nu in [0.3, 6] is far coarser than a precise
 // data set's interval): from the maximum a probe at +0.01 (internal coordinates: Sigma_c
-// scaled to [0, 1], ln nu, beta/nu) gives the local curvature; each side is then swept outward
+// scaled to [0, 1], ln nu, beta/nu) gives the local curvature (a probe that rises by more than
+// 9 is repeated at about 2 quadratic standard deviations); each side is then swept outward
 // in steps of half the quadratic standard deviation (doubled after 8 nodes), every node
 // warm-started from its neighbour's optimum, until delta > profile_stop (6), the searched range's
 // edge (the last node is then the edge) or profile_nodes. 68 %: delta <= 1, 95 %: delta <= 3.84,

@@ -99,12 +99,15 @@ def headline_value(u):
 
 def other_estimates(group):
     """The folded block: the fit's own error, the bootstrap's and the profile's intervals, the
-    model-light Sigma_c, the paper's rule, Houdayer-Hartmann."""
+    Gaussian-process scaling analysis, the model-light Sigma_c, the paper's rule,
+    Houdayer-Hartmann."""
     h = group.headline or {}
     fss = group.fss or {}
     summary, hh = group.summary or {}, fss.get("hh_quality") or {}
+    gp = fss.get("gp_scaling") or {}
+    gprof = gp.get("profile") or {}
     head = ["quantity", "headline fit &plusmn; fit error", "bootstrap 68 %", "profile 68 %",
-            "profile 95 %", "paper's rule", "Houdayer-Hartmann"]
+            "profile 95 %", "Gaussian process 68 %", "paper's rule", "Houdayer-Hartmann"]
     rows = []
     for key, name in PARAMS:
         u = h.get(key) or {}
@@ -112,6 +115,8 @@ def other_estimates(group):
                      interval(u.get("bootstrap_interval_68")),
                      bound_interval(u.get("profile_interval_68"), u.get("profile_open_68")),
                      bound_interval(u.get("profile_interval_95"), u.get("profile_open_95")),
+                     bound_interval((gprof.get(key) or {}).get("interval_68"),
+                                    (gprof.get(key) or {}).get("open_68")) if gp.get("converged") else "n/a",
                      pm(summary.get(key), summary.get(key + "_err")), pm(hh.get(key), hh.get(key + "_err"))])
     ml = fss.get("model_light") or {}
     notes = []
@@ -121,6 +126,17 @@ def other_estimates(group):
                      f"L = {', '.join(str(x) for x in L)}): {na(ml.get('sigma_c'), 4)}, 68 % "
                      f"{interval(ml.get('interval_68'))}, 95 % {interval(ml.get('interval_95'))} "
                      f"({esc(ml.get('n_ok'))} of {esc(ml.get('n_resamples'))} resamples gave a sign change)")
+    if gp:
+        if gp.get("converged"):
+            g95 = {k: bound_interval((gprof.get(k) or {}).get("interval_95"), (gprof.get(k) or {}).get("open_95"))
+                   for k, _ in PARAMS}
+            notes.append(f"Gaussian-process scaling (Harada 2011, no cubic; {esc(gp.get('n_points'))} points of "
+                         f"{esc(gp.get('n_sizes'))} sizes, {esc(gp.get('points', 'the headline window'))}): maximum likelihood "
+                         f"{group.S_text}_c = {na(gp.get('sigma_c'), 4)}, nu = {na(gp.get('nu'), 3)}, "
+                         f"beta/nu = {na(gp.get('beta_over_nu'), 3)}; 95 % {g95['sigma_c']}, {g95['nu']}, "
+                         f"{g95['beta_over_nu']}")
+        else:
+            notes.append(f"Gaussian-process scaling: {esc(gp.get('reason', 'not converged'))}")
     pc = h.get("parameter_correlation") or {}
     m = pc.get("matrix")
     if m and all(x is not None for x in m):

@@ -54,7 +54,8 @@ int main(int argc, char** argv) {
     (r.outcome == ys::protocol::Outcome::ms ? n_ms : n_cens)++;
     inertial += r.shear.mean_inertial;
     ys::analysis::FlowSample s;
-    if (ys::analysis::read_flow_sample(r.flow_profile, s)) samples.push_back(s);
+    if (r.flow_profile && ys::analysis::read_flow_sample(ys::protocol::to_json(*r.flow_profile), s))
+      samples.push_back(s);
   }
   std::vector<const ys::analysis::FlowSample*> ptr;
   for (const auto& s : samples) ptr.push_back(&s);

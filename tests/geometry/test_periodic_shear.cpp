@@ -128,8 +128,13 @@ void virial_equals_load(int L, double sigma) {
   ASSERT_EQ(k.prep.outcome, protocol::Outcome::ms) << k.prep.reason;
   const protocol::TrialResult r = protocol::shear(p, k);
   ASSERT_EQ(r.outcome, protocol::Outcome::ms) << r.reason;
-  for (const auto* m : {&r.micro_initial, &r.micro_final}) {
-    const double load = m == &r.micro_initial ? 0.0 : sigma;
+  // The typed records as the trial JSON writes them.
+  const nlohmann::json micro_initial =
+      r.micro_initial ? measure::to_json(*r.micro_initial) : nlohmann::json::object();
+  const nlohmann::json micro_final =
+      r.micro_final ? measure::to_json(*r.micro_final) : nlohmann::json::object();
+  for (const auto* m : {&micro_initial, &micro_final}) {
+    const double load = m == &micro_initial ? 0.0 : sigma;
     const double H = num(*m, "H");
     const double extent = std::max<double>(L, H);
     const double bound =

@@ -39,14 +39,19 @@ void check_sheared(int L, double sigma) {
   // The trial JSON carries the same measurement at the final packing.
   const auto r = protocol::run_trial(p);
   ASSERT_EQ(r.outcome, protocol::Outcome::ms);
-  EXPECT_DOUBLE_EQ(r.micro_final["sigma_xy_over_yy"].get<double>(), ratio);
+  // The typed records as the trial JSON writes them.
+  const nlohmann::json micro_initial =
+      r.micro_initial ? measure::to_json(*r.micro_initial) : nlohmann::json::object();
+  const nlohmann::json micro_final =
+      r.micro_final ? measure::to_json(*r.micro_final) : nlohmann::json::object();
+  EXPECT_DOUBLE_EQ(micro_final["sigma_xy_over_yy"].get<double>(), ratio);
   // The isotropic start carries no shear stress: exactly (to f_tol) with the boundary contacts,
   // up to finite-size noise without them. Between the gapped wall and plate lattices part of the
   // load runs through the grains nested in them, and that noise is larger: rms 0.015 at 3D L = 4
   // over seeds 1-8 (0.003 between touching lattices); seed 5 has 0.027 (docs/boundaries.md).
-  EXPECT_NEAR(r.micro_initial["sigma_all_xy_over_yy"].get<double>(), 0.0, 1e-6);
-  EXPECT_NEAR(r.micro_initial["sigma_xy_over_yy"].get<double>(), 0.0, 0.5 * sigma);
-  EXPECT_GT(r.micro_final["Z"].get<double>(), D == 2 ? 3.0 : 4.5);
+  EXPECT_NEAR(micro_initial["sigma_all_xy_over_yy"].get<double>(), 0.0, 1e-6);
+  EXPECT_NEAR(micro_initial["sigma_xy_over_yy"].get<double>(), 0.0, 0.5 * sigma);
+  EXPECT_GT(micro_final["Z"].get<double>(), D == 2 ? 3.0 : 4.5);
 }
 
 TEST(ShearedMs, FluxAndStressRatio2D) { check_sheared<2>(8, 0.08); }

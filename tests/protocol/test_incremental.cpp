@@ -50,7 +50,9 @@ TEST(Incremental, StepsEndMechanicallyStableAtTheFinalSigma) {
   EXPECT_GT(r.strain_ms, 0.0);
   // The final stress is the final Sigma's: sigma_xy / sigma_yy = -Sigma from the wall/plate
   // contacts included (measure/microstructure.cpp).
-  const auto& m = r.micro_final;
+  // The typed record as the trial JSON writes it.
+  const nlohmann::json m =
+      r.micro_final ? measure::to_json(*r.micro_final) : nlohmann::json::object();
   ASSERT_TRUE(m.contains("sigma_all_xy_over_yy")) << m.dump();
   EXPECT_NEAR(m["sigma_all_xy_over_yy"].get<double>(), -p.sigma, 1e-4);
   // Each step starts where the last stopped, so the steps' work adds up: more shear steps than

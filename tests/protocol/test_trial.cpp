@@ -115,7 +115,8 @@ TEST(Trial, RecordsTheFlowProfile) {
   p.gamma_max = 1.0;
   p.seed = 2;
   const auto r = protocol::run_trial(p);
-  const auto& f = r.flow_profile;
+  // The typed record as the trial JSON writes it.
+  const nlohmann::json f = r.flow_profile ? protocol::to_json(*r.flow_profile) : nlohmann::json();
   ASSERT_TRUE(f.is_object());
   EXPECT_EQ(f["bands"].get<int>(), 8);
   EXPECT_DOUBLE_EQ(f["plate_dx"].get<double>(), r.plate_dx);

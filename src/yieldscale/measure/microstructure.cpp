@@ -104,10 +104,20 @@ nlohmann::json to_json(const Microstructure<D>& m) {
   return j;
 }
 
+nlohmann::json to_json(const MicroRecord& m) {
+  return std::visit([](const auto& x) { return to_json(x); }, m);
+}
+
+template <int D>
+Microstructure<D> measure_ms(const System<D>& sys, const dynamics::Plate<D>& plate,
+                             const Params& p) {
+  return compute_microstructure(sys, plate.x[1], contact::make_law(p.contact_law, p.K()));
+}
+
 template <int D>
 nlohmann::json measure_packing(const System<D>& sys, const dynamics::Plate<D>& plate,
                                const Params& p) {
-  return to_json(compute_microstructure(sys, plate.x[1], contact::make_law(p.contact_law, p.K())));
+  return to_json(measure_ms(sys, plate, p));
 }
 
 template Microstructure<2> compute_microstructure<2>(const System<2>&, double, double, double);
@@ -118,6 +128,10 @@ template Microstructure<3> compute_microstructure<3>(const System<3>&, double,
                                                      const contact::ContactLaw&, double);
 template nlohmann::json to_json<2>(const Microstructure<2>&);
 template nlohmann::json to_json<3>(const Microstructure<3>&);
+template Microstructure<2> measure_ms<2>(const System<2>&, const dynamics::Plate<2>&,
+                                         const Params&);
+template Microstructure<3> measure_ms<3>(const System<3>&, const dynamics::Plate<3>&,
+                                         const Params&);
 template nlohmann::json measure_packing<2>(const System<2>&, const dynamics::Plate<2>&,
                                            const Params&);
 template nlohmann::json measure_packing<3>(const System<3>&, const dynamics::Plate<3>&,

@@ -1,6 +1,8 @@
 // Microstructure of one MS packing (docs/protocol.md "Measurements at every MS packing"; Clark et al.
 // Sec. III B). Definitions, signs and normalisations: docs/microstructure.md.
 #pragma once
+#include <variant>
+
 #include <nlohmann/json.hpp>
 
 #include "yieldscale/dynamics/plate.hpp"
@@ -39,8 +41,17 @@ Microstructure<D> compute_microstructure(const System<D>& sys, double H,
 template <int D>
 nlohmann::json to_json(const Microstructure<D>& m);
 
-// What the trial records at an MS packing: to_json(compute_microstructure(sys, plate.x[1], law))
-// with the law of p.contact_law and p.K().
+// What a trial records at an MS packing, of either dimension (protocol::TrialResult); its JSON,
+// to_json(const MicroRecord&), is that of the measurement it holds.
+using MicroRecord = std::variant<Microstructure<2>, Microstructure<3>>;
+nlohmann::json to_json(const MicroRecord& m);
+
+// The measurement at an MS packing: compute_microstructure(sys, plate.x[1], law) with the law of
+// p.contact_law and p.K().
+template <int D>
+Microstructure<D> measure_ms(const System<D>& sys, const dynamics::Plate<D>& plate,
+                             const Params& p);
+// Its JSON: to_json(measure_ms(sys, plate, p)).
 template <int D>
 nlohmann::json measure_packing(const System<D>& sys, const dynamics::Plate<D>& plate,
                                const Params& p);
@@ -55,6 +66,10 @@ extern template Microstructure<3> compute_microstructure<3>(const System<3>&, do
                                                             const contact::ContactLaw&, double);
 extern template nlohmann::json to_json<2>(const Microstructure<2>&);
 extern template nlohmann::json to_json<3>(const Microstructure<3>&);
+extern template Microstructure<2> measure_ms<2>(const System<2>&, const dynamics::Plate<2>&,
+                                                const Params&);
+extern template Microstructure<3> measure_ms<3>(const System<3>&, const dynamics::Plate<3>&,
+                                                const Params&);
 extern template nlohmann::json measure_packing<2>(const System<2>&, const dynamics::Plate<2>&,
                                                   const Params&);
 extern template nlohmann::json measure_packing<3>(const System<3>&, const dynamics::Plate<3>&,

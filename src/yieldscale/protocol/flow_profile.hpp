@@ -7,6 +7,7 @@
 // Only reads the state: trajectories are bitwise those of a trial without it.
 #pragma once
 #include <algorithm>
+#include <optional>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -14,6 +15,21 @@
 #include "yieldscale/protocol/shear_sim.hpp"
 
 namespace ys::protocol {
+
+// A shear stage's profile as a trial records it (TrialResult::flow_profile): the mean x
+// displacement of a grain per band over the stage (empty where no grain ever was) and the plate's.
+struct FlowProfileRecord {
+  int bands = 0;
+  std::vector<std::optional<double>> disp;
+  double plate_dx = 0.0;
+};
+
+// {"bands": 8, "disp": [...], "plate_dx": dx}; disp[b] null where no grain ever was.
+inline nlohmann::json to_json(const FlowProfileRecord& f) {
+  nlohmann::json d = nlohmann::json::array();
+  for (const auto& v : f.disp) d.push_back(v ? nlohmann::json(*v) : nlohmann::json());
+  return {{"bands", f.bands}, {"disp", d}, {"plate_dx", f.plate_dx}};
+}
 
 class FlowProfile {
  public:
@@ -45,13 +61,13 @@ class FlowProfile {
     std::copy(v.begin() + kBands, v.end(), count_);
   }
 
-  // {"bands": 8, "disp": [...], "plate_dx": dx}; disp[b] null where no grain ever was.
-  nlohmann::json to_json(double stage_time, double plate_dx) const {
-    nlohmann::json d = nlohmann::json::array();
+  // The record of a stage that lasted stage_time with the plate moved by plate_dx.
+  FlowProfileRecord record(double stage_time, double plate_dx) const {
+    FlowProfileRecord f{kBands, {}, plate_dx};
     for (int b = 0; b < kBands; ++b)
-      d.push_back(count_[b] > 0.0 ? nlohmann::json(flux_[b] * stage_time / count_[b])
-                                  : nlohmann::json());
-    return {{"bands", kBands}, {"disp", d}, {"plate_dx", plate_dx}};
+      f.disp.push_back(count_[b] > 0.0 ? std::optional<double>(flux_[b] * stage_time / count_[b])
+                                       : std::nullopt);
+    return f;
   }
 
  private:

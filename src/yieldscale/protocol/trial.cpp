@@ -46,10 +46,9 @@ double plate_at(const std::optional<dynamics::Plate<D>>& plate, int a) {
 
 // Microstructure of the sim's packing in the geometry's measurement volume (its height).
 template <class G>
-nlohmann::json measure_state(const ShearSim<G::dim>& sim, const Params& /*p*/) {
+measure::MicroRecord measure_state(const ShearSim<G::dim>& sim, const Params& /*p*/) {
   const auto& s = sim.system();
-  return measure::to_json(
-      measure::compute_microstructure<G::dim>(s, G::height(s, sim.plate()), sim.law()));
+  return measure::compute_microstructure<G::dim>(s, G::height(s, sim.plate()), sim.law());
 }
 
 // The shear stage's sim of a stored packing for geometry G.
@@ -255,7 +254,7 @@ TrialResult shear_g(const G& geo, const Params& p, const Packing& k, const Trial
   r.reason = r.shear.reason;
   r.y_final = G::height(sim.system(), sim.plate());
   r.plate_dx = plate_at(sim.plate(), 0) - x0;  // riverbed: 0 (no plate)
-  if (G::records_flow_profile) r.flow_profile = profile.to_json(sim.time(), r.plate_dx);
+  if (G::records_flow_profile) r.flow_profile = profile.record(sim.time(), r.plate_dx);
   if (opt.measure && r.outcome == Outcome::ms) r.micro_final = measure_state<G>(sim, p);
   if (!stem.empty())
     snaps->state(stem + "_final", sim.system(), sim.plate() ? &*sim.plate() : nullptr, p,
@@ -366,16 +365,14 @@ nlohmann::json to_json(const TrialResult& r) {
   j["y_initial"] = r.y_initial;
   j["y_final"] = r.y_final;
   j["plate_dx"] = r.plate_dx;
-  j["max_grain_force"] = r.shear.steps > 0 || r.outcome == Outcome::ms ? r.shear.grain_residual
-                                                                       : r.prep.grain_residual;
-  j["max_plate_force"] = r.shear.steps > 0 || r.outcome == Outcome::ms ? r.shear.plate_residual
-                                                                       : r.prep.plate_residual;
+  j["max_grain_force"] = r.max_grain_force();
+  j["max_plate_force"] = r.max_plate_force();
   j["prepare"] = to_json(r.prep);
   j["shear"] = to_json(r.shear);
   j["wall_s"] = r.wall_s;
-  if (!r.micro_initial.is_null()) j["micro_initial"] = r.micro_initial;
-  if (!r.micro_final.is_null()) j["micro_final"] = r.micro_final;
-  if (!r.flow_profile.is_null()) j["flow_profile"] = r.flow_profile;
+  if (r.micro_initial) j["micro_initial"] = measure::to_json(*r.micro_initial);
+  if (r.micro_final) j["micro_final"] = measure::to_json(*r.micro_final);
+  if (r.flow_profile) j["flow_profile"] = to_json(*r.flow_profile);
   j["params"] = io::params_to_json(r.params);
   return j;
 }

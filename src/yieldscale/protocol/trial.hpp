@@ -14,6 +14,7 @@
 // is 0.
 #pragma once
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,8 @@
 #include "yieldscale/core/version.hpp"
 #include "yieldscale/geometry/simple_shear.hpp"
 #include "yieldscale/io/params.hpp"
+#include "yieldscale/measure/microstructure.hpp"
+#include "yieldscale/protocol/flow_profile.hpp"
 #include "yieldscale/protocol/shear_sim.hpp"
 #include "yieldscale/protocol/stage.hpp"
 
@@ -53,10 +56,21 @@ struct TrialResult {
   double y_initial = 0.0, y_final = 0.0, plate_dx = 0.0;
   StageResult prep, shear;
   double wall_s = 0.0;
-  nlohmann::json micro_initial, micro_final;  // microstructure of the two MS packings (if measured)
-  nlohmann::json flow_profile;  // simple shear: displacement by height band (flow_profile.hpp)
+  // Microstructure of the two MS packings (if measured; the final one only at MS). Typed: their
+  // JSON (measure::to_json) is written only where a result leaves as text (to_json below).
+  std::optional<measure::MicroRecord> micro_initial, micro_final;
+  // Simple shear: the shear stage's displacement by height band (flow_profile.hpp).
+  std::optional<FlowProfileRecord> flow_profile;
 
   bool censored() const { return outcome == Outcome::censored; }
+  // The largest net force on a grain / on the plate where the trial stopped: the shear stage's
+  // once it ran (or reached MS), else the preparation's (JSON max_grain_force, max_plate_force).
+  double max_grain_force() const {
+    return shear.steps > 0 || outcome == Outcome::ms ? shear.grain_residual : prep.grain_residual;
+  }
+  double max_plate_force() const {
+    return shear.steps > 0 || outcome == Outcome::ms ? shear.plate_residual : prep.plate_residual;
+  }
 };
 
 // Where in its stage a snapshot was taken: the step count, simulated time and strain of the

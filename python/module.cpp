@@ -10,7 +10,7 @@
 
 #include "yieldscale/analysis/analyze.hpp"
 #include "yieldscale/campaign/analysis_options.hpp"
-#include "yieldscale/campaign/report.hpp"
+#include "yieldscale/campaign/status_export.hpp"
 #include "yieldscale/campaign/run_campaign.hpp"
 #include "yieldscale/campaign/store.hpp"
 #include "yieldscale/campaign/store_union.hpp"

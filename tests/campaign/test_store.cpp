@@ -1,8 +1,11 @@
 // The store: exact packings, the analysis loader, refusal of foreign files (in process).
 #include <gtest/gtest.h>
 
+#include <tuple>
+
 #include "campaign_test_util.hpp"
 #include "yieldscale/campaign/packing_blob.hpp"
+#include "yieldscale/campaign/sqlite_db.hpp"
 #include "yieldscale/campaign/store.hpp"
 #include "yieldscale/io/key_table.hpp"
 
@@ -67,6 +70,82 @@ TEST(PackingBlob, RefusesForeignBytes) {
   EXPECT_THROW(decode_packing({1, 2, 3}, protocol::to_json(k.prep)), std::runtime_error);
 }
 
+// A typed result and its JSON give the same row (what import and the MPI wire store is what a
+// thread runner stores), and the store hands it back as it was put: the columns, the JSON text
+// byte for byte, the typed microstructure's JSON in it.
+TEST(StoreRows, TypedResultAndItsJsonGiveTheSameRow) {
+  const TempDir dir;
+  Params p = tiny(0);
+  p.sigma = 0.05;
+  const protocol::TrialResult r = protocol::run_trial(p);
+  ASSERT_EQ(r.outcome, protocol::Outcome::ms) << r.reason;
+  ASSERT_TRUE(r.micro_initial && r.micro_final && r.flow_profile);
+  const TrialRow a = trial_row(r), b = trial_row(protocol::to_json(r));
+  const auto columns = [](const TrialRow& x) {
+    return std::make_tuple(x.key, x.dim, x.status, x.reason, x.gamma_ms, x.censored, x.y_initial,
+                           x.y_final, x.plate_dx, x.prep_steps, x.shear_steps, x.prep_time,
+                           x.shear_time, x.grain_residual, x.plate_residual, x.prep_wall_s,
+                           x.shear_wall_s, x.wall_s, x.result);
+  };
+  EXPECT_EQ(columns(a), columns(b));
+  EXPECT_EQ(a.result, protocol::to_json(r).dump());
+  EXPECT_EQ(nlohmann::json::parse(a.result)["micro_final"], measure::to_json(*r.micro_final));
+  EXPECT_EQ(nlohmann::json::parse(a.result)["flow_profile"], protocol::to_json(*r.flow_profile));
+  auto store = Store::create(dir / "rows.db", {{"f_tol", 1e-4}}, "rows");
+  store->put(r);
+  store->put(r);  // the same trial again: the row is kept
+  const auto back = store->trials();
+  ASSERT_EQ(back.size(), 1u);
+  EXPECT_EQ(columns(back[0]), columns(a));
+  EXPECT_GT(back[0].finished_at, 0.0);
+}
+
+// trials(TrialQuery): one size, the finished trials only, without the text, in stored order.
+TEST(StoreRows, QueriesSelectAndOrder) {
+  const TempDir dir;
+  nlohmann::json base = protocol::to_json(protocol::run_trial(tiny(0)));
+  auto row = [&](int L, double sigma, int trial, const char* status) {
+    nlohmann::json j = base;
+    j["params"]["L"] = L;
+    j["params"]["sigma"] = sigma;
+    j["params"]["trial"] = trial;
+    j["status"] = status;
+    j["censored"] = std::string(status) == "censored";
+    if (std::string(status) == "failed") j["gamma_ms"] = nullptr;
+    return trial_row(j);
+  };
+  auto store = Store::create(dir / "q.db", {{"f_tol", 1e-4}}, "q");
+  store->put(std::vector<TrialRow>{row(6, 0.2, 1, "ms"), row(4, 0.3, 0, "failed"),
+                                   row(4, 0.1, 2, "censored"), row(6, 0.2, 0, "ms")});
+  auto keys = [](const std::vector<TrialRow>& rows) {
+    std::vector<TrialKey> k;
+    for (const auto& r : rows) k.push_back(r.key);
+    return k;
+  };
+  EXPECT_EQ(keys(store->trials()),
+            (std::vector<TrialKey>{{4, 0.1, 2}, {4, 0.3, 0}, {6, 0.2, 0}, {6, 0.2, 1}}));
+  TrialQuery q;
+  q.L = 6;
+  EXPECT_EQ(keys(store->trials(q)), (std::vector<TrialKey>{{6, 0.2, 0}, {6, 0.2, 1}}));
+  q = {};
+  q.finished = true;
+  q.stored_order = true;
+  q.with_result = false;
+  const auto finished = store->trials(q);
+  EXPECT_EQ(keys(finished), (std::vector<TrialKey>{{6, 0.2, 1}, {4, 0.1, 2}, {6, 0.2, 0}}));
+  EXPECT_TRUE(finished[0].result.empty());
+  EXPECT_TRUE(store->trials()[1].result.size() > 0 && !store->trials()[1].gamma_ms);
+  EXPECT_EQ(store->sizes(), (std::vector<int>{4, 6}));
+  const auto points = store->point_summaries();
+  ASSERT_EQ(points.size(), 3u);
+  EXPECT_EQ(std::make_tuple(points[0].L, points[0].sigma, points[0].done, points[0].censored),
+            std::make_tuple(4, 0.1, 1L, 1L));
+  EXPECT_EQ(std::make_tuple(points[1].L, points[1].sigma, points[1].done, points[1].failed),
+            std::make_tuple(4, 0.3, 1L, 1L));
+  EXPECT_EQ(std::make_tuple(points[2].L, points[2].sigma, points[2].done, points[2].ms),
+            std::make_tuple(6, 0.2, 2L, 2L));
+}
+
 TEST(TrialRecords, FillsGeometryStatusGammaAndMicroFields) {
   const TempDir dir;
   const Params p = tiny(0);
@@ -74,7 +153,7 @@ TEST(TrialRecords, FillsGeometryStatusGammaAndMicroFields) {
   r["micro_final"] = {{"phi_ms", 0.8}, {"Z", 4}, {"label", "text is skipped"}};
   r["micro_initial"] = {{"phi_ms", 0.75}};
   auto store = Store::create(dir / "r.db", {{"geometry", "shear"}}, "r");
-  store->put_result(r);
+  store->put(trial_row(r));
   store.reset();
   const auto recs = load_trial_records(dir / "r.db");
   ASSERT_EQ(recs.size(), 1u);

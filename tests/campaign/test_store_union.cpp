@@ -47,7 +47,7 @@ void make_store(const std::string& path, const nlohmann::json& cfg,
       r["status"] = "ms";
       r["censored"] = false;
       r["gamma_ms"] = 0.1 * (t + 1) * L;
-      store->put_result(r);
+      store->put(trial_row(r));
     }
 }
 

@@ -5,7 +5,7 @@ add_library(ys_campaign STATIC
   packing_blob.cpp
   interrupt.cpp
   progress.cpp
-  report.cpp
+  status_export.cpp
   run_campaign.cpp
   runner_lease.cpp
   sqlite_db.cpp

@@ -8,7 +8,6 @@
 #include <zlib.h>
 #include <nlohmann/json.hpp>
 
-#include "yieldscale/campaign/sqlite_db.hpp"
 #include "yieldscale/campaign/store.hpp"
 #include "yieldscale/io/key_table.hpp"
 #include "yieldscale/protocol/trial.hpp"
@@ -206,19 +205,21 @@ std::vector<CostSample> store_cost_samples(const Store& store) {
   q.wall_spacing = config.value("wall_spacing", 1.0);
   const double gamma_max = config.value("gamma_max", 10.0);
   const double dt_frac = config.value("dt_frac", 0.05);
-  Stmt st(const_cast<Store&>(store).db(),
-          "SELECT dim, L, sigma, censored, gamma_ms, prep_steps, shear_steps, wall_s FROM trials "
-          "WHERE status != 'failed'");
-  while (st.step()) {
+  // The MS and censored trials in the order they were stored (the order the fit sums them in).
+  TrialQuery which;
+  which.finished = true;
+  which.with_result = false;
+  which.stored_order = true;
+  for (const TrialRow& row : store.trials(which)) {
     CostSample s;
-    s.dim = static_cast<int>(st.column_int(0));
-    s.L = static_cast<int>(st.column_int(1));
-    s.sigma = st.column_double(2);
-    s.censored = st.column_int(3) != 0;
-    s.gamma = st.column_double(4);
-    s.prep_steps = st.column_int(5);
-    s.shear_steps = st.column_int(6);
-    s.cpu_s = st.column_double(7);
+    s.dim = row.dim;
+    s.L = row.key.L;
+    s.sigma = row.key.sigma;
+    s.censored = row.censored;
+    s.gamma = row.gamma_ms.value_or(std::nan(""));
+    s.prep_steps = row.prep_steps.value_or(0);
+    s.shear_steps = row.shear_steps.value_or(0);
+    s.cpu_s = row.wall_s.value_or(std::nan(""));
     s.gamma_max = gamma_max;
     s.dt_frac = dt_frac;
     s.geometry = q.geometry;

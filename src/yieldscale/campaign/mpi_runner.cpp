@@ -81,7 +81,10 @@ void worker(const CampaignSpec& spec) {
       [](int L, int trial, const Bytes& blob, const nlohmann::json& prep) {
         send(pack({{"L", L}, {"trial", trial}, {"prep", prep}}, blob), 0, kPacking);
       },
-      [](const nlohmann::json& result) { send(pack(result), 0, kResult); },
+      // A result travels as its JSON (the wire is text), and rank 0 stores that text.
+      [](const protocol::TrialResult& result) {
+        send(pack(protocol::to_json(result)), 0, kResult);
+      },
       [](int L, double sigma, int trial, const protocol::Checkpoint& c) {
         send(pack({{"L", L}, {"sigma", sigma_json(sigma)}, {"trial", trial}},
                   protocol::encode_checkpoint(c)),
@@ -138,8 +141,9 @@ RunSummary coordinator(Store& store, const WorkPlan& plan, int n_workers, RunSum
       ++s.prepared;
     } else if (tag == kResult) {
       const auto [result, none] = unpack(m);
-      store.put_result(result);
-      progress.add(result);
+      const TrialRow row = trial_row(result);
+      store.put(row);
+      progress.add(row.key.L, row.key.sigma, row.status);
     } else if (tag == kCheckpoint) {
       const auto [h, blob] = unpack(m);
       store.put_checkpoint(h.at("L").get<int>(), sigma_of(h.at("sigma")), h.at("trial").get<int>(),

@@ -89,12 +89,9 @@ void ProgressMeter::set_cost(std::function<double(int, double)> cost, double pen
   pending_cost_ = pending;
 }
 
-void ProgressMeter::add(const nlohmann::json& result) {
-  if (cost_) {
-    const auto& p = result.at("params");
-    done_cost_ += cost_(p.at("L").get<int>(), p.at("sigma").get<double>());
-  }
-  add(result.at("status").get<std::string>());
+void ProgressMeter::add(int L, double sigma, const std::string& status) {
+  if (cost_) done_cost_ += cost_(L, sigma);
+  add(status);
 }
 
 void ProgressMeter::finish() {

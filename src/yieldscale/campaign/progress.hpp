@@ -47,8 +47,8 @@ class ProgressMeter {
   // done_before: trials stored before this run; total: trials of the whole grid.
   ProgressMeter(long done_before, long total, bool enabled);
   void add(const std::string& status);  // one trial finished ("ms" | "censored" | "failed")
-  // One trial finished, given its result JSON (status, params.L, params.sigma for the cost).
-  void add(const nlohmann::json& result);
+  // One trial finished, given its (L, Sigma) for the cost and its status.
+  void add(int L, double sigma, const std::string& status);
   // cost(L, sigma): predicted seconds of one trial; pending: the predicted seconds of the run.
   void set_cost(std::function<double(int, double)> cost, double pending);
   void finish();  // final line

@@ -13,6 +13,7 @@
 
 #include "yieldscale/campaign/packing_blob.hpp"
 #include "yieldscale/campaign/runner_lease.hpp"
+#include "yieldscale/campaign/sqlite_db.hpp"
 #include "yieldscale/io/key_table.hpp"
 #include "yieldscale/protocol/trial.hpp"
 
@@ -404,60 +405,194 @@ void Store::put_packing(int L, int trial, const std::vector<std::uint8_t>& blob,
   tx.commit();
 }
 
-void Store::insert_result(const nlohmann::json& r) {
+namespace {
+
+std::optional<double> opt_num(const nlohmann::json& j) {
+  const double x = num(j);
+  return std::isnan(x) ? std::nullopt : std::optional<double>(x);
+}
+
+// A REAL column (NaN: NULL, as SQLite stores a NaN anyway).
+double real_or_nan(const std::optional<double>& x) { return x ? *x : std::nan(""); }
+std::optional<double> real_column(const Stmt& q, int c) {
+  return q.is_null(c) ? std::nullopt : std::optional<double>(q.column_double(c));
+}
+std::optional<long long> int_column(const Stmt& q, int c) {
+  return q.is_null(c) ? std::nullopt : std::optional<long long>(q.column_int(c));
+}
+
+}  // namespace
+
+TrialRow trial_row(const protocol::TrialResult& r) {
+  auto real = [](double x) { return std::isnan(x) ? std::nullopt : std::optional<double>(x); };
+  TrialRow row;
+  row.key = {r.params.L, r.params.sigma, r.params.trial};
+  row.dim = r.params.dim;
+  row.status = protocol::to_string(r.outcome);
+  row.reason = r.reason;
+  row.gamma_ms = real(r.strain_ms);
+  row.censored = r.censored();
+  row.y_initial = real(r.y_initial);
+  row.y_final = real(r.y_final);
+  row.plate_dx = real(r.plate_dx);
+  row.prep_steps = r.prep.steps;
+  row.shear_steps = r.shear.steps;
+  row.prep_time = real(r.prep.time);
+  row.shear_time = real(r.shear.time);
+  row.grain_residual = real(r.max_grain_force());
+  row.plate_residual = real(r.max_plate_force());
+  row.prep_wall_s = real(r.prep.wall_s);
+  row.shear_wall_s = real(r.shear.wall_s);
+  row.wall_s = real(r.wall_s);
+  row.result = protocol::to_json(r).dump();
+  return row;
+}
+
+TrialRow trial_row(const nlohmann::json& r) {
   const auto& par = r.at("params");
   const auto& prep = r.at("prepare");
   const auto& sh = r.at("shear");
+  TrialRow row;
+  row.key = {par.at("L").get<int>(), par.at("sigma").get<double>(), par.at("trial").get<int>()};
+  row.dim = par.at("dim").get<int>();
+  row.status = r.at("status").get<std::string>();
+  row.reason = r.at("reason").get<std::string>();
+  row.gamma_ms = opt_num(protocol::strain_ms_of(r));  // gamma_ms or delta_ms
+  row.censored = r.at("censored").get<bool>();
+  row.y_initial = opt_num(r.value("y_initial", nlohmann::json()));
+  row.y_final = opt_num(r.value("y_final", nlohmann::json()));
+  row.plate_dx = opt_num(r.value("plate_dx", nlohmann::json()));
+  row.prep_steps = prep.at("steps").get<long long>();
+  row.shear_steps = sh.at("steps").get<long long>();
+  row.prep_time = opt_num(prep.value("time", nlohmann::json()));
+  row.shear_time = opt_num(sh.value("time", nlohmann::json()));
+  row.grain_residual = opt_num(r.value("max_grain_force", nlohmann::json()));
+  row.plate_residual = opt_num(r.value("max_plate_force", nlohmann::json()));
+  row.prep_wall_s = opt_num(prep.value("wall_s", nlohmann::json()));
+  row.shear_wall_s = opt_num(sh.value("wall_s", nlohmann::json()));
+  row.wall_s = opt_num(r.value("wall_s", nlohmann::json()));
+  row.result = r.dump();
+  return row;
+}
+
+void Store::insert(const TrialRow& r) {
+  auto integer = [](const std::optional<long long>& v) { return v ? *v : 0LL; };
   // OR IGNORE: a row already there came from the same deterministic trial (a concurrent run).
-  Stmt(*db_,
-       "INSERT OR IGNORE INTO trials(L, sigma, trial, dim, status, reason, gamma_ms, censored, "
-       "y_initial, y_final, plate_dx, prep_steps, shear_steps, prep_time, shear_time, "
-       "grain_residual, plate_residual, prep_wall_s, shear_wall_s, wall_s, result, finished_at) "
-       "VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)")
-      .bind(1, par.at("L").get<long long>())
-      .bind(2, par.at("sigma").get<double>())
-      .bind(3, par.at("trial").get<long long>())
-      .bind(4, par.at("dim").get<long long>())
-      .bind(5, r.at("status").get<std::string>())
-      .bind(6, r.at("reason").get<std::string>())
-      .bind(7, num(protocol::strain_ms_of(r)))  // gamma_ms or delta_ms
-      .bind(8, static_cast<long long>(r.at("censored").get<bool>()))
-      .bind(9, num(r.value("y_initial", nlohmann::json())))
-      .bind(10, num(r.value("y_final", nlohmann::json())))
-      .bind(11, num(r.value("plate_dx", nlohmann::json())))
-      .bind(12, prep.at("steps").get<long long>())
-      .bind(13, sh.at("steps").get<long long>())
-      .bind(14, num(prep.value("time", nlohmann::json())))
-      .bind(15, num(sh.value("time", nlohmann::json())))
-      .bind(16, num(r.value("max_grain_force", nlohmann::json())))
-      .bind(17, num(r.value("max_plate_force", nlohmann::json())))
-      .bind(18, num(prep.value("wall_s", nlohmann::json())))
-      .bind(19, num(sh.value("wall_s", nlohmann::json())))
-      .bind(20, num(r.value("wall_s", nlohmann::json())))
-      .bind(21, r.dump())
+  Stmt ins(*db_,
+           "INSERT OR IGNORE INTO trials(L, sigma, trial, dim, status, reason, gamma_ms, censored, "
+           "y_initial, y_final, plate_dx, prep_steps, shear_steps, prep_time, shear_time, "
+           "grain_residual, plate_residual, prep_wall_s, shear_wall_s, wall_s, result, "
+           "finished_at) VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)");
+  ins.bind(1, static_cast<long long>(r.key.L))
+      .bind(2, r.key.sigma)
+      .bind(3, static_cast<long long>(r.key.trial))
+      .bind(4, static_cast<long long>(r.dim))
+      .bind(5, r.status)
+      .bind(6, r.reason)
+      .bind(7, real_or_nan(r.gamma_ms))
+      .bind(8, static_cast<long long>(r.censored))
+      .bind(9, real_or_nan(r.y_initial))
+      .bind(10, real_or_nan(r.y_final))
+      .bind(11, real_or_nan(r.plate_dx))
+      .bind(12, integer(r.prep_steps))
+      .bind(13, integer(r.shear_steps))
+      .bind(14, real_or_nan(r.prep_time))
+      .bind(15, real_or_nan(r.shear_time))
+      .bind(16, real_or_nan(r.grain_residual))
+      .bind(17, real_or_nan(r.plate_residual))
+      .bind(18, real_or_nan(r.prep_wall_s))
+      .bind(19, real_or_nan(r.shear_wall_s))
+      .bind(20, real_or_nan(r.wall_s))
+      .bind(21, r.result)
       .bind(22, unix_now())
       .run();
   Stmt(*db_, "DELETE FROM checkpoints WHERE L = ? AND trial = ? AND stage = 'shear' AND sigma = ?")
-      .bind(1, par.at("L").get<long long>())
-      .bind(2, par.at("trial").get<long long>())
-      .bind(3, par.at("sigma").get<double>())
+      .bind(1, static_cast<long long>(r.key.L))
+      .bind(2, static_cast<long long>(r.key.trial))
+      .bind(3, r.key.sigma)
       .run();
 }
 
-void Store::put_result(const nlohmann::json& r) {
+void Store::put(const protocol::TrialResult& result) { put(trial_row(result)); }
+
+void Store::put(const TrialRow& row) {
   WriteTimer timer{write_s_};
   Transaction tx(*db_);
-  insert_result(r);
+  insert(row);
   tx.commit();
   ++n_results_;
 }
 
-void Store::put_results(const std::vector<const nlohmann::json*>& results) {
+void Store::put(const std::vector<TrialRow>& rows) {
   WriteTimer timer{write_s_};
   Transaction tx(*db_);
-  for (const nlohmann::json* r : results) insert_result(*r);
+  for (const TrialRow& r : rows) insert(r);
   tx.commit();
-  n_results_ += static_cast<long>(results.size());
+  n_results_ += static_cast<long>(rows.size());
+}
+
+std::vector<TrialRow> Store::trials(const TrialQuery& tq) const {
+  std::string sql =
+      "SELECT L, sigma, trial, dim, status, reason, gamma_ms, censored, y_initial, y_final, "
+      "plate_dx, prep_steps, shear_steps, prep_time, shear_time, grain_residual, plate_residual, "
+      "prep_wall_s, shear_wall_s, wall_s, finished_at";
+  if (tq.with_result) sql += ", result";
+  sql += " FROM trials";
+  std::string where;
+  if (tq.L) where = "L = ?";
+  if (tq.finished) where += std::string(where.empty() ? "" : " AND ") + "status != 'failed'";
+  if (!where.empty()) sql += " WHERE " + where;
+  if (!tq.stored_order) sql += " ORDER BY L, sigma, trial";
+  Stmt q(*db_, sql);
+  if (tq.L) q.bind(1, static_cast<long long>(*tq.L));
+  std::vector<TrialRow> out;
+  while (q.step()) {
+    TrialRow r;
+    r.key = {static_cast<int>(q.column_int(0)), q.column_double(1),
+             static_cast<int>(q.column_int(2))};
+    r.dim = static_cast<int>(q.column_int(3));
+    r.status = q.column_text(4);
+    r.reason = q.column_text(5);
+    r.gamma_ms = real_column(q, 6);
+    r.censored = q.column_int(7) != 0;
+    r.y_initial = real_column(q, 8);
+    r.y_final = real_column(q, 9);
+    r.plate_dx = real_column(q, 10);
+    r.prep_steps = int_column(q, 11);
+    r.shear_steps = int_column(q, 12);
+    r.prep_time = real_column(q, 13);
+    r.shear_time = real_column(q, 14);
+    r.grain_residual = real_column(q, 15);
+    r.plate_residual = real_column(q, 16);
+    r.prep_wall_s = real_column(q, 17);
+    r.shear_wall_s = real_column(q, 18);
+    r.wall_s = real_column(q, 19);
+    r.finished_at = q.column_double(20);
+    if (tq.with_result) r.result = q.column_text(21);
+    out.push_back(std::move(r));
+  }
+  return out;
+}
+
+std::vector<int> Store::sizes() const {
+  std::vector<int> out;
+  Stmt q(*db_, "SELECT DISTINCT L FROM trials ORDER BY L");
+  while (q.step()) out.push_back(static_cast<int>(q.column_int(0)));
+  return out;
+}
+
+std::vector<PointSummary> Store::point_summaries() const {
+  std::vector<PointSummary> out;
+  Stmt q(*db_,
+         "SELECT L, sigma, COUNT(*), SUM(status = 'ms'), SUM(status = 'censored'), "
+         "SUM(status = 'failed'), TOTAL(wall_s) FROM trials GROUP BY L, sigma");
+  while (q.step())
+    out.push_back({static_cast<int>(q.column_int(0)), q.column_double(1), q.column_int(2),
+                   q.column_int(3), q.column_int(4), q.column_int(5), q.column_double(6)});
+  std::sort(out.begin(), out.end(), [](const PointSummary& a, const PointSummary& b) {
+    return std::pair(a.L, a.sigma) < std::pair(b.L, b.sigma);
+  });
+  return out;
 }
 
 void Store::put_checkpoint(int L, double sigma, int trial, const protocol::Checkpoint& c) {

@@ -27,12 +27,12 @@
 #include <nlohmann/json.hpp>
 
 #include "yieldscale/analysis/trial_record.hpp"
-#include "yieldscale/campaign/sqlite_db.hpp"
 #include "yieldscale/protocol/checkpoint.hpp"
 #include "yieldscale/protocol/trial.hpp"
 
 namespace ys::campaign {
 
+class Db;
 class RunnerLease;
 
 inline constexpr int kSchemaVersion = 1;
@@ -43,6 +43,47 @@ struct TrialKey {
   double sigma = 0.0;
   int trial = 0;
   auto operator<=>(const TrialKey&) const = default;
+};
+
+// One row of the trials table: its scalar columns, typed (an empty optional is SQL NULL), and
+// the result's JSON text (the whole protocol::to_json(TrialResult): the text that dumps carry).
+// trial_row() makes one from a TrialResult, or from a result's JSON where a result arrives as
+// text (a dump line, the MPI wire); the store writes what it is given, byte for byte.
+struct TrialRow {
+  TrialKey key;
+  int dim = 0;
+  std::string status;  // "ms", "censored", "failed"
+  std::string reason;
+  std::optional<double> gamma_ms;  // the strain (gamma_ms, or the riverbed's delta_ms)
+  bool censored = false;
+  std::optional<double> y_initial, y_final, plate_dx;
+  std::optional<long long> prep_steps, shear_steps;
+  std::optional<double> prep_time, shear_time;
+  std::optional<double> grain_residual, plate_residual;  // max_grain_force, max_plate_force
+  std::optional<double> prep_wall_s, shear_wall_s, wall_s;
+  std::string result;        // JSON text; empty when a query left it out (TrialQuery)
+  double finished_at = 0.0;  // unix time of the write (set by Store::put)
+};
+
+TrialRow trial_row(const protocol::TrialResult& r);
+// From a protocol::to_json(TrialResult), checked as campaign import checks a dump's line (a
+// missing key: nlohmann::json::exception). The text is result.dump().
+TrialRow trial_row(const nlohmann::json& result);
+
+// Which rows Store::trials() returns.
+struct TrialQuery {
+  std::optional<int> L;       // only this size
+  bool finished = false;      // only MS and censored trials (no failed ones)
+  bool with_result = true;    // with the result's JSON text
+  bool stored_order = false;  // in the order they were stored (else by L, Sigma, trial)
+};
+
+// campaign status: the trials of one (L, Sigma) point.
+struct PointSummary {
+  int L = 0;
+  double sigma = 0.0;
+  long done = 0, ms = 0, censored = 0, failed = 0;
+  double wall_s = 0.0;  // summed trial wall time
 };
 
 class Store {
@@ -64,6 +105,12 @@ class Store {
   nlohmann::json config() const { return nlohmann::json::parse(meta("config")); }
 
   std::set<TrialKey> done_trials() const;
+  // The trial rows (TrialQuery: which, in what order, with or without the result text).
+  std::vector<TrialRow> trials(const TrialQuery& q = {}) const;
+  // The sizes L with a trial, ascending.
+  std::vector<int> sizes() const;
+  // One summary per (L, Sigma) with a trial, by L then Sigma.
+  std::vector<PointSummary> point_summaries() const;
   std::set<std::pair<int, int>> stored_packings() const;  // (L, trial)
   // The stored packing, or nothing when there is none or it is damaged (it does not decode, or
   // does not match its row): then a note on stderr names (L, trial), the row is deleted (when
@@ -71,9 +118,12 @@ class Store {
   std::optional<protocol::Packing> load_packing(int L, int trial);
   void put_packing(int L, int trial, const std::vector<std::uint8_t>& blob,
                    const nlohmann::json& prep);
-  void put_result(const nlohmann::json& result);  // a protocol::to_json(TrialResult)
-  // Several results in one transaction: all are stored or none (campaign import).
-  void put_results(const std::vector<const nlohmann::json*>& results);
+  // A trial's result: its row (trial_row) in one transaction; a row already there is kept (the
+  // same deterministic trial). Also drops the checkpoint of its shear stage.
+  void put(const protocol::TrialResult& result);
+  void put(const TrialRow& row);
+  // Several rows in one transaction: all are stored or none (campaign import).
+  void put(const std::vector<TrialRow>& rows);
   // PRAGMA wal_checkpoint(TRUNCATE), best effort (also done on open and close for writing).
   void checkpoint_wal();
 
@@ -85,10 +135,9 @@ class Store {
   long checkpoint_count() const;
   double checkpoint_seconds() const { return checkpoint_s_; }
 
-  // Time spent in writes (put_packing, put_result) and their count, for the run summary.
+  // Time spent in writes (put_packing, put) and their count, for the run summary.
   double write_seconds() const { return write_s_; }
   long result_writes() const { return n_results_; }
-  Db& db() { return *db_; }
   // Claims the runner lease (campaign/runner_lease.hpp) for the lifetime of this store, or
   // throws io::ConfigError naming the runner holding it.
   void claim_runner_lease();
@@ -97,7 +146,7 @@ class Store {
 
  private:
   explicit Store(std::unique_ptr<Db> db);
-  void insert_result(const nlohmann::json& result);  // inside a transaction
+  void insert(const TrialRow& row);  // inside a transaction
   std::unique_ptr<Db> db_;
   bool writable_ = false;
   std::unique_ptr<RunnerLease> lease_;  // destroyed before db_
@@ -106,7 +155,7 @@ class Store {
   long n_results_ = 0;
 };
 
-// For the analysis: every trial of a campaign database (opened read-only). fields = the numeric
+// For the analysis (trial_records.cpp): every trial of a campaign database (opened read-only). fields = the numeric
 // scalars of the result's "micro_final" object, and of "micro_initial" with suffix "_initial".
 std::vector<analysis::TrialRecord> load_trial_records(const std::string& db_path);
 // The same from a store already open (db_path names it in errors).

@@ -208,7 +208,7 @@ void check_grid(const nlohmann::json& g, const std::string& where) {
 }
 
 // Checks one trial line against its dump's header (config, grid) and against what the store
-// needs (put_result): names file, line, key and value.
+// needs (trial_row, Store::put): names file, line, key and value.
 Row check_row(nlohmann::json j, const nlohmann::json& head, const std::string& path, long n) {
   const std::string where = fmt::format("{}:{}", path, n);
   if (!j.is_object())
@@ -369,20 +369,15 @@ long dump_store(const std::string& db_path, const std::string& out_path, std::op
     throw ConfigError(fmt::format("-o '{}' is the database itself", out_path));
   std::vector<std::string> rows;
   {
-    Stmt q(store->db(),
-           size ? "SELECT L, sigma, trial, result FROM trials WHERE L = ? "
-                  "ORDER BY L, sigma, trial"
-                : "SELECT L, sigma, trial, result FROM trials ORDER BY L, sigma, trial");
-    if (size) q.bind(1, static_cast<long long>(*size));
-    while (q.step()) {
+    TrialQuery which;
+    which.L = size;
+    for (TrialRow& t : store->trials(which)) {
       // A row whose JSON does not parse (silent damage inside a page that quick_check passes)
       // or that is another trial's is never handed on: the dump would carry the damage.
-      const TrialKey k{static_cast<int>(q.column_int(0)), q.column_double(1),
-                       static_cast<int>(q.column_int(2))};
-      std::string text = q.column_text(3);
+      const TrialKey& k = t.key;
       std::string why;
       try {
-        const nlohmann::json j = nlohmann::json::parse(text);
+        const nlohmann::json j = nlohmann::json::parse(t.result);
         const auto& p = j.at("params");
         if (p.at("L").get<int>() != k.L || p.at("sigma").get<double>() != k.sigma ||
             p.at("trial").get<int>() != k.trial)
@@ -397,13 +392,12 @@ long dump_store(const std::string& db_path, const std::string& out_path, std::op
             "that row (sqlite3 {} \"DELETE FROM trials WHERE L = {} AND sigma = {} AND trial = "
             "{}\") and rerun `campaign run` to redo it",
             db_path, k.L, k.sigma, k.trial, why, db_path, k.L, k.sigma, k.trial));
-      rows.push_back(std::move(text));
+      rows.push_back(std::move(t.result));
     }
   }
   if (size && rows.empty()) {
     std::string sizes;
-    Stmt q(store->db(), "SELECT DISTINCT L FROM trials ORDER BY L");
-    while (q.step()) sizes += (sizes.empty() ? "" : ", ") + std::to_string(q.column_int(0));
+    for (int L : store->sizes()) sizes += (sizes.empty() ? "" : ", ") + std::to_string(L);
     throw ConfigError(fmt::format("--size {}: {} has no trials of that size (it has L = {})", *size,
                                   db_path, sizes.empty() ? "none" : sizes));
   }
@@ -471,12 +465,12 @@ ImportSummary import_dumps(const std::string& db_path, const std::vector<std::st
     std::map<TrialKey, std::pair<std::string, double>> have;
     std::map<TrialKey, std::string> origin;  // absent: the database
     {
-      Stmt q(store->db(), "SELECT L, sigma, trial, status, gamma_ms FROM trials");
-      while (q.step())
-        have[{static_cast<int>(q.column_int(0)), q.column_double(1),
-              static_cast<int>(q.column_int(2))}] = {q.column_text(3), q.column_double(4)};
+      TrialQuery which;
+      which.with_result = false;
+      for (const TrialRow& t : store->trials(which))
+        have[t.key] = {t.status, t.gamma_ms.value_or(std::nan(""))};
     }
-    std::vector<const nlohmann::json*> added;
+    std::vector<TrialRow> added;
     for (const Dump& d : dumps)
       for (const Row& r : d.trials) {
         ++s.read;
@@ -496,11 +490,11 @@ ImportSummary import_dumps(const std::string& db_path, const std::vector<std::st
           ++s.same;
           continue;
         }
-        added.push_back(&r.result);
+        added.push_back(trial_row(r.result));  // the line's JSON, as it was dumped
         have[r.key] = v;
         origin[r.key] = fmt::format("{}:{}", d.path, r.line);
       }
-    store->put_results(added);  // one transaction: all rows or none
+    store->put(added);  // one transaction: all rows or none
     s.added = static_cast<long>(added.size());
     if (!building.empty() && dumps[0].head.contains("grid"))
       store->set_meta("grid", dumps[0].head["grid"].dump());

@@ -27,10 +27,11 @@ PoolCounts run_threads(const CampaignSpec& spec, Store& store, const WorkPlan& p
         store.put_packing(L, trial, blob, prep);
         ++counts.prepared;
       },
-      [&](const nlohmann::json& result) {
+      [&](const protocol::TrialResult& result) {
+        const TrialRow row = trial_row(result);
         const std::lock_guard lock(mu);
-        store.put_result(result);
-        progress.add(result);
+        store.put(row);
+        progress.add(row.key.L, row.key.sigma, row.status);
       },
       [&](int L, double sigma, int trial, const protocol::Checkpoint& c) {
         const std::lock_guard lock(mu);

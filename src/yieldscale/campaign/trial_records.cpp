@@ -1,5 +1,6 @@
 // load_trial_records (declared in store.hpp): the campaign database as the analysis sees it.
 #include <cmath>
+#include <map>
 
 #include <fmt/format.h>
 
@@ -33,18 +34,15 @@ std::vector<analysis::TrialRecord> load_trial_records(Store& store, const std::s
   const nlohmann::json config = store.config();
   const std::string geometry = config.value("geometry", std::string("shear"));
   std::vector<analysis::TrialRecord> out;
-  Stmt q(store.db(),
-         "SELECT dim, L, sigma, trial, status, gamma_ms, result FROM trials "
-         "ORDER BY L, sigma, trial");
-  while (q.step()) {
+  for (const TrialRow& row : store.trials()) {
     analysis::TrialRecord r;
     r.geometry = geometry;
-    r.dim = static_cast<int>(q.column_int(0));
-    r.L = static_cast<int>(q.column_int(1));
-    r.sigma = q.column_double(2);
-    r.trial = static_cast<int>(q.column_int(3));
-    r.status = status_of(q.column_text(4));
-    r.gamma = q.column_double(5);
+    r.dim = row.dim;
+    r.L = row.key.L;
+    r.sigma = row.key.sigma;
+    r.trial = row.key.trial;
+    r.status = status_of(row.status);
+    r.gamma = row.gamma_ms.value_or(std::nan(""));
     // An MS or censored trial's strain is its datum: NULL (a NaN stored, or an edited row) or an
     // infinity would poison every statistic of its point (it hung the Kaplan-Meier estimate).
     if (r.status != analysis::TrialStatus::failed && !std::isfinite(r.gamma))
@@ -52,11 +50,12 @@ std::vector<analysis::TrialRecord> load_trial_records(Store& store, const std::s
           "{}: trial (L {}, Sigma {}, trial {}) has status '{}' but gamma_ms = {} (a finite "
           "strain is required; the row is damaged or was edited: delete it and rerun `campaign "
           "run` to redo that trial)",
-          db_path, r.L, r.sigma, r.trial, q.column_text(4),
-          q.is_null(5) ? std::string("NULL") : fmt::format("{}", r.gamma)));
+          db_path, r.L, r.sigma, r.trial, row.status,
+          row.gamma_ms ? fmt::format("{}", r.gamma) : std::string("NULL")));
+    // The result's JSON text: the microstructure and flow profile as the analysis reads them.
     nlohmann::json result;
     try {
-      result = nlohmann::json::parse(q.column_text(6));
+      result = nlohmann::json::parse(row.result);
     } catch (const nlohmann::json::exception& e) {
       throw io::ConfigError(
           fmt::format("{}: trial (L {}, sigma {}, trial {}) has a corrupt "

@@ -66,8 +66,7 @@ void execute_task(const CampaignSpec& spec, const PackingTask& task,
   for (double s : task.sigmas) {
     std::optional<protocol::Checkpoint> resume;
     const auto opt = stage_options(sinks, task.L, s, task.trial, resume);
-    sinks.result(
-        protocol::to_json(protocol::shear(spec.trial_params(task.L, s, task.trial), k, opt)));
+    sinks.result(protocol::shear(spec.trial_params(task.L, s, task.trial), k, opt));
   }
 }
 

@@ -52,8 +52,8 @@ class WorkPlan {
 struct TaskSinks {
   std::function<void(int L, int trial, const std::vector<std::uint8_t>& blob,
                      const nlohmann::json& prep)>
-      packing;                                               // called once if the task prepared it
-  std::function<void(const nlohmann::json& result)> result;  // once per Sigma, to_json(TrialResult)
+      packing;  // called once if the task prepared it
+  std::function<void(const protocol::TrialResult& result)> result;  // once per Sigma
   // Optional: the running stage's state every checkpoint_every_s, and the stored one to resume.
   std::function<void(int L, double sigma, int trial, const protocol::Checkpoint&)> checkpoint;
   std::function<std::optional<protocol::Checkpoint>(int L, double sigma, int trial)> resume;

@@ -7,8 +7,8 @@
 
 #include <fmt/format.h>
 
-#include "yieldscale/campaign/report.hpp"
 #include "yieldscale/campaign/run_campaign.hpp"
+#include "yieldscale/campaign/status_export.hpp"
 #include "yieldscale/campaign/store_dump.hpp"
 #include "yieldscale/cli/command_registry.hpp"
 #include "yieldscale/cli/commands.hpp"

@@ -1,10 +1,11 @@
-#include "yieldscale/campaign/report.hpp"
+#include "yieldscale/campaign/status_export.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <vector>
 
 #include <fmt/format.h>
@@ -67,17 +68,58 @@ std::vector<std::pair<std::string, nlohmann::json>> flat_result(
   return out;
 }
 
-nlohmann::json json_field(const Stmt& q, int c) {
-  switch (q.column_type(c)) {
-    case Stmt::Type::null:
-      return nullptr;
-    case Stmt::Type::integer:
-      return q.column_int(c);
-    case Stmt::Type::real:
-      return q.column_double(c);
-    default:
-      return q.column_text(c);
-  }
+template <class T>
+nlohmann::json field(const std::optional<T>& v) {
+  return v ? nlohmann::json(*v) : nlohmann::json();
+}
+
+// The trials table's columns but `result`, in the table's order, as JSON values (null: NULL).
+const std::vector<std::string>& row_columns() {
+  static const std::vector<std::string> names{"L",
+                                              "sigma",
+                                              "trial",
+                                              "dim",
+                                              "status",
+                                              "reason",
+                                              "gamma_ms",
+                                              "censored",
+                                              "y_initial",
+                                              "y_final",
+                                              "plate_dx",
+                                              "prep_steps",
+                                              "shear_steps",
+                                              "prep_time",
+                                              "shear_time",
+                                              "grain_residual",
+                                              "plate_residual",
+                                              "prep_wall_s",
+                                              "shear_wall_s",
+                                              "wall_s",
+                                              "finished_at"};
+  return names;
+}
+std::vector<nlohmann::json> row_fields(const TrialRow& r) {
+  return {r.key.L,
+          r.key.sigma,
+          r.key.trial,
+          r.dim,
+          r.status,
+          r.reason,
+          field(r.gamma_ms),
+          static_cast<long long>(r.censored),
+          field(r.y_initial),
+          field(r.y_final),
+          field(r.plate_dx),
+          field(r.prep_steps),
+          field(r.shear_steps),
+          field(r.prep_time),
+          field(r.shear_time),
+          field(r.grain_residual),
+          field(r.plate_residual),
+          field(r.prep_wall_s),
+          field(r.shear_wall_s),
+          field(r.wall_s),
+          r.finished_at};
 }
 
 }  // namespace
@@ -107,16 +149,13 @@ void print_status(const std::string& target, std::ostream& out) {
   if (!grid.is_null())
     for (int L : grid.at("L"))
       for (double s : grid.at("sigma")) points[{L, s}].total = grid.at("trials").get<long>();
-  Stmt q(store->db(),
-         "SELECT L, sigma, COUNT(*), SUM(status = 'ms'), SUM(status = 'censored'), "
-         "SUM(status = 'failed'), TOTAL(wall_s) FROM trials GROUP BY L, sigma");
-  while (q.step()) {
-    PointCount& p = points[{static_cast<int>(q.column_int(0)), q.column_double(1)}];
-    p.done = q.column_int(2);
-    p.ms = q.column_int(3);
-    p.censored = q.column_int(4);
-    p.failed = q.column_int(5);
-    p.wall_s = q.column_double(6);
+  for (const PointSummary& s : store->point_summaries()) {
+    PointCount& p = points[{s.L, s.sigma}];
+    p.done = s.done;
+    p.ms = s.ms;
+    p.censored = s.censored;
+    p.failed = s.failed;
+    p.wall_s = s.wall_s;
   }
   out << fmt::format("campaign '{}' ({}), schema {}, {}\n", store->meta("name"), db_path,
                      kSchemaVersion, store->meta("code_version"));
@@ -143,51 +182,29 @@ void export_trials(const std::string& db_path, const std::string& format, std::o
   if (format != "csv" && format != "json")
     throw io::ConfigError(fmt::format("--format '{}': allowed: csv, json", format));
   const auto store = Store::open(db_path, true);
-  Stmt q(store->db(), "SELECT * FROM trials ORDER BY L, sigma, trial");
-  const int n = q.column_count();
   // Both formats have the same flat columns: every column but the full result JSON, then the
   // result's flat columns (flat_result): their union over the trials, in order of first
   // appearance; a trial without one leaves it empty / null (e.g. final_* of a censored trial).
-  std::vector<int> cols;
-  std::vector<std::string> taken;
-  int result_col = -1, L_col = -1, sigma_col = -1, trial_col = -1;
-  for (int c = 0; c < n; ++c) {
-    const std::string name = q.column_name(c);
-    if (name == "L") L_col = c;
-    if (name == "sigma") sigma_col = c;
-    if (name == "trial") trial_col = c;
-    if (name == "result") {
-      result_col = c;
-      continue;
-    }
-    cols.push_back(c);
-    taken.push_back(name);
-  }
+  const std::vector<std::string>& taken = row_columns();
   std::vector<std::vector<nlohmann::json>> rows;
   std::vector<std::map<std::string, nlohmann::json>> extra;
   std::vector<std::string> extra_names;
-  while (q.step()) {
-    std::vector<nlohmann::json> row;
-    for (int c : cols) row.push_back(json_field(q, c));
-    rows.push_back(std::move(row));
+  for (const TrialRow& t : store->trials()) {
+    rows.push_back(row_fields(t));
     std::map<std::string, nlohmann::json> e;
-    if (result_col >= 0 && q.column_type(result_col) == Stmt::Type::text) {
-      nlohmann::json result;
-      try {
-        result = nlohmann::json::parse(q.column_text(result_col));
-      } catch (const nlohmann::json::exception& err) {
-        throw io::ConfigError(fmt::format(
-            "{}: trial (L {}, Sigma {}, trial {}) has a damaged result (not JSON: {}); delete "
-            "that row and rerun `campaign run` to redo it",
-            db_path, L_col >= 0 ? q.column_int(L_col) : -1,
-            sigma_col >= 0 ? q.column_double(sigma_col) : std::nan(""),
-            trial_col >= 0 ? q.column_int(trial_col) : -1, err.what()));
-      }
-      for (auto& [k, v] : flat_result(result, taken)) {
-        if (std::find(extra_names.begin(), extra_names.end(), k) == extra_names.end())
-          extra_names.push_back(k);
-        e[k] = std::move(v);
-      }
+    nlohmann::json result;
+    try {
+      result = nlohmann::json::parse(t.result);
+    } catch (const nlohmann::json::exception& err) {
+      throw io::ConfigError(fmt::format(
+          "{}: trial (L {}, Sigma {}, trial {}) has a damaged result (not JSON: {}); delete "
+          "that row and rerun `campaign run` to redo it",
+          db_path, t.key.L, t.key.sigma, t.key.trial, err.what()));
+    }
+    for (auto& [k, v] : flat_result(result, taken)) {
+      if (std::find(extra_names.begin(), extra_names.end(), k) == extra_names.end())
+        extra_names.push_back(k);
+      e[k] = std::move(v);
     }
     extra.push_back(std::move(e));
   }

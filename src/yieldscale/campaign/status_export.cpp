@@ -189,7 +189,7 @@ void export_trials(const std::string& db_path, const std::string& format, std::o
   std::vector<std::vector<nlohmann::json>> rows;
   std::vector<std::map<std::string, nlohmann::json>> extra;
   std::vector<std::string> extra_names;
-  for (const TrialRow& t : store->trials()) {
+  store->for_each_trial({}, [&](TrialRow&& t) {
     rows.push_back(row_fields(t));
     std::map<std::string, nlohmann::json> e;
     nlohmann::json result;
@@ -207,7 +207,7 @@ void export_trials(const std::string& db_path, const std::string& format, std::o
       e[k] = std::move(v);
     }
     extra.push_back(std::move(e));
-  }
+  });
   if (format == "csv") {
     for (std::size_t i = 0; i < taken.size(); ++i) out << (i ? "," : "") << taken[i];
     for (const auto& k : extra_names) out << "," << k;

@@ -531,7 +531,13 @@ void Store::put(const std::vector<TrialRow>& rows) {
   n_results_ += static_cast<long>(rows.size());
 }
 
-std::vector<TrialRow> Store::trials(const TrialQuery& tq) const {
+std::vector<TrialRow> Store::trials(const TrialQuery& q) const {
+  std::vector<TrialRow> out;
+  for_each_trial(q, [&](TrialRow&& r) { out.push_back(std::move(r)); });
+  return out;
+}
+
+void Store::for_each_trial(const TrialQuery& tq, const std::function<void(TrialRow&&)>& f) const {
   std::string sql =
       "SELECT L, sigma, trial, dim, status, reason, gamma_ms, censored, y_initial, y_final, "
       "plate_dx, prep_steps, shear_steps, prep_time, shear_time, grain_residual, plate_residual, "
@@ -545,7 +551,6 @@ std::vector<TrialRow> Store::trials(const TrialQuery& tq) const {
   if (!tq.stored_order) sql += " ORDER BY L, sigma, trial";
   Stmt q(*db_, sql);
   if (tq.L) q.bind(1, static_cast<long long>(*tq.L));
-  std::vector<TrialRow> out;
   while (q.step()) {
     TrialRow r;
     r.key = {static_cast<int>(q.column_int(0)), q.column_double(1),
@@ -569,9 +574,8 @@ std::vector<TrialRow> Store::trials(const TrialQuery& tq) const {
     r.wall_s = real_column(q, 19);
     r.finished_at = q.column_double(20);
     if (tq.with_result) r.result = q.column_text(21);
-    out.push_back(std::move(r));
+    f(std::move(r));
   }
-  return out;
 }
 
 std::vector<int> Store::sizes() const {

@@ -17,6 +17,7 @@
 #pragma once
 #include <compare>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <set>
@@ -107,6 +108,8 @@ class Store {
   std::set<TrialKey> done_trials() const;
   // The trial rows (TrialQuery: which, in what order, with or without the result text).
   std::vector<TrialRow> trials(const TrialQuery& q = {}) const;
+  // The same one row at a time, without holding them all (the analysis loader, the export).
+  void for_each_trial(const TrialQuery& q, const std::function<void(TrialRow&&)>& f) const;
   // The sizes L with a trial, ascending.
   std::vector<int> sizes() const;
   // One summary per (L, Sigma) with a trial, by L then Sigma.

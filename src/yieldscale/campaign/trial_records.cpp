@@ -34,7 +34,7 @@ std::vector<analysis::TrialRecord> load_trial_records(Store& store, const std::s
   const nlohmann::json config = store.config();
   const std::string geometry = config.value("geometry", std::string("shear"));
   std::vector<analysis::TrialRecord> out;
-  for (const TrialRow& row : store.trials()) {
+  store.for_each_trial({}, [&](TrialRow&& row) {
     analysis::TrialRecord r;
     r.geometry = geometry;
     r.dim = row.dim;
@@ -69,7 +69,7 @@ std::vector<analysis::TrialRecord> load_trial_records(Store& store, const std::s
     add_scalars(result.value("micro_initial", nlohmann::json()), "_initial", r.fields);
     analysis::read_flow_sample(result.value("flow_profile", nlohmann::json()), r.flow);
     out.push_back(std::move(r));
-  }
+  });
   return out;
 }
 

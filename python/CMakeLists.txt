@@ -17,4 +17,9 @@ if(YS_BUILD_TESTS)
     ${PROJECT_SOURCE_DIR}/examples/python_notebook.py ${CMAKE_CURRENT_BINARY_DIR}/example_work)
   set_tests_properties(python.example PROPERTIES LABELS python
     ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python")
+  # analyze(): stores, dumps and CSV files as `yieldscale analyze` takes them; atomic outputs.
+  add_test(NAME python.analyze COMMAND ${Python_EXECUTABLE}
+    ${PROJECT_SOURCE_DIR}/tests/python/test_analyze.py $<TARGET_FILE:yieldscale>)
+  set_tests_properties(python.analyze PROPERTIES LABELS python
+    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python")
 endif()

@@ -9,11 +9,11 @@
 #include <variant>
 
 #include "yieldscale/analysis/analyze.hpp"
+#include "yieldscale/campaign/analysis_input.hpp"
 #include "yieldscale/campaign/analysis_options.hpp"
-#include "yieldscale/campaign/status_export.hpp"
 #include "yieldscale/campaign/run_campaign.hpp"
+#include "yieldscale/campaign/status_export.hpp"
 #include "yieldscale/campaign/store.hpp"
-#include "yieldscale/campaign/store_union.hpp"
 #include "yieldscale/io/key_table.hpp"
 #include "yieldscale/protocol/trial.hpp"
 #include "yieldscale/snapshot/trial_files.hpp"
@@ -117,26 +117,57 @@ PYBIND11_MODULE(_yieldscale, m) {
     });
   });
   m.def(
+      "packings",
+      [](const std::string& db, int L) {
+        return checked([&] {
+          // The stored MS packings (campaign/store.hpp), read-only: a damaged one is skipped
+          // with the store's note on stderr.
+          const auto store = ys::campaign::Store::open(db, true);
+          py::list out;
+          for (const auto& [size, trial] : store->stored_packings()) {
+            if (L > 0 && size != L) continue;
+            const auto k = store->load_packing(size, trial);
+            if (!k) continue;
+            py::dict d;
+            d["L"] = k->L;
+            d["trial"] = trial;
+            d["dim"] = k->dim;
+            d["pos"] = k->pos;
+            d["diameter"] = k->diameter;
+            d["plate_x"] = k->plate_x;
+            d["plate_y"] = k->plate_y;
+            d["plate_z"] = k->plate_z;
+            out.append(d);
+          }
+          return out;
+        });
+      },
+      py::arg("db"), py::arg("L") = 0);
+  m.def(
       "analyze",
-      [](const std::vector<std::string>& dbs, const std::string& out_dir,
+      [](const std::vector<std::string>& inputs, const std::string& out_dir,
          const std::vector<std::pair<std::string, std::string>>& options) {
         return checked([&] {
           // The options as `yieldscale analyze` parses them (campaign/analysis_options.hpp).
           ys::analysis::AnalysisOptions o = ys::campaign::parse_analysis_options(options, "");
-          // One store or several as one study (campaign/store_union.hpp), as `yieldscale analyze`.
-          ys::campaign::StoreUnion u = ys::campaign::load_store_union(dbs, o.allow_mixed);
-          o.mixed_keys = u.mixed_keys;
-          o.sources = std::move(u.sources);
-          o.source = std::move(u.source);
+          // The inputs as `yieldscale analyze` takes them (campaign/analysis_input.hpp): one
+          // store or several as one study, dumps (.jsonl.gz) as the stores they were dumped
+          // from, or one CSV file of trials.
+          std::vector<ys::analysis::TrialRecord> records;
           nlohmann::json a;
-          try {
-            a = ys::analysis::analyze(u.records, o);
-          } catch (const std::runtime_error& e) {
-            throw ys::io::ConfigError(std::string("analyze: ") + e.what());
+          {
+            py::gil_scoped_release release;
+            records = ys::campaign::read_analysis_input(inputs, out_dir, o);
+            try {
+              a = ys::analysis::analyze(records, o);
+            } catch (const std::runtime_error& e) {
+              throw ys::io::ConfigError(std::string("analyze: ") + e.what());
+            }
+            // Every file through io::AtomicFile, all finished before any is renamed.
+            ys::campaign::write_analysis_files(a, out_dir);
           }
-          ys::analysis::write_analysis(a, out_dir);
           return a.dump();
         });
       },
-      py::arg("dbs"), py::arg("out_dir"), py::arg("options"));
+      py::arg("inputs"), py::arg("out_dir"), py::arg("options"));
 }

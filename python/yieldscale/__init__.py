@@ -6,6 +6,7 @@
     ys.run_campaign("campaign.toml", jobs=2)
     t = ys.load_store("campaign.db")             # one row per trial, flat columns
     a = ys.analyze("campaign.db", "out")         # {"json": ..., "points": DataFrame, ...}
+    a = ys.analyze("trials.jsonl.gz", "out")     # a dump, or a CSV file of trials, likewise
 
 Keyword arguments are checked by the same key table as the command line and campaign files
 (`ys.keys()`; `yieldscale keys`): an unknown key, a value of the wrong type or out of range
@@ -17,8 +18,8 @@ import os
 
 from . import _yieldscale as _core
 
-__all__ = ["version", "keys", "run_trial", "run_campaign", "load_store", "load_analysis",
-           "analyze"]
+__all__ = ["version", "keys", "run_trial", "run_campaign", "load_store", "load_packings",
+           "load_analysis", "analyze"]
 
 
 def version():
@@ -49,6 +50,19 @@ def load_store(db):
     return pd.read_csv(io.StringIO(_core.export_csv(os.fspath(db))))
 
 
+def load_packings(db, L=None):
+    """The MS packings a campaign database stores (one per (L, trial), the start of every Sigma),
+    read-only, ordered by (L, trial); only size L when given. Each is a dict: L, trial, dim,
+    "pos" (numpy array, one row of dim coordinates per grain, wrapped into the box), "diameter"
+    (numpy array), plate_x, plate_y (the plate's height; the riverbed: the bed's), plate_z."""
+    import numpy as np
+    out = _core.packings(os.fspath(db), 0 if L is None else int(L))
+    for k in out:
+        k["pos"] = np.asarray(k["pos"], dtype=float).reshape(-1, k["dim"])
+        k["diameter"] = np.asarray(k["diameter"], dtype=float)
+    return out
+
+
 def load_analysis(folder):
     """An analysis folder (`yieldscale analyze -o DIR`) as a dict: "json" (analysis.json), and
     "points", "fss_scan" as pandas DataFrames (None where the file is absent)."""
@@ -64,13 +78,18 @@ def load_analysis(folder):
 
 def analyze(db, out_dir, estimator="mean_mle", bootstrap=200, covariance="paired", allow_mixed=(),
             seed=None):
-    """Analyses a campaign database, or a list of them as one study (they may differ only in
-    the seed, or in the keys of allow_mixed such as "dt_frac"; each (L, Sigma) point from one
-    store), into out_dir, then loads it. The options are `yieldscale analyze`'s, parsed by the
-    same code with the same defaults: estimator (mean_mle, mean, rmean_km), bootstrap (resamples
-    of the whole procedure, 0..100000), covariance ("paired", "diagonal" or "paired:SCALE"),
-    allow_mixed (keys), seed (the resampling streams' seed; None: the command line's default).
-    The files are written as the command line writes them (all finished before any is renamed)."""
+    """Analyses what `yieldscale analyze` analyses into out_dir, then loads it. db: a campaign
+    database, a dump (.jsonl.gz or .jsonl, `yieldscale campaign dump`: read as the database it
+    was dumped from), a list of databases and dumps as one study (they may differ only in the
+    seed, or in the keys of allow_mixed such as "dt_frac"; each (L, Sigma) point from one store),
+    or one CSV file of trials (.csv; columns in docs/analysis-json.md "CSV input"). The options
+    are `yieldscale analyze`'s, parsed by the same code with the same defaults: estimator
+    (mean_mle, mean, rmean_km), bootstrap (resamples of the whole procedure, 0..100000),
+    covariance ("paired", "diagonal" or "paired:SCALE"), allow_mixed (keys), seed (the resampling
+    streams' seed; None: the command line's default). Bad input raises ValueError with the
+    command line's message. The files are written as the command line writes them: each through
+    a temporary file renamed into place, all finished before any is renamed, so a failure leaves
+    out_dir's previous files as they were."""
     dbs = [os.fspath(d) for d in db] if isinstance(db, (list, tuple)) else [os.fspath(db)]
     opts = [("estimator", str(estimator)), ("bootstrap", str(bootstrap)),
             ("covariance", str(covariance))]

@@ -12,6 +12,7 @@ add_library(ys_campaign STATIC
   store.cpp
   store_dump.cpp
   store_union.cpp
+  analysis_input.cpp
   analysis_options.cpp
   thread_runner.cpp
   trial_records.cpp

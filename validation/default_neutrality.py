@@ -3,7 +3,7 @@
 seed) and campaign rows, compared as parsed JSON without the wall-clock fields, the version and
 keys the older build lacks (shortest-repr floats: equal parsed doubles are equal bits).
 usage: validation/default_neutrality.py OLD_BINARY NEW_BINARY"""
-import json, os, sqlite3, subprocess, sys, tempfile
+import json, os, subprocess, sys, tempfile
 
 SKIP = {"wall_s", "version", "max_steps", "max_wall_s"}
 
@@ -28,9 +28,14 @@ def campaign_rows(b, d, name):
                 'gamma_max = 1.0\n')
     subprocess.run([b, "campaign", "run", toml, "--jobs", "2", "--quiet"], check=True,
                    capture_output=True)
-    db = sqlite3.connect(os.path.join(d, name + ".db"))
-    return [json.dumps(strip(json.loads(r[0])), sort_keys=True)
-            for r in db.execute("SELECT result FROM trials ORDER BY L, sigma, trial")]
+    # The stored results as the build's own `campaign dump` writes them (plain JSON lines, sorted
+    # by L, Sigma, trial; line 1 the header), not read from the database's tables.
+    dump = os.path.join(d, name + ".jsonl")
+    subprocess.run([b, "campaign", "dump", os.path.join(d, name + ".db"), "-o", dump], check=True,
+                   capture_output=True)
+    with open(dump, encoding="utf-8") as f:
+        lines = f.read().splitlines()[1:]
+    return [json.dumps(strip(json.loads(r)), sort_keys=True) for r in lines if r]
 
 
 def main():

@@ -9,35 +9,29 @@ heights above the wall centres, averaged over the packings:
                  its value in 2-4 D (the density profile's midpoint),
 and the mean height of the grain centres (the mean lever arm of the fluid force B v0 y/H).
 
-usage: /usr/bin/python3 validation/riverbed_surface.py CAMPAIGN.db
+The packings are read through the yieldscale module (yieldscale.load_packings: the store's own
+decoder, read-only), not from the database's tables.
+
+usage: PYTHONPATH=build/python /usr/bin/python3 validation/riverbed_surface.py CAMPAIGN.db
 """
-import sqlite3
-import struct
 import sys
 
 import numpy as np
 
-
-def packings(db, L):
-    for (blob,) in db.execute("select data from packings where L = ?", (L,)):
-        if blob[:4] != b"YSPK":
-            raise SystemExit("not a yieldscale packing blob")
-        dim, _, n = struct.unpack_from("<iiQ", blob, 8)
-        off = 8 + 4 + 4 + 8 + 16  # magic, format, dim, L, n, plate_x, plate_y
-        pos = np.frombuffer(blob, "<f8", n * dim, off).reshape(n, dim)
-        dia = np.frombuffer(blob, "<f8", n, off + 8 * n * dim)
-        yield pos, dia
+import yieldscale
 
 
 def main():
     if len(sys.argv) != 2:
         raise SystemExit(__doc__)
-    db = sqlite3.connect(f"file:{sys.argv[1]}?mode=ro", uri=True)
+    by_size = {}
+    for k in yieldscale.load_packings(sys.argv[1]):
+        by_size.setdefault(k["L"], []).append((k["pos"], k["diameter"]))
     ys = np.linspace(0.0, 14.0, 1401)
     print("   L   n  max-top  column-surface  half-density  mean-y")
-    for (L,) in db.execute("select distinct L from packings order by L"):
+    for L, packings in sorted(by_size.items()):
         tops, surf, half, ymean = [], [], [], []
-        for pos, dia in packings(db, L):
+        for pos, dia in packings:
             top = pos[:, 1] + dia / 2
             tops.append(top.max())
             col = np.floor(np.mod(pos[:, 0], L)).astype(int)

@@ -6,13 +6,14 @@ add_library(ys_campaign STATIC
   packing_blob.cpp
   interrupt.cpp
   progress.cpp
-  report.cpp
+  status_export.cpp
   run_campaign.cpp
   runner_lease.cpp
   sqlite_db.cpp
   store.cpp
   store_dump.cpp
   store_union.cpp
+  analysis_input.cpp
   analysis_options.cpp
   thread_runner.cpp
   trial_records.cpp

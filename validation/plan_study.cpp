@@ -1,7 +1,8 @@
 // validation/plan_study: `campaign plan` against the uniform grid on synthetic campaigns of known
 // truth (issue #34 item 3; docs/campaigns.md "Planning the next chunk").
 //
-//   build/validation/plan_study [--seeds 10] [--rounds 4] [--trials0 40] [--out FILE.md]
+//   build/validation/plan_study [--seeds 10] [--rounds 4] [--trials0 40] [--max-growth 2]
+//                               [--out FILE.md]
 //
 // A 2D-like study: sizes 8, 12, 16 run at `trials0` trials per point at nine stresses
 // 0.07-0.13, the sizes 24 and 32 candidates not run yet; one campaign per size. Trials are
@@ -151,7 +152,8 @@ void add_uniform(std::map<int, int>& trials, double budget, int step, int first)
 }
 
 void add_planned(std::map<int, int>& trials, const std::vector<TrialRecord>& recs,
-                 const nlohmann::json& a, double budget, int step, int first, bool& planned) {
+                 const nlohmann::json& a, double budget, int step, int first, double max_growth,
+                 bool& planned) {
   std::vector<campaign::UnitGrid> grids;
   std::vector<int> fresh;
   for (const auto& [L, n] : trials) {
@@ -173,6 +175,7 @@ void add_planned(std::map<int, int>& trials, const std::vector<TrialRecord>& rec
   po.budget_s = budget;
   po.step = step;
   po.first_step = first;
+  po.max_growth = max_growth;
   const auto cost = [](int L, const std::vector<double>& s) {
     return kCostC * std::pow(L, 4.0) * static_cast<double>(s.size());
   };
@@ -187,6 +190,7 @@ void add_planned(std::map<int, int>& trials, const std::vector<TrialRecord>& rec
 
 int main(int argc, char** argv) {
   int seeds = 10, rounds = 4, trials0 = 40;
+  double max_growth = 2.0;
   std::string out;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string a = argv[i];
@@ -194,6 +198,7 @@ int main(int argc, char** argv) {
     else if (a == "--rounds") rounds = std::stoi(argv[i + 1]);
     else if (a == "--trials0") trials0 = std::stoi(argv[i + 1]);
     else if (a == "--out") out = argv[i + 1];
+    else if (a == "--max-growth") max_growth = std::stod(argv[i + 1]);
     else {
       std::cerr << "plan_study: unknown option " << a << "\n";
       return 2;
@@ -217,7 +222,7 @@ int main(int argc, char** argv) {
         if (r == rounds) break;
         if (strat == 0) {
           bool planned = false;
-          add_planned(t, recs, a, budget, 10, 20, planned);
+          add_planned(t, recs, a, budget, 10, 20, max_growth, planned);
           fallback += !planned;
         } else {
           add_uniform(t, budget, 10, 20);
@@ -238,7 +243,8 @@ int main(int argc, char** argv) {
   };
   std::string md = fmt::format(
       "# campaign plan against the uniform grid (validation/plan_study --seeds {} --rounds {} "
-      "--trials0 {})\n\nTruth Sigma_c {}, nu {}, beta/nu {}; start L = 8, 12, 16 at {} trials, "
+      "--trials0 {} --max-growth {})\n\nTruth Sigma_c {}, nu {}, beta/nu {}; start L = 8, 12, 16 "
+      "at {} trials, "
       "candidates 20, 24; each round spends twice the start's {:.3g} CPU-h again (cost 1e-4 L^4 s "
       "per "
       "trial per point). Widths: the headline window's profile-likelihood 68 % interval, median "
@@ -247,8 +253,8 @@ int main(int argc, char** argv) {
       "| round | strategy | CPU-h | Sigma_c width (closed) | nu width (closed) | profile 68 % "
       "holds "
       "Sigma_c | median abs(Sigma_c - truth) |\n|---|---|---|---|---|---|---|\n",
-      seeds, rounds, trials0, kTruthSigmaC, kTruthNu, kTruthBn, trials0, budget / 3600.0, fallback,
-      seeds * rounds);
+      seeds, rounds, trials0, max_growth, kTruthSigmaC, kTruthNu, kTruthBn, trials0,
+      budget / 3600.0, fallback, seeds * rounds);
   for (int r = 0; r <= rounds; ++r)
     for (int strat = 0; strat < 2; ++strat) {
       const auto& v = res[strat][r];

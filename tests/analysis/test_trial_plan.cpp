@@ -97,7 +97,8 @@ TEST(TrialPlan, CorrelationAndTrialsScaleThePrediction) {
   const double rho = 0.7;
   for (auto& u : units) {
     u.rho.begin()->second = rho;
-    for (std::size_t i = 0; i < u.points.size(); ++i) u.points[i].cv = 0.8 + 0.05 * static_cast<double>(i);
+    for (std::size_t i = 0; i < u.points.size(); ++i)
+      u.points[i].cv = 0.8 + 0.05 * static_cast<double>(i);
   }
   const PlanPrediction c = predict_design(p, units, none);
   // Direct: F = sum_L n J^T (D R D)^-1 J with GSL's inverse of the dense matrix.
@@ -137,6 +138,7 @@ TEST(TrialPlan, SpendsTheBudgetWhereItInforms) {
   auto units = units_of(t, 50, 3.0);
   PlanOptions opt;
   opt.budget_s = 200.0;
+  opt.max_growth = 0.0;  // no limit: the budget is spent
   const TrialPlan plan = plan_trials(p, units, opt);
   EXPECT_LE(plan.planned.cost_s, opt.budget_s);
   EXPECT_LE(plan.uniform.cost_s, opt.budget_s);
@@ -170,6 +172,25 @@ TEST(TrialPlan, SpendsTheBudgetWhereItInforms) {
   o2.budget_s = 100.0;
   const TrialPlan p2 = plan_trials(p, base, o2);
   EXPECT_GE(p2.planned.add[base.size() - 1], p2.planned.add[base.size() - 2]);
+}
+
+// With the growth limit no unit more than doubles (a new one: at most twice its first step), and
+// the budget left over is not spent elsewhere beyond the limits.
+TEST(TrialPlan, GrowthLimitHolds) {
+  const Truth t{0.093, 1.35, 0.6};
+  const ScalingParams p = testing::truth_params(t);
+  auto units = units_of(t, 50, 1.0);  // cheap: the budget could buy far more than the limit
+  units.back().trials = 0;
+  PlanOptions opt;
+  opt.budget_s = 1e6;
+  opt.max_growth = 2.0;
+  const TrialPlan plan = plan_trials(p, units, opt);
+  for (std::size_t u = 0; u < units.size(); ++u) {
+    const int cap = units[u].trials > 0 ? 2 * units[u].trials : 2 * opt.first_step;
+    EXPECT_LE(units[u].trials + plan.planned.add[u], cap) << units[u].name;
+    EXPECT_GT(plan.planned.add[u], 0) << units[u].name;
+  }
+  EXPECT_LT(plan.planned.cost_s, opt.budget_s);
 }
 
 // A design that cannot determine the 7 parameters (one size) predicts NaN, and the plan then

@@ -91,6 +91,13 @@ int next_step(const PlanUnit& u, int added, const PlanOptions& opt) {
   return u.trials + added == 0 ? opt.first_step : opt.step;
 }
 
+// Whether `d` more trials keep the unit within the plan's growth limit.
+bool within_growth(const PlanUnit& u, int added, int d, const PlanOptions& opt) {
+  if (!(opt.max_growth > 0.0)) return true;
+  const double cap = opt.max_growth * (u.trials > 0 ? u.trials : opt.first_step);
+  return u.trials + added + d <= cap + 1e-9;
+}
+
 PlanPrediction prediction(const std::vector<PlanUnit>& units, const std::vector<Info>& g,
                           const std::vector<int>& add) {
   PlanPrediction out;
@@ -112,7 +119,7 @@ std::vector<int> greedy(const ScalingParams& p, const std::vector<PlanUnit>& uni
     for (std::size_t u = 0; u < units.size(); ++u) {
       const int d = next_step(units[u], add[u], opt);
       const double cost = d * units[u].cost_per_trial_s;
-      if (!(cost > 0.0) || cost > left) continue;
+      if (!(cost > 0.0) || cost > left || !within_growth(units[u], add[u], d, opt)) continue;
       std::vector<int> trial = add;
       trial[u] += d;
       const double after = objective(p, total_information(units, g, trial));

@@ -45,6 +45,12 @@ struct PlanOptions {
   double budget_s = 0.0;  // CPU seconds to spend
   int step = 10;          // trials per point added at a time
   int first_step = 20;    // the first trials of a unit not run yet
+  // A unit's trials per point may grow at most by this factor in one plan (a unit not run yet:
+  // to at most this times first_step); 0: no limit. The linearised model is trusted one chunk
+  // ahead, not to a design it has never seen: without the limit the plan piles the budget on
+  // the cheapest informative size, where the procedure's intervals were measured to under-cover
+  // (validation/results/plan_study_uncapped.md).
+  double max_growth = 2.0;
 };
 
 // The predicted standard deviations of Sigma_c and nu of a design (NaN where F is singular).

@@ -1,5 +1,5 @@
 // yieldscale campaign plan CAMPAIGN.toml... --budget CPU_HOURS [--add-size L ...] [--step N]
-// [--first N] [--write DIR]: the next chunk of a study placed where it narrows Sigma_c and nu most
+// [--first N] [--max-growth F] [--write DIR]: the next chunk of a study placed where it narrows Sigma_c and nu most
 // per CPU-hour (campaign/campaign_plan.hpp), beside the uniform chunk of the same budget; with
 // --write, the campaign files that run it.
 #include <cmath>
@@ -67,8 +67,8 @@ int plan_command(const std::vector<std::string>& args) {
   bool budget = false;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
-    const bool takes =
-        a == "--budget" || a == "--add-size" || a == "--step" || a == "--first" || a == "--write";
+    const bool takes = a == "--budget" || a == "--add-size" || a == "--step" || a == "--first" ||
+                       a == "--write" || a == "--max-growth";
     if (takes && i + 1 >= args.size())
       throw io::ConfigError(fmt::format("command line: '{}' needs a value", a));
     if (a == "--budget") {
@@ -80,12 +80,15 @@ int plan_command(const std::vector<std::string>& args) {
       req.options.step = static_cast<int>(parse_positive(a, args[++i], 100000));
     } else if (a == "--first") {
       req.options.first_step = static_cast<int>(parse_positive(a, args[++i], 100000));
+    } else if (a == "--max-growth") {
+      const std::string v = args[++i];
+      req.options.max_growth = v == "0" ? 0.0 : parse_positive(a, v, 1e6);
     } else if (a == "--write") {
       write_dir = args[++i];
     } else if (a.rfind("--", 0) == 0) {
       throw io::ConfigError(fmt::format(
           "command line: 'campaign plan' has no option '{}' (allowed: --budget CPU_HOURS, "
-          "--add-size L, --step N, --first N, --write DIR)",
+          "--add-size L, --step N, --first N, --max-growth F, --write DIR)",
           a));
     } else {
       req.campaign_files.push_back(a);

@@ -67,6 +67,8 @@ const std::vector<CommandHelp>& command_help() {
         {"--add-size L", "plan: a size not run yet that the plan may add (repeatable)"},
         {"--step N, --first N",
          "plan: trials per point added at a time (default 10), and a new size's first (20)"},
+        {"--max-growth F",
+         "plan: a campaign's trials grow at most F-fold in one plan (default 2; 0: no limit)"},
         {"--write DIR", "plan: write the campaign files that run the plan"},
         {"--help", "print this help"}}},
       {"analyze",

@@ -4,6 +4,7 @@
 
     validation/robustness_study.py [--ys build/yieldscale] [--dim 2] [--L 10] [--sigma 0.11]
         [--trials 100] [--jobs 2] [--tables dt,damping,stiffness,drag,cap,protocol]
+        [--dt-frac 0.05]   (the time step of every row but the dt table's; 0.1: the campaigns')
     validation/robustness_study.py --pool A.json B.json ...   (rows of several seeds together)
 
 Tables (each row one setting; the default setting is the reference row of every table):
@@ -50,8 +51,15 @@ TABLES = {
 }
 
 
+# Settings that leave the preparation as it is: their trials start from the default row's
+# packings, so they are compared pair by pair too (pooled table).
+PAIRED_KEYS = {"gamma_max", "sigma_step"}
+
+
 def run_one(ys, base, key, value, trial):
-    cmd = [ys, "trial", "--quiet"] + base + ["--trial", str(trial), f"--{key}", str(value)]
+    cmd = [ys, "trial", "--quiet"] + base + ["--trial", str(trial)]
+    if f"--{key}" not in base:  # the default row's dt_frac may already be in base
+        cmd += [f"--{key}", str(value)]
     out = subprocess.run(cmd, capture_output=True, text=True)
     if out.returncode not in (0, 1):
         raise RuntimeError(f"{' '.join(cmd)} failed: {out.stderr.strip()}")
@@ -131,9 +139,39 @@ def fmt(x, spec=".4g"):
     return "–" if x is None or (isinstance(x, float) and math.isnan(x)) else format(x, spec)
 
 
+def paired_ratio(pairs, resamples=4000, seed=1):
+    """Trials run from the same packings (the same seed and trial index: rows whose setting does
+    not change the preparation) compared pair by pair: the ratio of means with its 95 % bootstrap
+    interval (pairs resampled, a fixed seed) and z of the mean paired difference. Only pairs where
+    both trials reached MS."""
+    import random
+    pairs = [(a, b) for a, b in pairs if a is not None and b is not None]
+    n = len(pairs)
+    if n < 3:
+        return float("nan"), (float("nan"), float("nan")), float("nan"), n
+    ref = sum(a for a, _ in pairs) / n
+    ratio = sum(b for _, b in pairs) / n / ref
+    d = [b - a for a, b in pairs]
+    dm = sum(d) / n
+    sd = math.sqrt(sum((x - dm) ** 2 for x in d) / (n - 1))
+    rng = random.Random(seed)
+    rs = []
+    for _ in range(resamples):
+        idx = [rng.randrange(n) for _ in range(n)]
+        rs.append(sum(pairs[i][1] for i in idx) / max(sum(pairs[i][0] for i in idx), 1e-300))
+    rs.sort()
+    lo, hi = rs[int(0.025 * resamples)], rs[int(0.975 * resamples) - 1]
+    return ratio, (lo, hi), dm / (sd / math.sqrt(n)) if sd > 0 else float("nan"), n
+
+
+def ms_by_trial(rows):
+    return {r["trial"]: (r["gamma_ms"] if r["status"] == "ms" else None) for r in rows}
+
+
 def pool_rows(paths):
     """One table of the rows of several result files together (other seeds of the same point)."""
     rows, point = {}, None
+    pairs = {}  # setting -> [(default gamma, setting gamma)] over (file, trial)
     for path in paths:
         j = json.load(open(path))
         # The same point (dim, L, Sigma) in every file; only the seed may differ.
@@ -144,13 +182,20 @@ def pool_rows(paths):
         point = this
         for sid, res in j["raw"].items():
             rows.setdefault(sid, []).extend(res)
+        ref_t = ms_by_trial(j["raw"].get("default", []))
+        for sid, res in j["raw"].items():
+            if sid == "default" or sid.split("=", 1)[0] not in PAIRED_KEYS:
+                continue
+            mine = ms_by_trial(res)
+            pairs.setdefault(sid, []).extend((ref_t[t], mine[t]) for t in mine if t in ref_t)
     if "default" not in rows:
         sys.exit("robustness_study: --pool: no default row in " + ", ".join(paths))
     ref = summarize(rows["default"])
     ref_g = [r["gamma_ms"] for r in rows["default"] if r["status"] != "failed"]
     print(f"# Pooled: {', '.join(paths)}\n")
-    print("| setting | n | <gamma_ms> (MLE) | ratio to default | z vs default | KS p | steps/trial |")
-    print("|---|---|---|---|---|---|---|")
+    print("| setting | n | <gamma_ms> (MLE) | ratio to default | z vs default | KS p | "
+          "paired ratio (95 %) | paired z | pairs | steps/trial |")
+    print("|---|---|---|---|---|---|---|---|---|---|")
     for sid in sorted(rows, key=lambda k: k != "default"):
         s = summarize(rows[sid])
         g = [r["gamma_ms"] for r in rows[sid] if r["status"] != "failed"]
@@ -158,9 +203,12 @@ def pool_rows(paths):
         if sid != "default":
             z = (s["mean_mle"] - ref["mean_mle"]) / math.hypot(s["sem_mle"], ref["sem_mle"])
             p = ks_p(g, ref_g)
+        pr, (plo, phi), pz, npairs = (paired_ratio(pairs[sid]) if sid in pairs
+                                      else (float("nan"), (float("nan"),) * 2, float("nan"), 0))
+        paired = (f"{fmt(pr, '.3f')} ({fmt(plo, '.3f')}-{fmt(phi, '.3f')})" if npairs else "–")
         print(f"| {sid} | {s['n']} | {fmt(s['mean_mle'])} ± {fmt(s['sem_mle'], '.2g')} | "
               f"{fmt(s['mean_mle'] / ref['mean_mle'], '.3f')} | {fmt(z, '+.2f')} | {fmt(p, '.3f')} | "
-              f"{s['steps_per_trial']:.3g} |")
+              f"{paired} | {fmt(pz, '+.2f')} | {npairs or '–'} | {s['steps_per_trial']:.3g} |")
 
 
 def main():
@@ -175,11 +223,15 @@ def main():
     ap.add_argument("--tables", default=",".join(TABLES))
     ap.add_argument("--out", default=None)
     ap.add_argument("--fresh", action="store_true")
+    ap.add_argument("--dt-frac", type=float, default=0.05,
+                    help="dt_frac of the default row and of every other table's rows (the dt "
+                         "table needs the default 0.05)")
     ap.add_argument("--cached-only", action="store_true",
                     help="run nothing: print the table of the stored rows, missing rows marked")
     ap.add_argument("--pool", nargs="+", metavar="JSON",
                     help="run nothing: pool the rows of these result files (e.g. the same point "
-                         "with other seeds) and print each setting against the pooled default")
+                         "with other seeds) and print each setting against the pooled default "
+                         "(and, for gamma_max and sigma_step, pair by pair on the same packings)")
     a = ap.parse_args()
     if a.pool:
         pool_rows(a.pool)
@@ -188,8 +240,15 @@ def main():
     for t in tables:
         if t not in TABLES:
             sys.exit(f"robustness_study: unknown table '{t}' (allowed: {', '.join(TABLES)})")
-    stem = a.out or f"validation/results/robustness_{a.dim}d_L{a.L}_S{a.sigma:g}"
+    dt_ref = a.dt_frac
+    if dt_ref != 0.05 and "dt" in tables:
+        sys.exit("robustness_study: --dt-frac other than 0.05 leaves the dt table out "
+                 "(its rows are the time steps)")
+    suffix = "" if dt_ref == 0.05 else f"_dt{dt_ref:g}"
+    stem = a.out or f"validation/results/robustness_{a.dim}d_L{a.L}_S{a.sigma:g}{suffix}"
     base = ["--dim", str(a.dim), "--L", str(a.L), "--sigma", repr(a.sigma), "--seed", str(a.seed)]
+    if dt_ref != 0.05:
+        base += ["--dt_frac", repr(dt_ref)]
     cache = {}
     if os.path.exists(stem + ".json") and not a.fresh:
         old = json.load(open(stem + ".json"))
@@ -216,7 +275,7 @@ def main():
     progress = Progress(total, "robustness")
     with ThreadPoolExecutor(max_workers=a.jobs) as pool:
         for sid in todo:
-            key, v = ("dt_frac", 0.05) if sid == default_id else sid.split("=", 1)
+            key, v = ("dt_frac", dt_ref) if sid == default_id else sid.split("=", 1)
             futs = [pool.submit(run_one, a.ys, base, key, v, t) for t in range(a.trials)]
             rows = []
             for fu in futs:

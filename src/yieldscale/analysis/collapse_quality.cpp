@@ -92,6 +92,50 @@ double hh_quality(const std::vector<ScalingPoint>& pts, double sigma_c, double n
   return n > 0 ? sum / n : INFINITY;
 }
 
+namespace {
+
+// The errors from the Hessian of S at the minimum p (r.S), by central differences. Steps: grown
+// from 0.1% of each value until S rises by >= 0.05 along the axis, so the differences see the
+// bowl of S rather than the kinks of the interpolation.
+void curvature_errors(const std::vector<ScalingPoint>& pts, const std::array<double, 3>& p,
+                      HHResult& r) {
+  auto S = [&](std::array<double, 3> q) { return hh_quality(pts, q[0], q[1], q[2]); };
+  std::array<double, 3> h{};
+  for (std::size_t k = 0; k < 3; ++k) {
+    h[k] = 1e-3 * std::max(std::abs(p[k]), 0.1);
+    for (int it = 0; it < 20; ++it) {
+      std::array<double, 3> up = p, down = p;
+      up[k] += h[k];
+      down[k] -= h[k];
+      if (std::min(S(up), S(down)) - r.S >= 0.05) break;
+      h[k] *= 2.0;
+    }
+  }
+  gsl_matrix* H = gsl_matrix_alloc(3, 3);
+  for (std::size_t i = 0; i < 3; ++i) {
+    for (std::size_t j = i; j < 3; ++j) {
+      auto at = [&](double si, double sj) {
+        std::array<double, 3> q = p;
+        q[i] += si * h[i];
+        q[j] += sj * h[j];
+        return S(q);
+      };
+      const double d = (at(1, 1) - at(1, -1) - at(-1, 1) + at(-1, -1)) / (4.0 * h[i] * h[j]);
+      gsl_matrix_set(H, i, j, d);
+      gsl_matrix_set(H, j, i, d);
+    }
+  }
+  if (gsl_linalg_cholesky_decomp1(H) == GSL_SUCCESS &&
+      gsl_linalg_cholesky_invert(H) == GSL_SUCCESS) {
+    r.sigma_c_err = std::sqrt(2.0 * gsl_matrix_get(H, 0, 0));
+    r.nu_err = std::sqrt(2.0 * gsl_matrix_get(H, 1, 1));
+    r.beta_over_nu_err = std::sqrt(2.0 * gsl_matrix_get(H, 2, 2));
+  }
+  gsl_matrix_free(H);
+}
+
+}  // namespace
+
 HHResult minimise_hh(const std::vector<ScalingPoint>& pts, const ScalingParams& start,
                      const HHBounds& bounds, bool with_errors) {
   HHResult r;
@@ -135,42 +179,7 @@ HHResult minimise_hh(const std::vector<ScalingPoint>& pts, const ScalingParams& 
   gsl_vector_free(x);
   if (!r.converged || !with_errors) return r;
 
-  // Hessian of S at the minimum by central differences.
-  // Steps: grown from 0.1% of each value until S rises by >= 0.05 along the axis, so the
-  // differences see the bowl of S rather than the kinks of the interpolation.
-  auto S = [&](std::array<double, 3> q) { return hh_quality(pts, q[0], q[1], q[2]); };
-  std::array<double, 3> h{};
-  for (std::size_t k = 0; k < 3; ++k) {
-    h[k] = 1e-3 * std::max(std::abs(p[k]), 0.1);
-    for (int it = 0; it < 20; ++it) {
-      std::array<double, 3> up = p, down = p;
-      up[k] += h[k];
-      down[k] -= h[k];
-      if (std::min(S(up), S(down)) - r.S >= 0.05) break;
-      h[k] *= 2.0;
-    }
-  }
-  gsl_matrix* H = gsl_matrix_alloc(3, 3);
-  for (std::size_t i = 0; i < 3; ++i) {
-    for (std::size_t j = i; j < 3; ++j) {
-      auto at = [&](double si, double sj) {
-        std::array<double, 3> q = p;
-        q[i] += si * h[i];
-        q[j] += sj * h[j];
-        return S(q);
-      };
-      const double d = (at(1, 1) - at(1, -1) - at(-1, 1) + at(-1, -1)) / (4.0 * h[i] * h[j]);
-      gsl_matrix_set(H, i, j, d);
-      gsl_matrix_set(H, j, i, d);
-    }
-  }
-  if (gsl_linalg_cholesky_decomp1(H) == GSL_SUCCESS &&
-      gsl_linalg_cholesky_invert(H) == GSL_SUCCESS) {
-    r.sigma_c_err = std::sqrt(2.0 * gsl_matrix_get(H, 0, 0));
-    r.nu_err = std::sqrt(2.0 * gsl_matrix_get(H, 1, 1));
-    r.beta_over_nu_err = std::sqrt(2.0 * gsl_matrix_get(H, 2, 2));
-  }
-  gsl_matrix_free(H);
+  curvature_errors(pts, p, r);
   return r;
 }
 

@@ -110,6 +110,161 @@ std::optional<double> to_real(std::string_view s) {
 
 constexpr std::size_t kNone = static_cast<std::size_t>(-1);
 
+// The column index of each known name (kNone: absent), the header and its width.
+struct Columns {
+  std::size_t dim = kNone, L = kNone, sigma = kNone, gamma = kNone, cens = kNone, geom = kNone,
+              trial = kNone, status = kNone;
+  std::vector<std::string> header;
+  std::size_t n = 0;
+};
+
+std::size_t* column_slot(Columns& c, const std::string& name) {
+  return name == "dim"        ? &c.dim
+         : name == "L"        ? &c.L
+         : name == "sigma"    ? &c.sigma
+         : name == "gamma_ms" ? &c.gamma
+         : name == "censored" ? &c.cens
+         : name == "geometry" ? &c.geom
+         : name == "trial"    ? &c.trial
+         : name == "status"   ? &c.status
+                              : nullptr;
+}
+
+Columns read_header(const std::vector<std::string>& fields, const std::string& where,
+                    const std::string& path, std::ostream& notes) {
+  Columns c;
+  c.header = fields;
+  std::vector<std::string> ignored;
+  for (std::size_t k = 0; k < fields.size(); ++k) {
+    const std::string& name = fields[k];
+    std::size_t* slot = column_slot(c, name);
+    if (!slot) {
+      ignored.push_back(shown(name.empty() ? "(empty name)" : name));
+      continue;
+    }
+    if (*slot != kNone) throw CsvError(fmt::format("{}: column '{}' appears twice", where, name));
+    *slot = k;
+  }
+  const std::pair<const char*, std::size_t> required[] = {
+      {"dim", c.dim}, {"L", c.L}, {"sigma", c.sigma}, {"gamma_ms", c.gamma}, {"censored", c.cens}};
+  for (const auto& [name, col] : required) {
+    if (col != kNone) continue;
+    std::string hint;
+    for (const auto& other : ignored)
+      if (edit_distance(other, name) <= 2)
+        hint = fmt::format("; did you mean '{}' for '{}'?", name, other);
+    throw CsvError(fmt::format("{}: the header lacks column '{}' (required: {}){}", where, name,
+                               join(kRequired), hint));
+  }
+  if (!ignored.empty())
+    notes << fmt::format(
+        "note: {}: ignoring {} column{} that the analysis does not use: {} (it reads {}; "
+        "optional: {})\n",
+        path, ignored.size(), ignored.size() == 1 ? "" : "s", join(ignored, 30), join(kRequired),
+        join(kOptional));
+  c.n = fields.size();
+  return c;
+}
+
+// One data row's fields, for the checks.
+struct Row {
+  const std::vector<std::string>& fields;
+  const Columns& c;
+  const std::string& path;
+  int line_no = 0;
+
+  std::string where() const { return fmt::format("{}:{}", path, line_no); }
+  CsvError bad(std::size_t col, const std::string& what) const {
+    return CsvError(fmt::format("{}: column '{}' = '{}' is not allowed (allowed: {})", where(),
+                                c.header[col], shown(fields[col]), what));
+  }
+};
+
+// The row's status from `censored` and `status`; the export's failed trials are counted, not
+// fitted.
+TrialStatus row_status(const Row& row) {
+  const std::string& c = row.fields[row.c.cens];
+  bool censored = false;
+  if (c == "1" || c == "true" || c == "True" || c == "TRUE") {
+    censored = true;
+  } else if (c == "0" || c == "false" || c == "False" || c == "FALSE") {
+    censored = false;
+  } else {
+    throw row.bad(row.c.cens, "0, 1, false or true");
+  }
+  TrialStatus status = censored ? TrialStatus::censored : TrialStatus::ms;
+  if (row.c.status != kNone) {
+    const std::string& s = row.fields[row.c.status];
+    if (s == "failed") status = TrialStatus::failed;
+    else if (s != "ms" && s != "censored") throw row.bad(row.c.status, "ms, censored or failed");
+    else if ((s == "censored") != censored)
+      throw row.bad(row.c.status, fmt::format("'{}', as column 'censored' = '{}' says",
+                                              censored ? "censored" : "ms", c));
+  }
+  return status;
+}
+
+// Every field of a data row but the trial index.
+TrialRecord read_row(const Row& row) {
+  const auto& fields = row.fields;
+  const Columns& c = row.c;
+  TrialRecord r;
+  const auto dim = to_int(fields[c.dim]);
+  if (!dim || (*dim != 2 && *dim != 3)) throw row.bad(c.dim, "2 or 3");
+  r.dim = static_cast<int>(*dim);
+  const auto L = to_int(fields[c.L]);
+  if (!L || *L < 2 || *L > 1000000) throw row.bad(c.L, "integer, 2 <= L <= 1000000");
+  r.L = static_cast<int>(*L);
+  const auto sigma = to_real(fields[c.sigma]);
+  if (!sigma || !std::isfinite(*sigma) || *sigma < 0.0) throw row.bad(c.sigma, "finite real >= 0");
+  r.sigma = *sigma;
+  r.status = row_status(row);
+  // An MS trial's strain may be slightly negative (a plate that settled backwards; the
+  // campaign store keeps such trials), a censored trial's is where it was stopped, >= 0.
+  if (r.status == TrialStatus::failed) {
+    r.gamma = to_real(fields[c.gamma]).value_or(std::nan(""));
+  } else {
+    const auto g = to_real(fields[c.gamma]);
+    if (!g || !std::isfinite(*g) || (r.status == TrialStatus::censored && *g < 0.0))
+      throw row.bad(c.gamma, "finite real (>= 0 when censored)");
+    r.gamma = *g;
+  }
+  if (c.geom != kNone) {
+    r.geometry = fields[c.geom];
+    if (r.geometry != "shear" && r.geometry != "riverbed" && r.geometry != "periodic_shear")
+      throw row.bad(c.geom, "shear, riverbed or periodic_shear");
+  }
+  return r;
+}
+
+// The trial indices: the `trial` column (each trial once), else the row order within the point.
+struct TrialNumbers {
+  std::map<std::tuple<std::string, int, int, double>, int> next;
+  // (geometry, dim, L, sigma, trial) -> the line that gave it: a trial given twice is an error.
+  std::map<std::tuple<std::string, int, int, double, int>, int> seen;
+
+  void assign(TrialRecord& r, const Row& row) {
+    int& n = next[{r.geometry, r.dim, r.L, r.sigma}];
+    if (row.c.trial != kNone) {
+      const auto tr = to_int(row.fields[row.c.trial]);
+      if (!tr || *tr < 0 || *tr > 2000000000)
+        throw row.bad(row.c.trial, "integer, 0 <= trial <= 2e9");
+      r.trial = static_cast<int>(*tr);
+      const auto [it, fresh] =
+          seen.emplace(std::tuple{r.geometry, r.dim, r.L, r.sigma, r.trial}, row.line_no);
+      if (!fresh)
+        throw CsvError(fmt::format(
+            "{}: trial ({}, dim {}, L {}, sigma {}, trial {}) is given twice: on line {} and on "
+            "line {} (each trial once; merge or renumber the rows)",
+            row.path, r.geometry, r.dim, r.L, shown(row.fields[row.c.sigma]), r.trial, it->second,
+            row.line_no));
+    } else {
+      r.trial = n;
+    }
+    ++n;
+  }
+};
+
 }  // namespace
 
 std::vector<TrialRecord> read_trials_csv(const std::string& path, std::ostream& notes) {
@@ -117,17 +272,10 @@ std::vector<TrialRecord> read_trials_csv(const std::string& path, std::ostream& 
   if (!f) throw CsvError(path + ": cannot read the CSV file");
   std::string line;
   int line_no = 0;
-  bool have_header = false;
-  std::size_t n_cols = 0;
-  // Column index of each known name (kNone: absent).
-  std::size_t c_dim = kNone, c_L = kNone, c_sigma = kNone, c_gamma = kNone, c_cens = kNone,
-              c_geom = kNone, c_trial = kNone, c_status = kNone;
+  std::optional<Columns> cols;
   std::vector<TrialRecord> out;
-  std::map<std::tuple<std::string, int, int, double>, int> next_trial;
-  // (geometry, dim, L, sigma, trial) -> the line that gave it: a trial given twice is an error.
-  std::map<std::tuple<std::string, int, int, double, int>, int> seen;
+  TrialNumbers numbers;
   std::vector<std::string> fields;
-  std::vector<std::string> header;
   while (std::getline(f, line)) {
     ++line_no;
     std::string_view t = line;
@@ -138,123 +286,20 @@ std::vector<TrialRecord> read_trials_csv(const std::string& path, std::ostream& 
     if (!split(t, fields))
       throw CsvError(
           fmt::format("{}: a quoted field is not closed (no quoted line breaks)", where()));
-    if (!have_header) {
-      have_header = true;
-      header = fields;
-      std::vector<std::string> ignored;
-      for (std::size_t k = 0; k < fields.size(); ++k) {
-        const std::string& name = fields[k];
-        std::size_t* slot = name == "dim"        ? &c_dim
-                            : name == "L"        ? &c_L
-                            : name == "sigma"    ? &c_sigma
-                            : name == "gamma_ms" ? &c_gamma
-                            : name == "censored" ? &c_cens
-                            : name == "geometry" ? &c_geom
-                            : name == "trial"    ? &c_trial
-                            : name == "status"   ? &c_status
-                                                 : nullptr;
-        if (!slot) {
-          ignored.push_back(shown(name.empty() ? "(empty name)" : name));
-          continue;
-        }
-        if (*slot != kNone)
-          throw CsvError(fmt::format("{}: column '{}' appears twice", where(), name));
-        *slot = k;
-      }
-      const std::pair<const char*, std::size_t> required[] = {{"dim", c_dim},
-                                                              {"L", c_L},
-                                                              {"sigma", c_sigma},
-                                                              {"gamma_ms", c_gamma},
-                                                              {"censored", c_cens}};
-      for (const auto& [name, c] : required) {
-        if (c != kNone) continue;
-        std::string hint;
-        for (const auto& other : ignored)
-          if (edit_distance(other, name) <= 2)
-            hint = fmt::format("; did you mean '{}' for '{}'?", name, other);
-        throw CsvError(fmt::format("{}: the header lacks column '{}' (required: {}){}", where(),
-                                   name, join(kRequired), hint));
-      }
-      if (!ignored.empty())
-        notes << fmt::format(
-            "note: {}: ignoring {} column{} that the analysis does not use: {} (it reads {}; "
-            "optional: {})\n",
-            path, ignored.size(), ignored.size() == 1 ? "" : "s", join(ignored, 30),
-            join(kRequired), join(kOptional));
-      n_cols = fields.size();
+    if (!cols) {
+      cols = read_header(fields, where(), path, notes);
       continue;
     }
-    if (fields.size() != n_cols) {
+    if (fields.size() != cols->n) {
       throw CsvError(
-          fmt::format("{}: {} fields, the header has {} columns", where(), fields.size(), n_cols));
+          fmt::format("{}: {} fields, the header has {} columns", where(), fields.size(), cols->n));
     }
-    auto bad = [&](std::size_t c, const std::string& what) {
-      return CsvError(fmt::format("{}: column '{}' = '{}' is not allowed (allowed: {})", where(),
-                                  header[c], shown(fields[c]), what));
-    };
-    TrialRecord r;
-    const auto dim = to_int(fields[c_dim]);
-    if (!dim || (*dim != 2 && *dim != 3)) throw bad(c_dim, "2 or 3");
-    r.dim = static_cast<int>(*dim);
-    const auto L = to_int(fields[c_L]);
-    if (!L || *L < 2 || *L > 1000000) throw bad(c_L, "integer, 2 <= L <= 1000000");
-    r.L = static_cast<int>(*L);
-    const auto sigma = to_real(fields[c_sigma]);
-    if (!sigma || !std::isfinite(*sigma) || *sigma < 0.0) throw bad(c_sigma, "finite real >= 0");
-    r.sigma = *sigma;
-    const std::string& c = fields[c_cens];
-    bool censored = false;
-    if (c == "1" || c == "true" || c == "True" || c == "TRUE") {
-      censored = true;
-    } else if (c == "0" || c == "false" || c == "False" || c == "FALSE") {
-      censored = false;
-    } else {
-      throw bad(c_cens, "0, 1, false or true");
-    }
-    r.status = censored ? TrialStatus::censored : TrialStatus::ms;
-    if (c_status != kNone) {  // the export's column: failed trials are counted, not fitted
-      const std::string& s = fields[c_status];
-      if (s == "failed") r.status = TrialStatus::failed;
-      else if (s != "ms" && s != "censored") throw bad(c_status, "ms, censored or failed");
-      else if ((s == "censored") != censored)
-        throw bad(c_status, fmt::format("'{}', as column 'censored' = '{}' says",
-                                        censored ? "censored" : "ms", c));
-    }
-    // An MS trial's strain may be slightly negative (a plate that settled backwards; the
-    // campaign store keeps such trials), a censored trial's is where it was stopped, >= 0.
-    if (r.status == TrialStatus::failed) {
-      r.gamma = to_real(fields[c_gamma]).value_or(std::nan(""));
-    } else {
-      const auto g = to_real(fields[c_gamma]);
-      if (!g || !std::isfinite(*g) || (censored && *g < 0.0))
-        throw bad(c_gamma, "finite real (>= 0 when censored)");
-      r.gamma = *g;
-    }
-    if (c_geom != kNone) {
-      r.geometry = fields[c_geom];
-      if (r.geometry != "shear" && r.geometry != "riverbed" && r.geometry != "periodic_shear")
-        throw bad(c_geom, "shear, riverbed or periodic_shear");
-    }
-    int& next = next_trial[{r.geometry, r.dim, r.L, r.sigma}];
-    if (c_trial != kNone) {
-      const auto tr = to_int(fields[c_trial]);
-      if (!tr || *tr < 0 || *tr > 2000000000) throw bad(c_trial, "integer, 0 <= trial <= 2e9");
-      r.trial = static_cast<int>(*tr);
-      const auto [it, fresh] =
-          seen.emplace(std::tuple{r.geometry, r.dim, r.L, r.sigma, r.trial}, line_no);
-      if (!fresh)
-        throw CsvError(fmt::format(
-            "{}: trial ({}, dim {}, L {}, sigma {}, trial {}) is given twice: on line {} and on "
-            "line {} (each trial once; merge or renumber the rows)",
-            path, r.geometry, r.dim, r.L, shown(fields[c_sigma]), r.trial, it->second, line_no));
-    } else {
-      r.trial = next;
-    }
-    ++next;
+    const Row row{fields, *cols, path, line_no};
+    TrialRecord r = read_row(row);
+    numbers.assign(r, row);
     out.push_back(std::move(r));
   }
-  if (!have_header)
-    throw CsvError(path + ": no header row (required columns: " + join(kRequired) + ")");
+  if (!cols) throw CsvError(path + ": no header row (required columns: " + join(kRequired) + ")");
   if (out.empty()) throw CsvError(path + ": the CSV file holds no trials (only a header)");
   return out;
 }

@@ -186,11 +186,11 @@ TEST(FixedPoints, EachSelectsItselfAtItsOwnSigmaC) {
   const auto fps = window_fixed_points(pts, 0.15, 8, so);
   ASSERT_FALSE(fps.empty());
   for (const auto& e : fps) {
-    EXPECT_TRUE(e.stable);
+    EXPECT_TRUE(e.settled);
     EXPECT_EQ(select_points(pts, e.fit.p.sigma_c, 0.15, 8), e.selected);
   }
   for (const auto& e : fss_scan(pts, so)) {
-    if (e.stable && e.fit.converged) {
+    if (e.settled && e.fit.converged) {
       EXPECT_EQ(select_points(pts, e.fit.p.sigma_c, e.x_max, e.L_min), e.selected)
           << e.x_max << " " << e.L_min;
     }

@@ -21,7 +21,7 @@ ScanEntry window(double x_max, int L_min, std::vector<std::size_t> sel, double s
   e.x_max = x_max;
   e.L_min = L_min;
   e.selected = std::move(sel);
-  e.stable = true;
+  e.settled = true;
   e.fit.converged = true;
   e.fit.n_points = static_cast<int>(e.selected.size());
   e.fit.dof = e.fit.n_points - kScalingParams;
@@ -52,7 +52,7 @@ TEST(WindowRule, RejectionReasons) {
   const ScanEntry two = window(0.3, 16, {4, 5, 6, 7, 8, 9, 10, 11}, 0.11, 1.8, 0.57);
   EXPECT_EQ(rejection(two, pts, range, loose), "2 sizes < 3");
   ScanEntry unsettled = ok;
-  unsettled.stable = false;
+  unsettled.settled = false;
   EXPECT_EQ(rejection(unsettled, pts, range, loose), "point selection did not settle");
   EXPECT_EQ(rejection(window(0.3, 8, all_of(12), 0.11, 1.8, 0.57, 0.01, 3.0), pts, range, loose),
             "chi2/n = 3 >= 2.5");

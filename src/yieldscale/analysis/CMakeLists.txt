@@ -2,14 +2,20 @@
 add_library(ys_analysis STATIC
   csv_input.cpp
   headline.cpp
+  headline_checks.cpp
+  headline_correction.cpp
+  headline_uncertainty.cpp
   window_rule.cpp
+  analysis_json.cpp
+  analysis_json_fss.cpp
+  analysis_json_headline.cpp
   analyze.cpp
   bootstrap.cpp
   collapse_quality.cpp
   ensemble_stats.cpp
   estimator.cpp
   exponential_gof.cpp
-  fss_entry.cpp
+  fss_result.cpp
   flow_profile.cpp
   fss_scan.cpp
   gsl_errors.cpp
@@ -18,7 +24,7 @@ add_library(ys_analysis STATIC
   micro.cpp
   nu_j.cpp
   nu_profile.cpp
-  nu_profile_json.cpp
+  nu_profile_block.cpp
   points.cpp
   point_correlation.cpp
   profile_likelihood.cpp
@@ -26,6 +32,7 @@ add_library(ys_analysis STATIC
   scaling_fit.cpp
   reference_check.cpp
   weighted_lsq.cpp
+  warning.cpp
   write_analysis.cpp)
 target_compile_features(ys_analysis PUBLIC cxx_std_20)
 target_include_directories(ys_analysis PUBLIC ${PROJECT_SOURCE_DIR}/src)

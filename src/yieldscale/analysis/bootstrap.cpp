@@ -52,10 +52,10 @@ OneResample resample_once(const ProcedureInputs& in, std::uint64_t seed) {
     const auto h = std::find(in.candidate_index.begin(), in.candidate_index.end(), *in.headline);
     if (h != in.candidate_index.end()) {
       const ScanEntry& eh = scan[static_cast<std::size_t>(h - in.candidate_index.begin())];
-      if (eh.fit.converged && eh.stable) {
+      if (eh.fit.converged && eh.settled) {
         const auto vh = critical_values(eh.fit.p);
         for (std::size_t w = 0; w < scan.size(); ++w) {
-          if (!scan[w].fit.converged || !scan[w].stable) continue;
+          if (!scan[w].fit.converged || !scan[w].settled) continue;
           const auto vw = critical_values(scan[w].fit.p);
           for (std::size_t k = 0; k < 3; ++k) out.diffs[w][k] = vw[k] - vh[k];
         }

@@ -5,7 +5,6 @@
 #include <map>
 #include <set>
 
-#include "yieldscale/analysis/json_util.hpp"
 #include "yieldscale/analysis/rng.hpp"
 
 namespace ys::analysis {
@@ -91,30 +90,6 @@ CurvatureEstimate curvature_sigma_c(const std::vector<PointTrials>& points, Esti
     c.i68.n_total = c.i95.n_total = n_resamples;
   }
   return c;
-}
-
-nlohmann::json curvature_json(const CurvatureEstimate& c) {
-  nlohmann::json triples = nlohmann::json::array();
-  for (const auto& t : c.triples) {
-    triples.push_back({{"L", {t.L1, t.L2, t.L3}},
-                       {"sigma", t.sigma},
-                       {"kappa", num_array(t.kappa)},
-                       {"sigma_c", num(t.sigma_c)}});
-  }
-  auto interval = [](const SelectionFree& s) -> nlohmann::json {
-    if (!s.determined) return nullptr;
-    return {s.lo, s.hi};
-  };
-  return {{"method",
-           "sign change (negative to positive with increasing Sigma) of the curvature of "
-           "ln <gamma_ms> against ln L over three consecutive sizes; the largest triple"},
-          {"sigma_c", num(c.sigma_c)},
-          {"L", {c.L1, c.L2, c.L3}},
-          {"interval_68", interval(c.i68)},
-          {"interval_95", interval(c.i95)},
-          {"n_resamples", c.i68.n_total},
-          {"n_ok", c.i68.n_ok},
-          {"triples", triples}};
 }
 
 }  // namespace ys::analysis

@@ -12,8 +12,6 @@
 #include <cstdint>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
 #include "yieldscale/analysis/bootstrap.hpp"
 #include "yieldscale/analysis/estimator.hpp"
 
@@ -38,7 +36,5 @@ struct CurvatureEstimate {
 
 CurvatureEstimate curvature_sigma_c(const std::vector<PointTrials>& points, Estimator est,
                                     int n_resamples, std::uint64_t seed);
-
-nlohmann::json curvature_json(const CurvatureEstimate& c);
 
 }  // namespace ys::analysis

@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "yieldscale/analysis/json_util.hpp"
-
 namespace ys::analysis {
 
 std::optional<PooledProfile> pool_profiles(const std::vector<const FlowSample*>& samples) {
@@ -38,17 +36,6 @@ std::optional<PooledProfile> pool_profiles(const std::vector<const FlowSample*>&
     p.deviation = std::max(p.deviation, std::abs(p.u[b] - p.y[b]));
   }
   return p;
-}
-
-nlohmann::json to_json(const PooledProfile& p) {
-  return {{"y", num_array(p.y)},
-          {"u", num_array(p.u)},
-          {"wall_slip", num(p.wall_slip)},
-          {"plate_slip", num(p.plate_slip)},
-          {"nonlinearity", num(p.nonlinearity)},
-          {"deviation", num(p.deviation)},
-          {"plate_dx", num(p.plate_dx)},
-          {"n", p.n}};
 }
 
 bool read_flow_sample(const nlohmann::json& j, FlowSample& out) {

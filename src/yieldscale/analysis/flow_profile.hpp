@@ -32,7 +32,6 @@ struct PooledProfile {
 
 // Empty when no sample has bands or the plate did not move in sum.
 std::optional<PooledProfile> pool_profiles(const std::vector<const FlowSample*>& samples);
-nlohmann::json to_json(const PooledProfile& p);
 // Reads a result's "flow_profile" object (protocol::to_json(TrialResult)); false if absent.
 bool read_flow_sample(const nlohmann::json& j, FlowSample& out);
 

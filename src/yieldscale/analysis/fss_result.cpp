@@ -1,4 +1,4 @@
-#include "yieldscale/analysis/fss_entry.hpp"
+#include "yieldscale/analysis/fss_result.hpp"
 
 #include <fmt/format.h>
 
@@ -6,42 +6,12 @@
 #include <set>
 
 #include "yieldscale/analysis/bootstrap.hpp"
-#include "yieldscale/analysis/collapse_quality.hpp"
-#include "yieldscale/analysis/curvature_sigma_c.hpp"
 #include "yieldscale/analysis/estimator.hpp"
-#include "yieldscale/analysis/headline.hpp"
-#include "yieldscale/analysis/json_util.hpp"
-#include "yieldscale/analysis/nu_profile.hpp"
-#include "yieldscale/analysis/point_correlation.hpp"
-#include "yieldscale/analysis/profile_likelihood.hpp"
-#include "yieldscale/analysis/reference_check.hpp"
 #include "yieldscale/analysis/rng.hpp"
-#include "yieldscale/analysis/window_rule.hpp"
 
 namespace ys::analysis {
 
 namespace {
-
-const char* kRule =
-    "the paper's rule (App. B): mean and half the scatter over good fits (chi2/n < {}) plus the "
-    "mean one-standard-deviation error; runaway fits left out. Not the headline estimate";
-
-nlohmann::json null_summary(const AnalysisOptions& opt) {
-  return {{"sigma_c", nullptr},
-          {"sigma_c_err", nullptr},
-          {"nu", nullptr},
-          {"nu_err", nullptr},
-          {"beta_over_nu", nullptr},
-          {"beta_over_nu_err", nullptr},
-          {"n_good_fits", 0},
-          {"n_runaway_excluded", 0},
-          {"rule", fmt::format(fmt::runtime(kRule), opt.good_chi2_max)}};
-}
-
-nlohmann::json interval(const Spread& s) {
-  if (!std::isfinite(s.lo) || !std::isfinite(s.hi)) return nullptr;
-  return {s.lo, s.hi};
-}
 
 WindowRule rule_from(const AnalysisOptions& opt) {
   WindowRule r;
@@ -56,46 +26,18 @@ HHBounds hh_bounds(const SigmaRange& range, const WindowRule& rule) {
   return b;
 }
 
-}  // namespace
-
-nlohmann::json scan_entry_json(const ScanEntry& e) {
-  const bool ok = e.fit.converged;
-  const ScalingFit& f = e.fit;
-  auto v = [ok](double x) { return ok ? num(x) : nlohmann::json(nullptr); };
-  nlohmann::json poly = nullptr;
-  if (ok) poly = num_array({f.p.poly.begin(), f.p.poly.end()});
-  return {{"x_max", e.x_max},
-          {"L_min", e.L_min},
-          {"n_points", static_cast<int>(e.selected.size())},
-          {"n_params", kScalingParams},
-          {"dof", static_cast<int>(e.selected.size()) - kScalingParams},
-          {"sigma_c", v(f.p.sigma_c)},
-          {"sigma_c_err", v(f.err.sigma_c)},
-          {"nu", v(f.p.nu)},
-          {"nu_err", v(f.err.nu)},
-          {"beta_over_nu", v(f.p.beta_over_nu)},
-          {"beta_over_nu_err", v(f.err.beta_over_nu)},
-          {"chi2", v(f.chi2)},
-          {"chi2_per_n", v(reduced_chi2(f.chi2, f.n_points, kScalingParams))},
-          {"poly", poly},
-          {"converged", ok},
-          {"settled", ok && e.stable},
-          {"settled_by_intersection", ok && e.settled_by_intersection},
-          {"started_at", v(e.started_at)},
-          {"good", e.good}};
-}
-
-nlohmann::json fss_entry(const std::string& geometry, int dim,
-                         const std::vector<const PointGroup*>& points,
-                         const std::map<const PointGroup*, double>& gof_p,
-                         const AnalysisOptions& opt, std::uint64_t seed,
-                         std::vector<std::string>& warnings) {
-  const Estimator est = parse_estimator(opt.estimator);
-  const std::string label = fmt::format("fss ({}, {})", geometry, dim);
+// The usable points as the fits see them, their trials (for the bootstrap) and flags.
+struct FitPoints {
   std::vector<ScalingPoint> pts;
   std::vector<PointTrials> trials;
   std::vector<PointFlags> flags;
   std::set<int> sizes;
+};
+
+FitPoints fit_points(const std::vector<const PointGroup*>& points,
+                     const std::map<const PointGroup*, double>& gof_p, const AnalysisOptions& opt) {
+  const Estimator est = parse_estimator(opt.estimator);
+  FitPoints out;
   for (const PointGroup* p : points) {
     ScalingPoint q;
     if (!make_scaling_point(p->trials.L, p->trials.sigma,
@@ -106,8 +48,8 @@ nlohmann::json fss_entry(const std::string& geometry, int dim,
       q.infl = point_influence(est, p->trials.gammas, p->trials.censored, p->trials.trial_ids,
                                opt.correlation_scale, p->trials.packing_set);
     }
-    pts.push_back(q);
-    trials.push_back(p->trials);
+    out.pts.push_back(q);
+    out.trials.push_back(p->trials);
     PointFlags f;
     const auto& c = p->trials.censored;
     f.censored_fraction = c.empty() ? 0.0
@@ -115,219 +57,194 @@ nlohmann::json fss_entry(const std::string& geometry, int dim,
                                           static_cast<double>(c.size());
     const auto it = gof_p.find(p);
     if (it != gof_p.end()) f.gof_p = it->second;
-    flags.push_back(f);
-    sizes.insert(q.L);
+    out.flags.push_back(f);
+    out.sizes.insert(q.L);
   }
-  const WindowRule rule = rule_from(opt);
-  nlohmann::json out = {{"geometry", geometry},
-                        {"dim", dim},
-                        {"estimator", opt.estimator},
-                        {"point_correlation",
-                         point_correlation_json(pts, opt.correlated_points, opt.correlation_scale)},
-                        {"headline", nullptr},
-                        {"profile", nullptr},
-                        {"model_light", nullptr},
-                        {"scan", nlohmann::json::array()},
-                        {"best", nullptr},
-                        {"reference_fit", nullptr},
-                        {"nu_profile", nullptr},
-                        {"summary", null_summary(opt)},
-                        {"warnings", nlohmann::json::array()}};
-  out["bootstrap"] = {{"n_resamples", opt.bootstrap_resamples},
-                      {"n_ok", 0},
-                      {"procedure", "whole (scan and window choice rerun on every resample)"},
-                      {"sigma_c", nullptr},
-                      {"nu", nullptr},
-                      {"beta_over_nu", nullptr},
-                      {"level", 0.68}};
-  out["hh_quality"] = {{"sigma_c", nullptr},
-                       {"nu", nullptr},
-                       {"beta_over_nu", nullptr},
-                       {"S", nullptr},
-                       {"sigma_c_err", nullptr},
-                       {"nu_err", nullptr},
-                       {"beta_over_nu_err", nullptr},
-                       {"at_bound", false},
-                       {"window", nullptr}};
-  std::vector<Warning> ws;
-  auto finish = [&]() {
-    for (const Warning& w : ws) {
-      out["warnings"].push_back({{"code", w.code}, {"message", w.message}, {"model", w.model}});
-      warnings.push_back(w.message);
-    }
-    return out;
-  };
-  if (sizes.size() < 2 || pts.size() < static_cast<std::size_t>(kScalingParams) + 1) {
-    const std::string why = fmt::format(
-        "needs at least 2 sizes and {} usable points (dof >= 1), has {} sizes and {} points: no "
-        "fit",
-        kScalingParams + 1, sizes.size(), pts.size());
-    ws.push_back({"too_few_sizes", label + ": " + why, true});
-    out["headline"] = {{"reason", "no headline estimate: the data " + why}};
-    return finish();
-  }
-  if (static_cast<int>(sizes.size()) < rule.min_sizes) {
-    ws.push_back({"too_few_sizes",
-                  fmt::format("{}: only {} sizes; the headline needs windows spanning at least {}, "
-                              "so there is none (the scan is still shown)",
-                              label, sizes.size(), rule.min_sizes),
-                  true});
-  }
+  return out;
+}
 
-  // The paper's critical values held fixed: does our data collapse with them? (widest window)
-  const auto ref = reference_critical_values(geometry, dim);
-  const double ref_x_max =
-      opt.x_max.empty() ? 0.3 : *std::max_element(opt.x_max.begin(), opt.x_max.end());
-  if (ref) out["reference_fit"] = to_json(reference_check(pts, *ref, ref_x_max));
+// The scan, the window each rule picks, and the paper's rule's summary.
+void scan_windows(FssResult& r, const std::vector<ScalingPoint>& pts, const ScanOptions& so,
+                  const WindowRule& rule, const SigmaRange& range) {
+  r.scan = fss_scan(pts, so);
+  r.choice = choose_window(r.scan, pts, rule);
+  std::vector<bool> runaway(r.scan.size(), false);
+  for (std::size_t i = 0; i < r.scan.size(); ++i) {
+    runaway[i] = r.scan[i].fit.converged && is_runaway(r.scan[i].fit, range, rule);
+  }
+  r.summary = summarize_scan(r.scan, so.good_chi2_max, runaway);
+}
 
-  ScanOptions so;
-  so.x_max = opt.x_max;
-  so.good_chi2_max = opt.good_chi2_max;
-  const double centre = scan_centre(pts, so);
-  std::vector<ScanEntry> scan = fss_scan(pts, so);
-  const WindowChoice choice = choose_window(scan, pts, rule);
-  const SigmaRange range = sigma_range(pts);
-  std::vector<bool> runaway(scan.size(), false);
-  for (std::size_t i = 0; i < scan.size(); ++i) {
-    runaway[i] = scan[i].fit.converged && is_runaway(scan[i].fit, range, rule);
-  }
-  const ScanSummary sum = summarize_scan(scan, opt.good_chi2_max, runaway);
-  for (std::size_t i = 0; i < scan.size(); ++i) {
-    nlohmann::json j = scan_entry_json(scan[i]);
-    j["acceptable"] = choice.reasons[i].empty();
-    j["rejected"] =
-        choice.reasons[i].empty() ? nlohmann::json(nullptr) : nlohmann::json(choice.reasons[i]);
-    j["rejected_code"] = choice.codes[i] == Rejection::none
-                             ? nlohmann::json(nullptr)
-                             : nlohmann::json(rejection_code(choice.codes[i]));
-    j["headline"] = choice.headline && *choice.headline == i;
-    out["scan"].push_back(j);
-  }
-  if (sum.n_good > 0) {
-    nlohmann::json& s = out["summary"];
-    s["sigma_c"] = num(sum.sigma_c.value);
-    s["sigma_c_err"] = num(sum.sigma_c.err);
-    s["nu"] = num(sum.nu.value);
-    s["nu_err"] = num(sum.nu.err);
-    s["beta_over_nu"] = num(sum.beta_over_nu.value);
-    s["beta_over_nu_err"] = num(sum.beta_over_nu.err);
-  }
-  out["nu_profile"] = nu_profile_block(pts, scan, ref, ref_x_max);
-  out["summary"]["n_good_fits"] = sum.n_good;
-  out["summary"]["n_runaway_excluded"] = sum.n_runaway;
+std::vector<ScalingPoint> window_points(const std::vector<ScalingPoint>& pts, const ScanEntry& e) {
+  std::vector<ScalingPoint> sel;
+  for (std::size_t i : e.selected) sel.push_back(pts[i]);
+  return sel;
+}
 
-  // Houdayer-Hartmann on the headline window (all points without one), inside the data's range.
-  const HHBounds bounds = hh_bounds(range, rule);
-  std::vector<ScalingPoint> hh_pts;
-  ScalingParams hh_start = grid_start(pts, so.grid);
-  if (choice.headline) {
-    for (std::size_t i : scan[*choice.headline].selected) hh_pts.push_back(pts[i]);
-    hh_start = scan[*choice.headline].fit.p;
-    out["best"] = scan_entry_json(scan[*choice.headline]);
-  } else {
-    hh_pts = pts;
-  }
-  const HHResult hh = minimise_hh(hh_pts, hh_start, bounds);
-
-  // The bootstrap of the whole procedure.
-  ProcedureInputs in;
-  in.points = trials;
-  in.est = est;
-  in.correlated = opt.correlated_points;
-  in.correlation_scale = opt.correlation_scale;
-  in.scan_options = so;
-  in.rule = rule;
-  in.scan = scan;
-  in.centre = centre;
-  in.headline = choice.headline;
-  in.hh_start = hh_start;
-  in.hh_bounds = bounds;
-  const ProcedureBootstrap boot = bootstrap_procedure(in, opt.bootstrap_resamples, seed);
-  out["bootstrap"]["n_ok"] = boot.n_ok;
+BootstrapSummary bootstrap_summary(const ProcedureBootstrap& boot, int n_resamples) {
+  BootstrapSummary s;
+  s.n_resamples = n_resamples;
+  s.n_ok = boot.n_ok;
   if (boot.n_resamples > 0 && 2 * boot.n_ok >= boot.n_resamples) {
-    out["bootstrap"]["sigma_c"] = interval(central(boot.values[0], 0.68));
-    out["bootstrap"]["nu"] = interval(central(boot.values[1], 0.68));
-    out["bootstrap"]["beta_over_nu"] = interval(central(boot.values[2], 0.68));
+    s.interval68 = {central(boot.values[0], 0.68), central(boot.values[1], 0.68),
+                    central(boot.values[2], 0.68)};
   }
+  return s;
+}
 
-  std::array<double, 3> hh_err{kNaN, kNaN, kNaN};
+// The bootstrap errors of the HH minimum: where at least half the resamples gave one.
+std::array<double, 3> hh_errors(const ProcedureBootstrap& boot) {
+  std::array<double, 3> err{kNaN, kNaN, kNaN};
   for (std::size_t k = 0; k < 3; ++k) {
     if (2 * boot.hh[k].size() >= static_cast<std::size_t>(std::max(1, boot.n_resamples))) {
-      hh_err[k] = central(boot.hh[k], 0.68).half;
+      err[k] = central(boot.hh[k], 0.68).half;
     }
   }
+  return err;
+}
+
+// The HH minimum's warnings: not converged, or at the edge of its box.
+void hh_warnings(const std::string& label, const HHQuality& q, std::vector<Warning>& ws) {
+  const HHResult& hh = q.result;
+  const HHBounds& b = q.bounds;
+  if (!hh.converged) {
+    ws.push_back({WarningCode::hh_not_converged,
+                  label + ": Houdayer-Hartmann minimisation did not converge"});
+    return;
+  }
+  if (!hh.at_bound) return;
+  ws.push_back({WarningCode::hh_at_bound,
+                fmt::format("{}: the Houdayer-Hartmann minimum (Sigma_c = {:.4g}, nu = {:.3g}, "
+                            "beta/nu = {:.3g}) lies at the edge of the search box (Sigma_c in the "
+                            "sampled [{:.4g}, {:.4g}], nu in [{}, {}], beta/nu in [{}, {}]): it is "
+                            "not a minimum inside the data",
+                            label, hh.sigma_c, hh.nu, hh.beta_over_nu, b.lo[0], b.hi[0], b.lo[1],
+                            b.hi[1], b.lo[2], b.hi[2])});
+}
+
+// What the data's procedure gives besides the scan: the HH minimum, the bootstrap of the whole
+// procedure, the profile likelihood, the model-light Sigma_c, then the headline.
+struct Procedure {
+  const FitPoints& fp;
+  const AnalysisOptions& opt;
+  ScanOptions so;
+  WindowRule rule;
+  SigmaRange range;
+  std::optional<std::array<double, 3>> ref;
+  std::string label;
+  std::uint64_t seed = 0;
+};
+
+ProcedureBootstrap run_bootstrap(const Procedure& p, const FssResult& r, double centre,
+                                 const ScalingParams& hh_start, const HHBounds& bounds) {
+  ProcedureInputs in;
+  in.points = p.fp.trials;
+  in.est = parse_estimator(p.opt.estimator);
+  in.correlated = p.opt.correlated_points;
+  in.correlation_scale = p.opt.correlation_scale;
+  in.scan_options = p.so;
+  in.rule = p.rule;
+  in.scan = r.scan;
+  in.centre = centre;
+  in.headline = r.choice.headline;
+  in.hh_start = hh_start;
+  in.hh_bounds = bounds;
+  return bootstrap_procedure(in, p.opt.bootstrap_resamples, p.seed);
+}
+
+void headline_and_checks(const Procedure& p, FssResult& r, double centre) {
+  const auto& pts = p.fp.pts;
+  const std::optional<std::size_t> hw = r.choice.headline;
+  HHQuality& q = r.hh.emplace();
+  q.bounds = hh_bounds(p.range, p.rule);
+  q.on_headline = hw.has_value();
+  const ScalingParams hh_start = hw ? r.scan[*hw].fit.p : grid_start(pts, p.so.grid);
+  q.result = minimise_hh(hw ? window_points(pts, r.scan[*hw]) : pts, hh_start, q.bounds);
+  const ProcedureBootstrap boot = run_bootstrap(p, r, centre, hh_start, q.bounds);
+  r.bootstrap = bootstrap_summary(boot, p.opt.bootstrap_resamples);
+  q.err = hh_errors(boot);
   // The profile likelihood on the headline window's points, Sigma_c over the sampled range
   // (issue #32: the headline interval is never narrower than it).
-  ProfileResult profile;
-  if (choice.headline) {
-    std::vector<ScalingPoint> sel;
-    for (std::size_t i : scan[*choice.headline].selected) sel.push_back(pts[i]);
-    profile = profile_likelihood(sel, range.lo, range.hi, scan[*choice.headline].fit.chi2);
-    out["profile"] = profile_json(profile);
-    if (profile.ok) {
-      out["profile"]["window"] = {{"x_max", scan[*choice.headline].x_max},
-                                  {"L_min", scan[*choice.headline].L_min}};
-    }
-  }
-  // The model-light Sigma_c (curvature sign change), with its own paired bootstrap.
-  const CurvatureEstimate curvature =
-      curvature_sigma_c(trials, est, opt.bootstrap_resamples, derive_seed(seed, 0x6375727675ull));
-  out["model_light"] = curvature_json(curvature);
-
   HeadlineInputs hi;
-  if (choice.headline) {
-    const ScanEntry& h = scan[*choice.headline];
-    for (ScanEntry& e : window_fixed_points(pts, h.x_max, h.L_min, so)) {
+  ProfileResult profile;
+  if (hw) {
+    const ScanEntry& h = r.scan[*hw];
+    profile = profile_likelihood(window_points(pts, h), p.range.lo, p.range.hi, h.fit.chi2);
+    r.profile = profile;
+    r.profile_window = {h.x_max, h.L_min};
+    for (ScanEntry& e : window_fixed_points(pts, h.x_max, h.L_min, p.so)) {
       if (e.selected != h.selected) hi.other_fixed_points.push_back(std::move(e));
     }
   }
+  // The model-light Sigma_c (curvature sign change), with its own paired bootstrap.
+  r.model_light =
+      curvature_sigma_c(p.fp.trials, parse_estimator(p.opt.estimator), p.opt.bootstrap_resamples,
+                        derive_seed(p.seed, 0x6375727675ull));
   hi.profile = &profile;
-  hi.curvature = &curvature;
-  hi.label = label;
+  hi.curvature = &*r.model_light;
+  hi.label = p.label;
   hi.pts = &pts;
-  hi.flags = &flags;
-  hi.scan = &scan;
-  hi.choice = &choice;
+  hi.flags = &p.fp.flags;
+  hi.scan = &r.scan;
+  hi.choice = &r.choice;
   hi.boot = &boot;
-  hi.rule = rule;
-  hi.reference = ref;
-  hi.hh = &hh;
-  hi.hh_err = hh_err;
-  hi.bound_dim = geometry == "shear" || geometry == "periodic_shear" ? dim : 0;
-  out["headline"] = headline_json(hi, ws);
+  hi.rule = p.rule;
+  hi.reference = p.ref;
+  hi.hh = &q.result;
+  hi.hh_err = q.err;
+  hi.bound_dim = r.geometry == "shear" || r.geometry == "periodic_shear" ? r.dim : 0;
+  r.headline = estimate_headline(hi, r.warnings);
+  hh_warnings(p.label, q, r.warnings);
+}
 
-  out["hh_quality"]["window"] = choice.headline ? "headline" : "all points";
-  out["hh_quality"]["bounds"] = {{"sigma_c", {bounds.lo[0], bounds.hi[0]}},
-                                 {"nu", {bounds.lo[1], bounds.hi[1]}},
-                                 {"beta_over_nu", {bounds.lo[2], bounds.hi[2]}}};
-  if (!hh.converged) {
-    ws.push_back(
-        {"hh_not_converged", label + ": Houdayer-Hartmann minimisation did not converge", false});
-    return finish();
+}  // namespace
+
+FssResult fss_result(const std::string& geometry, int dim,
+                     const std::vector<const PointGroup*>& points,
+                     const std::map<const PointGroup*, double>& gof_p, const AnalysisOptions& opt,
+                     std::uint64_t seed) {
+  FssResult r;
+  r.geometry = geometry;
+  r.dim = dim;
+  r.estimator = opt.estimator;
+  r.good_chi2_max = opt.good_chi2_max;
+  r.bootstrap.n_resamples = opt.bootstrap_resamples;
+  const FitPoints fp = fit_points(points, gof_p, opt);
+  const auto& pts = fp.pts;
+  const std::string label = fmt::format("fss ({}, {})", geometry, dim);
+  r.point_correlation =
+      point_correlation_summary(pts, opt.correlated_points, opt.correlation_scale);
+  const WindowRule rule = rule_from(opt);
+  if (fp.sizes.size() < 2 || pts.size() < static_cast<std::size_t>(kScalingParams) + 1) {
+    const std::string why = fmt::format(
+        "needs at least 2 sizes and {} usable points (dof >= 1), has {} sizes and {} points: no "
+        "fit",
+        kScalingParams + 1, fp.sizes.size(), pts.size());
+    r.warnings.push_back({WarningCode::too_few_sizes, label + ": " + why});
+    r.no_fit_reason = "no headline estimate: the data " + why;
+    return r;
   }
-  out["hh_quality"]["sigma_c"] = num(hh.sigma_c);
-  out["hh_quality"]["nu"] = num(hh.nu);
-  out["hh_quality"]["beta_over_nu"] = num(hh.beta_over_nu);
-  out["hh_quality"]["S"] = num(hh.S);
-  out["hh_quality"]["sigma_c_err"] = num(hh_err[0]);
-  out["hh_quality"]["nu_err"] = num(hh_err[1]);
-  out["hh_quality"]["beta_over_nu_err"] = num(hh_err[2]);
-  out["hh_quality"]["sigma_c_err_curvature"] = num(hh.sigma_c_err);
-  out["hh_quality"]["nu_err_curvature"] = num(hh.nu_err);
-  out["hh_quality"]["beta_over_nu_err_curvature"] = num(hh.beta_over_nu_err);
-  out["hh_quality"]["at_bound"] = hh.at_bound;
-  if (hh.at_bound) {
-    ws.push_back(
-        {"hh_at_bound",
-         fmt::format("{}: the Houdayer-Hartmann minimum (Sigma_c = {:.4g}, nu = {:.3g}, "
-                     "beta/nu = {:.3g}) lies at the edge of the search box (Sigma_c in the "
-                     "sampled [{:.4g}, {:.4g}], nu in [{}, {}], beta/nu in [{}, {}]): it is "
-                     "not a minimum inside the data",
-                     label, hh.sigma_c, hh.nu, hh.beta_over_nu, bounds.lo[0], bounds.hi[0],
-                     bounds.lo[1], bounds.hi[1], bounds.lo[2], bounds.hi[2]),
-         true});
+  if (static_cast<int>(fp.sizes.size()) < rule.min_sizes) {
+    r.warnings.push_back(
+        {WarningCode::too_few_sizes,
+         fmt::format("{}: only {} sizes; the headline needs windows spanning at least {}, so "
+                     "there is none (the scan is still shown)",
+                     label, fp.sizes.size(), rule.min_sizes)});
   }
-  return finish();
+  ScanOptions so;
+  so.x_max = opt.x_max;
+  so.good_chi2_max = opt.good_chi2_max;
+  const Procedure p{
+      fp, opt, so, rule, sigma_range(pts), reference_critical_values(geometry, dim), label, seed};
+  // The paper's critical values held fixed: does our data collapse with them? (widest window)
+  const double ref_x_max =
+      opt.x_max.empty() ? 0.3 : *std::max_element(opt.x_max.begin(), opt.x_max.end());
+  if (p.ref) r.reference_fit = reference_check(pts, *p.ref, ref_x_max);
+  const double centre = scan_centre(pts, p.so);
+  scan_windows(r, pts, p.so, rule, p.range);
+  r.nu_profile = nu_profile_block(pts, r.scan, p.ref, ref_x_max);
+  headline_and_checks(p, r, centre);
+  return r;
 }
 
 }  // namespace ys::analysis

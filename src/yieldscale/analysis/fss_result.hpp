@@ -1,27 +1,72 @@
-// One "fss" entry of analysis.json (docs/analysis-json.md): scan, best, summary, bootstrap and
-// Houdayer-Hartmann quality for one (geometry, dim).
+// One (geometry, dim)'s finite-size-scaling result (analysis.json "fss[]",
+// docs/analysis-json.md): the scan, the headline, the paper's rule, the bootstrap, the profiles,
+// the model-light Sigma_c and the Houdayer-Hartmann quality.
 #pragma once
+#include <array>
 #include <cstdint>
 #include <map>
-#include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
-#include "yieldscale/analysis/analyze.hpp"
+#include "yieldscale/analysis/collapse_quality.hpp"
+#include "yieldscale/analysis/curvature_sigma_c.hpp"
 #include "yieldscale/analysis/fss_scan.hpp"
+#include "yieldscale/analysis/headline.hpp"
+#include "yieldscale/analysis/nu_profile.hpp"
+#include "yieldscale/analysis/options.hpp"
+#include "yieldscale/analysis/point_correlation.hpp"
 #include "yieldscale/analysis/points.hpp"
+#include "yieldscale/analysis/profile_likelihood.hpp"
+#include "yieldscale/analysis/reference_check.hpp"
+#include "yieldscale/analysis/warning.hpp"
+#include "yieldscale/analysis/window_rule.hpp"
 
 namespace ys::analysis {
 
-nlohmann::json scan_entry_json(const ScanEntry& e);
+// The bootstrap of the whole procedure, as "fss.bootstrap" reports it: the headline values'
+// central 68 % intervals, when at least half the resamples gave a headline.
+struct BootstrapSummary {
+  int n_resamples = 0, n_ok = 0;
+  std::optional<std::array<Spread, 3>> interval68;
+};
+
+// Houdayer-Hartmann on the headline window (all points without one), inside `bounds`; `err` its
+// bootstrap errors.
+struct HHQuality {
+  HHResult result;
+  std::array<double, 3> err{kNaN, kNaN, kNaN};
+  HHBounds bounds;
+  bool on_headline = false;
+};
+
+struct FssResult {
+  std::string geometry;
+  int dim = 0;
+  std::string estimator;
+  PointCorrelationSummary point_correlation;
+  // Too few sizes or points for any fit: why; every other part is empty then.
+  std::optional<std::string> no_fit_reason;
+  HeadlineEstimate headline;
+  std::optional<ProfileResult> profile;  // on the headline window
+  WindowId profile_window;
+  std::optional<CurvatureEstimate> model_light;
+  std::vector<ScanEntry> scan;
+  WindowChoice choice;  // parallel to scan
+  std::optional<ReferenceCheck> reference_fit;
+  std::optional<NuProfileBlock> nu_profile;
+  ScanSummary summary;  // the paper's rule
+  double good_chi2_max = 2.5;
+  BootstrapSummary bootstrap;
+  std::optional<HHQuality> hh;
+  std::vector<Warning> warnings;
+};
 
 // `points`: the usable points of this (geometry, dim) (enough trials, finite mean and sem);
-// `gof_p`: their exponential-test p-values (points[].exp_gof.p_value), absent = not tested.
-// Appends to `warnings` whatever made a part null and every warning of the headline.
-nlohmann::json fss_entry(const std::string& geometry, int dim,
-                         const std::vector<const PointGroup*>& points,
-                         const std::map<const PointGroup*, double>& gof_p,
-                         const AnalysisOptions& opt, std::uint64_t seed,
-                         std::vector<std::string>& warnings);
+// `gof_p`: their exponential-test p-values (PointStats::gof), absent = not tested.
+FssResult fss_result(const std::string& geometry, int dim,
+                     const std::vector<const PointGroup*>& points,
+                     const std::map<const PointGroup*, double>& gof_p, const AnalysisOptions& opt,
+                     std::uint64_t seed);
 
 }  // namespace ys::analysis

@@ -41,7 +41,7 @@ ValueErr combine(const std::vector<ScanEntry>& entries, const std::vector<bool>&
 // A configuration's fit is self-consistent when it converged, its point selection settled, it
 // has dof >= 1 and its Sigma_c lies inside the sampled Sigma range.
 bool self_consistent(const ScanEntry& e, const std::vector<ScalingPoint>& pts) {
-  if (!e.fit.converged || !e.stable || e.fit.dof < 1) return false;
+  if (!e.fit.converged || !e.settled || e.fit.dof < 1) return false;
   const auto [lo, hi] = std::minmax_element(
       pts.begin(), pts.end(), [](const auto& a, const auto& b) { return a.sigma < b.sigma; });
   return e.fit.p.sigma_c >= lo->sigma && e.fit.p.sigma_c <= hi->sigma;
@@ -113,7 +113,7 @@ ScanEntry fit_configuration(const std::vector<ScalingPoint>& pts, double x_max, 
     if (!e.fit.converged || e.fit.p.sigma_c == 0.0) return e;
     const std::vector<std::size_t> next = select_points(pts, e.fit.p.sigma_c, x_max, L_min);
     if (next == e.selected) {
-      e.stable = true;
+      e.settled = true;
       return e;
     }
     seen.push_back(e.selected);
@@ -137,7 +137,7 @@ ScanEntry fit_configuration(const std::vector<ScalingPoint>& pts, double x_max, 
         if (own == common) {
           e.selected = common;
           e.fit = f;
-          e.stable = true;
+          e.settled = true;
           e.settled_by_intersection = true;
           return e;
         }
@@ -158,7 +158,7 @@ std::vector<ScanEntry> window_fixed_points(const std::vector<ScalingPoint>& pts,
   for (double s0 : sigmas) {
     if (!starts.insert(select_points(pts, s0, x_max, L_min)).second) continue;
     ScanEntry e = fit_configuration(pts, x_max, L_min, s0, opt);
-    if (!e.fit.converged || !e.stable || e.fit.dof < 1) continue;
+    if (!e.fit.converged || !e.settled || e.fit.dof < 1) continue;
     if (!found.insert(e.selected).second) continue;
     e.started_at = s0;
     out.push_back(std::move(e));

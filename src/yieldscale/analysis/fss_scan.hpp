@@ -16,12 +16,18 @@ struct ScanOptions {
   GridOptions grid{};
 };
 
+// A scan window: its X_max and L_min.
+struct WindowId {
+  double x_max = kNaN;
+  int L_min = 0;
+};
+
 struct ScanEntry {
   double x_max = kNaN;
   int L_min = 0;
   ScalingFit fit;
   bool good = false;
-  bool stable = false;                   // the selected set stopped changing within max_iterations
+  bool settled = false;                  // the selected set stopped changing within max_iterations
   bool settled_by_intersection = false;  // it oscillated; the common points settled (below)
   std::vector<std::size_t> selected;     // indices into the points given to the scan
   // The Sigma_c the selection started from when it was not the scan's centre (fss_scan's

@@ -5,26 +5,21 @@
 #pragma once
 #include <array>
 #include <cmath>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "yieldscale/analysis/bootstrap.hpp"
 #include "yieldscale/analysis/collapse_quality.hpp"
 #include "yieldscale/analysis/curvature_sigma_c.hpp"
 #include "yieldscale/analysis/fss_scan.hpp"
 #include "yieldscale/analysis/profile_likelihood.hpp"
+#include "yieldscale/analysis/scaling_fit.hpp"
+#include "yieldscale/analysis/warning.hpp"
 #include "yieldscale/analysis/window_rule.hpp"
 
 namespace ys::analysis {
-
-struct Warning {
-  std::string code;     // stable identifier, docs/analysis-json.md lists them
-  std::string message;  // one sentence for a reader
-  bool model = false;   // true: the estimate may not describe the data (see the docs)
-};
 
 // value +- stat (half the bootstrap's central 68 % interval, selection-free: the resamples that
 // gave no headline count as outside it, bootstrap.hpp selection_free_interval, over n_total
@@ -78,8 +73,69 @@ struct HeadlineInputs {
   std::vector<ScanEntry> other_fixed_points;
 };
 
-// The "headline" block; appends its warnings to `warnings`.
-nlohmann::json headline_json(const HeadlineInputs& in, std::vector<Warning>& warnings);
+// One critical value of the headline: its uncertainty, the fit's own error, the profile
+// likelihood's intervals (when there is a profile) and its status (docs/analysis-plan.md step 5:
+// "measured", "interval", "bounded" or "not determined").
+struct ValueEstimate {
+  Uncertainty u;
+  double fit_err = kNaN;
+  std::optional<Profile1D> profile;
+  std::string status;
+};
+
+// One of the headline window's other fixed points; `rejected` is "" when it is acceptable.
+struct FixedPointRow {
+  ScanEntry entry;
+  std::string rejected;
+};
+
+struct HeadlineBootstrap {
+  int n_resamples = 0, n_ok = 0, n_same_window = 0;
+  std::map<std::string, int> failures;  // by rejection code
+};
+
+// The headline window refitted with a leading correction to scaling (docs/analysis-json.md
+// "correction_to_scaling"). The numbers are set only when `converged`.
+struct CorrectionValue {
+  double value = kNaN, err = kNaN, shift = kNaN, shift_sd = kNaN;
+};
+struct CorrectionResult {
+  double omega = kNaN;
+  int dof = 0;
+  bool converged = false;
+  std::string reason;  // "" when converged (correction_rejection)
+  double c = kNaN, c_err = kNaN, chi2 = kNaN, scale = kNaN, delta_chi2 = kNaN, p_value = kNaN;
+  bool significant = false, moves = false;
+  std::array<CorrectionValue, 3> values{};
+};
+
+// The paper's critical values held fixed on the headline window's points.
+struct ReferenceComparison {
+  double chi2_fixed = kNaN, chi2_fit = kNaN, scale = kNaN, delta_chi2 = kNaN, p_value = kNaN;
+  std::array<double, 3> reference{kNaN, kNaN, kNaN};
+};
+
+// The headline estimate (docs/analysis-json.md "headline"). Without a headline window only the
+// counts, `rule`, `reason`, `rejections` and `hint` are set.
+struct HeadlineEstimate {
+  int n_acceptable_windows = 0, n_windows = 0;
+  std::string rule;
+  std::optional<std::string> reason, hint;
+  std::map<std::string, int> rejections;  // without a headline: the windows' rejections by code
+  std::optional<ScanEntry> window;        // the headline window
+  double window_p_value = kNaN;           // chi2 probability of its fit
+  bool consistent = false;
+  std::array<ValueEstimate, 3> values{};  // Sigma_c, nu, beta/nu
+  std::vector<FixedPointRow> other_fixed_points;
+  std::optional<HeadlineBootstrap> bootstrap;
+  std::array<double, 9> parameter_correlation{};
+  std::optional<WindowId> drift_window;
+  std::optional<CorrectionResult> correction;
+  std::optional<ReferenceComparison> reference_comparison;
+};
+
+// The headline of one (geometry, dim); appends its warnings to `warnings`.
+HeadlineEstimate estimate_headline(const HeadlineInputs& in, std::vector<Warning>& warnings);
 
 // The largest correction |c| L_min^-omega a corrected fit may have (the leading term is 1).
 inline constexpr double kCorrectionMaxSize = 1.0;

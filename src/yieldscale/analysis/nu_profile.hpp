@@ -12,8 +12,6 @@
 #include <optional>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
 #include "yieldscale/analysis/fss_scan.hpp"
 #include "yieldscale/analysis/scaling_fit.hpp"
 
@@ -66,12 +64,28 @@ struct NuProfileAt {
 NuProfileAt nu_profile_at(const std::vector<ScalingPoint>& pts, const NuProfile& prof, double nu,
                           const NuProfileOptions& opt = {});
 
-// The "nu_profile" block of an fss entry (nu_profile_json.cpp): the grid, and one profile per
+// One profile of the "nu_profile" block: the windows that selected its points, the profile, and
+// Delta chi2/scale at the reference nu (NaN without a reference).
+struct NuProfileWindow {
+  std::vector<WindowId> selected_by;
+  NuProfile profile;
+  NuProfileAt at_reference;
+};
+
+struct NuProfileBlock {
+  std::vector<double> grid;                         // nu_grid
+  std::optional<std::array<double, 3>> reference;   // the paper's (Sigma_c, nu, beta/nu)
+  std::vector<NuProfileWindow> windows;             // one per distinct point set, in scan order
+  std::optional<NuProfileWindow> reference_window;  // the points of reference_fit
+  double reference_x_max = kNaN;                    // the reference window's X_max
+};
+
+// The "nu_profile" block of an fss entry (nu_profile_block.cpp): the grid, and one profile per
 // distinct point set of the scan's windows with dof >= 1 (each listing the windows that selected
 // it), plus, when `ref` (Sigma_c, nu, beta/nu) is given, the profile of the reference window
 // (|Sigma - ref Sigma_c|/ref Sigma_c <= ref_x_max, every size: the points of reference_fit);
 // each with Delta chi2/scale at ref nu.
-nlohmann::json nu_profile_block(const std::vector<ScalingPoint>& pts,
+NuProfileBlock nu_profile_block(const std::vector<ScalingPoint>& pts,
                                 const std::vector<ScanEntry>& scan,
                                 const std::optional<std::array<double, 3>>& ref, double ref_x_max,
                                 const NuProfileOptions& opt = {});

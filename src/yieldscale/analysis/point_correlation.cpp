@@ -135,31 +135,26 @@ void Whitening::whiten_lsq(std::vector<double>& X, std::size_t p, std::vector<do
   apply(y);
 }
 
-nlohmann::json point_correlation_json(const std::vector<ScalingPoint>& pts, bool used,
-                                      double scale) {
-  nlohmann::json out = {
-      {"model", used ? "paired" : "diagonal"},
-      {"scale", used ? scale : 0.0},
-      {"description",
-       used ? "generalised chi2 with the correlation of the points of one size (the same "
-              "packings), from the trials' influence on each log-mean"
-            : "every point independent (--covariance diagonal)"},
-      {"not_positive_definite", 0},
-      {"sizes", nlohmann::json::array()}};
+PointCorrelationSummary point_correlation_summary(const std::vector<ScalingPoint>& pts, bool used,
+                                                  double scale) {
+  PointCorrelationSummary out;
+  out.used = used;
+  out.scale = used ? scale : 0.0;
   if (!used) return out;
-  out["not_positive_definite"] = Whitening(pts).not_positive_definite();
+  out.not_positive_definite = Whitening(pts).not_positive_definite();
   std::map<int, std::vector<const ScalingPoint*>> by_size;
   for (const ScalingPoint& q : pts)
     if (q.infl) by_size[q.L].push_back(&q);
   for (auto& [L, v] : by_size) {
     std::sort(v.begin(), v.end(),
               [](const ScalingPoint* a, const ScalingPoint* b) { return a->sigma < b->sigma; });
-    nlohmann::json sig = nlohmann::json::array(), rho = nlohmann::json::array();
+    PointCorrelationSize& s = out.sizes.emplace_back();
+    s.L = L;
     for (std::size_t i = 0; i < v.size(); ++i) {
-      sig.push_back(v[i]->sigma);
-      if (i + 1 < v.size()) rho.push_back(influence_correlation(*v[i]->infl, *v[i + 1]->infl));
+      s.sigma.push_back(v[i]->sigma);
+      if (i + 1 < v.size())
+        s.rho_next.push_back(influence_correlation(*v[i]->infl, *v[i + 1]->infl));
     }
-    out["sizes"].push_back({{"L", L}, {"sigma", sig}, {"rho_next", rho}});
   }
   return out;
 }

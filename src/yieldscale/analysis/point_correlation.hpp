@@ -18,7 +18,6 @@
 #pragma once
 #include <cstddef>
 #include <memory>
-#include <nlohmann/json.hpp>
 #include <vector>
 
 #include "yieldscale/analysis/estimator.hpp"
@@ -79,7 +78,19 @@ class Whitening {
 
 // The fss entry's "point_correlation" block (docs/analysis-json.md): the model, and per size the
 // correlation of each point with the next Sigma's.
-nlohmann::json point_correlation_json(const std::vector<ScalingPoint>& pts, bool used,
-                                      double scale = 1.0);
+// How the fits treat the points (analysis.json "point_correlation"): per size, its Sigma in
+// increasing order and the correlation of each point's estimate with the next Sigma's.
+struct PointCorrelationSize {
+  int L = 0;
+  std::vector<double> sigma, rho_next;
+};
+struct PointCorrelationSummary {
+  bool used = false;   // paired; false: diagonal
+  double scale = 0.0;  // the shrinkage (0 when not used)
+  int not_positive_definite = 0;
+  std::vector<PointCorrelationSize> sizes;  // empty when not used
+};
+PointCorrelationSummary point_correlation_summary(const std::vector<ScalingPoint>& pts, bool used,
+                                                  double scale = 1.0);
 
 }  // namespace ys::analysis

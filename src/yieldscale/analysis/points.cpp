@@ -7,7 +7,6 @@
 #include "yieldscale/analysis/ensemble_stats.hpp"
 #include "yieldscale/analysis/exponential_gof.hpp"
 #include "yieldscale/analysis/flow_profile.hpp"
-#include "yieldscale/analysis/json_util.hpp"
 #include "yieldscale/analysis/kaplan_meier.hpp"
 #include "yieldscale/analysis/micro.hpp"
 
@@ -42,52 +41,29 @@ std::string point_label(const PointGroup& p) {
   return fmt::format("point ({}, {}, {}, {})", p.geometry, p.dim, p.trials.L, p.trials.sigma);
 }
 
-nlohmann::json point_json(const PointGroup& p, const AnalysisOptions& opt, std::uint64_t seed) {
-  const auto& g = p.trials.gammas;
-  const auto& c = p.trials.censored;
-  int n_censored = 0;
-  for (bool b : c) n_censored += b ? 1 : 0;
-  const MeanSem plain = mean_sem(g);
-  const MeanSem mle = exponential_mle_robust(g, c);
-  const MeanSem mle_fisher = exponential_mle(g, c);
-  const KaplanMeier km = kaplan_meier(g, c);
-  const GofResult gof = exponential_gof(g, c, opt.gof_resamples, seed);
-
-  nlohmann::json micro = nlohmann::json::object();
-  for (const auto& [key, m] : micro_averages(p.ms_fields)) {
-    micro[key] = {{"mean", num(m.mean)}, {"sem", num(m.sem)}, {"n", m.n}};
-  }
-  nlohmann::json flow;  // null unless the trials recorded profiles
-  if (const auto pooled = pool_profiles(p.flows)) flow = to_json(*pooled);
-  nlohmann::json cens = nlohmann::json::array();
-  for (bool b : c) cens.push_back(b);
-  const int n = static_cast<int>(g.size());
-  return {{"geometry", p.geometry},
-          {"dim", p.dim},
-          {"L", p.trials.L},
-          {"sigma", p.trials.sigma},
-          {"n", n},
-          {"n_ms", n - n_censored},
-          {"n_censored", n_censored},
-          {"n_failed", p.n_failed},
-          {"mean", num(plain.mean)},
-          {"sem", num(plain.sem)},
-          {"mean_mle", num(mle.mean)},
-          {"sem_mle", num(mle.sem)},
-          {"sem_mle_fisher", num(mle_fisher.sem)},
-          {"median_km", num(km.median)},
-          {"rmean_km", num(km.rmean)},
-          {"sem_rmean_km", num(km.rmean_sem)},
-          {"exp_gof",
-           {{"statistic", num(gof.statistic)},
-            {"p_value", num(gof.p_value)},
-            {"n_resamples", opt.gof_resamples},
-            {"test", "KS (Lilliefors-corrected by parametric bootstrap)"}}},
-          {"gammas", num_array(g)},
-          {"censored", cens},
-          {"km", {{"t", num_array(km.t)}, {"S", num_array(km.S)}}},
-          {"micro", micro},
-          {"flow_profile", flow}};
+PointStats point_stats(const PointGroup& p, const AnalysisOptions& opt, std::uint64_t seed) {
+  PointStats s;
+  s.geometry = p.geometry;
+  s.dim = p.dim;
+  s.L = p.trials.L;
+  s.sigma = p.trials.sigma;
+  s.gammas = p.trials.gammas;
+  s.censored = p.trials.censored;
+  const auto& g = s.gammas;
+  const auto& c = s.censored;
+  for (bool b : c) s.n_censored += b ? 1 : 0;
+  s.n = static_cast<int>(g.size());
+  s.n_ms = s.n - s.n_censored;
+  s.n_failed = p.n_failed;
+  s.plain = mean_sem(g);
+  s.mle = exponential_mle_robust(g, c);
+  s.mle_fisher = exponential_mle(g, c);
+  s.km = kaplan_meier(g, c);
+  s.gof = exponential_gof(g, c, opt.gof_resamples, seed);
+  s.gof_resamples = opt.gof_resamples;
+  s.micro = micro_averages(p.ms_fields);
+  s.flow = pool_profiles(p.flows);
+  return s;
 }
 
 }  // namespace ys::analysis

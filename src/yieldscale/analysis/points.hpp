@@ -1,13 +1,19 @@
-// Grouping of trial records into (geometry, dim, L, Sigma) points and the per-point part of
-// analysis.json (docs/analysis-json.md "points").
+// Grouping of trial records into (geometry, dim, L, Sigma) points and each point's statistics
+// (docs/analysis-json.md "points").
 #pragma once
+#include <cstdint>
 #include <map>
-#include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
-#include "yieldscale/analysis/analyze.hpp"
 #include "yieldscale/analysis/bootstrap.hpp"
+#include "yieldscale/analysis/ensemble_stats.hpp"
+#include "yieldscale/analysis/exponential_gof.hpp"
+#include "yieldscale/analysis/flow_profile.hpp"
+#include "yieldscale/analysis/kaplan_meier.hpp"
+#include "yieldscale/analysis/options.hpp"
+#include "yieldscale/analysis/trial_record.hpp"
 
 namespace ys::analysis {
 
@@ -26,6 +32,22 @@ std::vector<PointGroup> group_points(const std::vector<TrialRecord>& records);
 // "point (shear, 2, 6, 0.14)"
 std::string point_label(const PointGroup& p);
 
-nlohmann::json point_json(const PointGroup& p, const AnalysisOptions& opt, std::uint64_t seed);
+// One point's statistics (analysis.json "points[]").
+struct PointStats {
+  std::string geometry;
+  int dim = 0, L = 0;
+  double sigma = 0.0;
+  int n = 0, n_ms = 0, n_censored = 0, n_failed = 0;
+  MeanSem plain, mle, mle_fisher;  // mean_sem, exponential_mle_robust, exponential_mle
+  KaplanMeier km;
+  GofResult gof{kNaN, kNaN};  // the exponential test
+  int gof_resamples = 0;
+  std::vector<double> gammas;  // every MS and censored trial's value
+  std::vector<bool> censored;  // parallel to gammas
+  std::map<std::string, MeanSem> micro;
+  std::optional<PooledProfile> flow;  // when the trials recorded profiles
+};
+
+PointStats point_stats(const PointGroup& p, const AnalysisOptions& opt, std::uint64_t seed);
 
 }  // namespace ys::analysis

@@ -5,7 +5,6 @@
 #include <set>
 
 #include "yieldscale/analysis/gsl_errors.hpp"
-#include "yieldscale/analysis/json_util.hpp"
 #include "yieldscale/analysis/point_correlation.hpp"
 #include "yieldscale/analysis/weighted_lsq.hpp"
 
@@ -189,41 +188,6 @@ ProfileResult profile_likelihood(const std::vector<ScalingPoint>& pts, double sc
   fill_profile(r.nu);
   fill_profile(r.beta_over_nu);
   return r;
-}
-
-namespace {
-
-nlohmann::json profile_1d_json(const Profile1D& p) {
-  auto pair = [](const std::array<double, 2>& v) -> nlohmann::json {
-    if (!std::isfinite(v[0]) || !std::isfinite(v[1])) return nullptr;
-    return {v[0], v[1]};
-  };
-  return {{"x", num_array(p.x)},
-          {"delta", num_array(p.delta)},
-          {"best", num(p.best)},
-          {"interval_68", pair(p.i68)},
-          {"interval_95", pair(p.i95)},
-          {"open_68", {p.open_lo68, p.open_hi68}},
-          {"open_95", {p.open_lo95, p.open_hi95}}};
-}
-
-}  // namespace
-
-nlohmann::json profile_json(const ProfileResult& r) {
-  if (!r.ok) return nullptr;
-  return {{"n_points", r.n_points},
-          {"dof", r.dof},
-          {"chi2_min", num(r.chi2_min)},
-          {"scale", num(r.scale)},
-          {"sigma_c", profile_1d_json(r.sigma_c)},
-          {"nu", profile_1d_json(r.nu)},
-          {"beta_over_nu", profile_1d_json(r.beta_over_nu)},
-          {"contour",
-           {{"sigma_c", num_array(r.grid_sigma_c)},
-            {"nu", num_array(r.grid_nu)},
-            {"beta_over_nu", num_array(r.grid_bn)},
-            {"delta_sigma_c_nu", num_array(r.delta_sc_nu)},
-            {"delta_sigma_c_beta_over_nu", num_array(r.delta_sc_bn)}}}};
 }
 
 }  // namespace ys::analysis

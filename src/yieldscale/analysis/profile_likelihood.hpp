@@ -11,8 +11,6 @@
 #include <array>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
 #include "yieldscale/analysis/scaling_fit.hpp"
 
 namespace ys::analysis {
@@ -59,7 +57,5 @@ struct Crossing {
 };
 Crossing profile_crossing(const std::vector<double>& x, const std::vector<double>& delta,
                           double level);
-
-nlohmann::json profile_json(const ProfileResult& r);
 
 }  // namespace ys::analysis

@@ -6,22 +6,21 @@
 
 namespace ys::analysis {
 
-nlohmann::json reference_table() {
-  return {
-      {"shear2", {{"sigma_c", {0.11, 0.01}}, {"nu", {1.84, 0.3}}, {"beta_over_nu", {0.57, 0.06}}}},
-      {"shear3", {{"sigma_c", {0.109, 0.005}}, {"nu", {1.7, 0.5}}, {"beta_over_nu", {0.57, 0.07}}}},
-      {"riverbed2",
-       {{"sigma_c", {0.41, 0.015}}, {"nu", {1.75, 0.1}}, {"beta_over_nu", {1.7, 0.2}}}}};
+const std::vector<ReferenceValues>& reference_values() {
+  static const std::vector<ReferenceValues> t = {
+      {"shear2", {{{0.11, 0.01}, {1.84, 0.3}, {0.57, 0.06}}}},
+      {"shear3", {{{0.109, 0.005}, {1.7, 0.5}, {0.57, 0.07}}}},
+      {"riverbed2", {{{0.41, 0.015}, {1.75, 0.1}, {1.7, 0.2}}}}};
+  return t;
 }
 
 std::optional<std::array<double, 3>> reference_critical_values(const std::string& geometry,
                                                                int dim) {
-  const nlohmann::json t = reference_table();
   const std::string key = geometry + std::to_string(dim);
-  if (!t.contains(key)) return std::nullopt;
-  const auto& r = t[key];
-  return std::array<double, 3>{r["sigma_c"][0].get<double>(), r["nu"][0].get<double>(),
-                               r["beta_over_nu"][0].get<double>()};
+  for (const ReferenceValues& r : reference_values()) {
+    if (r.key == key) return std::array<double, 3>{r.values[0][0], r.values[1][0], r.values[2][0]};
+  }
+  return std::nullopt;
 }
 
 namespace {
@@ -77,21 +76,6 @@ std::optional<ReferenceCheck> fixed_values_fit(const std::vector<ScalingPoint>& 
   std::vector<const ScalingPoint*> sel;
   for (const auto& q : pts) sel.push_back(&q);
   return fixed_fit(sel, ref);
-}
-
-nlohmann::json to_json(const std::optional<ReferenceCheck>& c) {
-  if (!c) return nullptr;
-  return {{"sigma_c", c->p.sigma_c},
-          {"nu", c->p.nu},
-          {"beta_over_nu", c->p.beta_over_nu},
-          {"x_max", c->x_max},
-          {"L_min", nullptr},
-          {"n_points", c->n_points},
-          {"dof", c->dof},
-          {"chi2", c->chi2},
-          {"chi2_per_n", c->chi2 / c->dof},
-          {"poly", {c->p.poly[0], c->p.poly[1], c->p.poly[2], c->p.poly[3]}},
-          {"fixed", true}};
 }
 
 }  // namespace ys::analysis

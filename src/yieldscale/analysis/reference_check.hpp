@@ -8,8 +8,6 @@
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
 #include "yieldscale/analysis/scaling_fit.hpp"
 
 namespace ys::analysis {
@@ -23,7 +21,13 @@ struct ReferenceCheck {
 };
 
 // docs/protocol.md "Reference values": {"shear2": {"sigma_c": [value, uncertainty], ...}, ...}.
-nlohmann::json reference_table();
+// The paper's critical values with their errors, per geometry + dim ("shear2"): Sigma_c, nu,
+// beta/nu, each {value, error} (analysis.json "reference").
+struct ReferenceValues {
+  std::string key;
+  std::array<std::array<double, 2>, 3> values;
+};
+const std::vector<ReferenceValues>& reference_values();
 
 // The reference (Sigma_c, nu, beta/nu) values for a geometry ("shear", "riverbed") and dim.
 std::optional<std::array<double, 3>> reference_critical_values(const std::string& geometry,
@@ -37,7 +41,5 @@ std::optional<ReferenceCheck> reference_check(const std::vector<ScalingPoint>& p
 // comparison of the headline with the paper's values; empty when fewer than 5 points.
 std::optional<ReferenceCheck> fixed_values_fit(const std::vector<ScalingPoint>& pts,
                                                const std::array<double, 3>& ref);
-
-nlohmann::json to_json(const std::optional<ReferenceCheck>& c);
 
 }  // namespace ys::analysis

@@ -116,7 +116,7 @@ Verdict judge_window(const ScanEntry& e, const std::vector<ScalingPoint>& pts,
   const auto err = critical_values(f.err);
   for (double x : err)
     if (!std::isfinite(x)) return {Rejection::errors_not_finite, "fit errors not finite"};
-  if (!e.stable) return {Rejection::not_settled, "point selection did not settle"};
+  if (!e.settled) return {Rejection::not_settled, "point selection did not settle"};
   const int ns = n_sizes(pts, e.selected);
   if (ns < rule.min_sizes) {
     return {Rejection::too_few_sizes, fmt::format("{} sizes < {}", ns, rule.min_sizes)};

@@ -53,10 +53,8 @@ std::optional<NuJEntry> nu_j_entry(const std::string& geometry, int dim,
   e.fit = fit_nu_j(e.L, e.phi_ms, e.phi_ms_sem, phi_J);
   if (!e.fit.ok) {
     diag.add(WarningCode::nu_j_not_fitted,
-             fmt::format("nu_J ({}, {}): fit not possible with {} sizes ({}): nu_J is null",
-                         geometry, dim, e.L.size(),
-                         phi_J ? "phi_J fixed, needs 3 sizes with phi_ms < phi_J"
-                               : "phi_J fitted, needs 4"));
+             {geometry, dim, e.L.size(),
+              phi_J ? "phi_J fixed, needs 3 sizes with phi_ms < phi_J" : "phi_J fitted, needs 4"});
   }
   return e;
 }
@@ -66,17 +64,12 @@ bool usable_point(const PointGroup& g, const AnalysisOptions& opt, Estimator est
                   Diagnostics& diag) {
   const int n = static_cast<int>(g.trials.gammas.size());
   if (n < opt.min_trials) {
-    diag.add(WarningCode::point_too_few_trials,
-             fmt::format("{} has {} trial{}: no standard error, excluded from fits", point_label(g),
-                         n, n == 1 ? "" : "s"));
+    diag.add(WarningCode::point_too_few_trials, {point_label(g), n, n == 1 ? "" : "s"});
     return false;
   }
   const MeanSem m = estimate(est, g.trials.gammas, g.trials.censored);
   if (!(m.mean > 0.0) || !(m.sem > 0.0) || !std::isfinite(m.sem)) {
-    diag.add(WarningCode::point_not_usable,
-             fmt::format("{}: no usable {} (mean or standard error missing or zero), "
-                         "excluded from fits",
-                         point_label(g), opt.estimator));
+    diag.add(WarningCode::point_not_usable, {point_label(g), opt.estimator});
     return false;
   }
   return true;

@@ -108,18 +108,13 @@ void hh_warnings(const std::string& label, const HHQuality& q, std::vector<Warni
   const HHResult& hh = q.result;
   const HHBounds& b = q.bounds;
   if (!hh.converged) {
-    ws.push_back({WarningCode::hh_not_converged,
-                  label + ": Houdayer-Hartmann minimisation did not converge"});
+    ws.push_back({WarningCode::hh_not_converged, {label}});
     return;
   }
   if (!hh.at_bound) return;
   ws.push_back({WarningCode::hh_at_bound,
-                fmt::format("{}: the Houdayer-Hartmann minimum (Sigma_c = {:.4g}, nu = {:.3g}, "
-                            "beta/nu = {:.3g}) lies at the edge of the search box (Sigma_c in the "
-                            "sampled [{:.4g}, {:.4g}], nu in [{}, {}], beta/nu in [{}, {}]): it is "
-                            "not a minimum inside the data",
-                            label, hh.sigma_c, hh.nu, hh.beta_over_nu, b.lo[0], b.hi[0], b.lo[1],
-                            b.hi[1], b.lo[2], b.hi[2])});
+                {label, hh.sigma_c, hh.nu, hh.beta_over_nu, b.lo[0], b.hi[0], b.lo[1], b.hi[1],
+                 b.lo[2], b.hi[2]}});
 }
 
 // What the data's procedure gives besides the scan: the HH minimum, the bootstrap of the whole
@@ -220,16 +215,16 @@ FssResult fss_result(const std::string& geometry, int dim,
         "needs at least 2 sizes and {} usable points (dof >= 1), has {} sizes and {} points: no "
         "fit",
         kScalingParams + 1, fp.sizes.size(), pts.size());
-    r.warnings.push_back({WarningCode::too_few_sizes, label + ": " + why});
+    r.warnings.push_back({WarningCode::too_few_sizes, {label, why}});
     r.no_fit_reason = "no headline estimate: the data " + why;
     return r;
   }
   if (static_cast<int>(fp.sizes.size()) < rule.min_sizes) {
     r.warnings.push_back(
         {WarningCode::too_few_sizes,
-         fmt::format("{}: only {} sizes; the headline needs windows spanning at least {}, so "
-                     "there is none (the scan is still shown)",
-                     label, fp.sizes.size(), rule.min_sizes)});
+         {label, fmt::format("only {} sizes; the headline needs windows spanning at least {}, so "
+                             "there is none (the scan is still shown)",
+                             fp.sizes.size(), rule.min_sizes)}});
   }
   ScanOptions so;
   so.x_max = opt.x_max;

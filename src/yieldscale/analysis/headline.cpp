@@ -82,19 +82,14 @@ void no_headline(const HeadlineInputs& in, HeadlineEstimate& out, std::vector<Wa
   out.reason = why;
   out.rejections = by_code;
   out.hint = what_to_add(by_code);
-  warnings.push_back({WarningCode::no_acceptable_window,
-                      fmt::format("{}: {}; to get one, {}", in.label, why, what_to_add(by_code))});
+  warnings.push_back({WarningCode::no_acceptable_window, {in.label, why, what_to_add(by_code)}});
 }
 
 void runaway_check(const HeadlineInputs& in, std::vector<Warning>& warnings) {
   int n_runaway = 0;
   for (Rejection r : in.choice->codes) n_runaway += is_runaway(r) ? 1 : 0;
   if (n_runaway > 0) {
-    warnings.push_back(
-        {WarningCode::runaway_fits,
-         fmt::format("{}: {} of {} scan windows ran away (Sigma_c outside the sampled range or nu, "
-                     "beta/nu outside the physical range); they enter no estimate",
-                     in.label, n_runaway, in.scan->size())});
+    warnings.push_back({WarningCode::runaway_fits, {in.label, n_runaway, in.scan->size()}});
   }
 }
 
@@ -133,12 +128,7 @@ HeadlineEstimate estimate_headline(const HeadlineInputs& in, std::vector<Warning
   out.window = h;
   out.consistent = c.consistent;
   if (!c.consistent) {
-    warnings.push_back(
-        {WarningCode::window_not_stable,
-         fmt::format("{}: no acceptable window agrees with its acceptable neighbours; the headline "
-                     "is the one with the most dof (X_max = {}, L_min = {}) and depends on the "
-                     "window",
-                     in.label, h.x_max, h.L_min)});
+    warnings.push_back({WarningCode::window_not_stable, {in.label, h.x_max, h.L_min}});
   }
   namespace st = headline_steps;
   st::Context x{

@@ -65,10 +65,7 @@ void fit_bootstrap_check(Context& x) {
     }
   }
   if (!which.empty()) {
-    x.warn(WarningCode::fit_bootstrap_disagree,
-           fmt::format("{}: the fit's error and the bootstrap's differ by more than a factor of 2 "
-                       "for {}: the interval takes the wider of the two descriptions",
-                       x.in.label, which));
+    x.warn(WarningCode::fit_bootstrap_disagree, {x.in.label, which});
   }
 }
 
@@ -81,10 +78,7 @@ void model_light_check(Context& x) {
   const double e = std::hypot(e_c, e_h);
   if (std::isfinite(e) && std::abs(cv.sigma_c - x.v[0]) > 2.0 * e) {
     x.warn(WarningCode::model_light_disagrees,
-           fmt::format("{}: the model-light Sigma_c (curvature sign change of L = {}, {}, {}) = "
-                       "{:.4g} +- {:.2g} disagrees with the headline {:.4g} +- {:.2g} by more "
-                       "than two combined errors",
-                       x.in.label, cv.L1, cv.L2, cv.L3, cv.sigma_c, e_c, x.v[0], e_h));
+           {x.in.label, cv.L1, cv.L2, cv.L3, cv.sigma_c, e_c, x.v[0], e_h});
   }
 }
 
@@ -94,19 +88,12 @@ void fit_quality_check(Context& x) {
   const double p_fit = gsl_cdf_chisq_Q(h.fit.chi2, h.fit.dof);
   x.out.window_p_value = p_fit;
   if (p_fit < 0.01) {
-    x.warn(WarningCode::poor_fit,
-           fmt::format("{}: the scaling form does not describe the headline window within the "
-                       "errors (chi2 = {:.1f} for {} dof, p = {:.2g}); the errors are scaled by "
-                       "sqrt(chi2/n) but the cubic g may be the wrong shape",
-                       x.in.label, h.fit.chi2, h.fit.dof, p_fit));
+    x.warn(WarningCode::poor_fit, {x.in.label, h.fit.chi2, h.fit.dof, p_fit});
   }
   const SigmaRange& range = x.range;
   const double e_sc = err_or_fit(x, 0);
   if (x.v[0] - e_sc <= range.lo || x.v[0] + e_sc >= range.hi) {
-    x.warn(WarningCode::sigma_c_at_edge,
-           fmt::format("{}: Sigma_c = {:.4g} +- {:.2g} reaches the edge of the sampled Sigma "
-                       "range [{:.4g}, {:.4g}]: sample beyond it before trusting Sigma_c",
-                       x.in.label, x.v[0], e_sc, range.lo, range.hi));
+    x.warn(WarningCode::sigma_c_at_edge, {x.in.label, x.v[0], e_sc, range.lo, range.hi});
   }
 }
 
@@ -118,10 +105,7 @@ void exponent_checks(Context& x) {
   const double h_nu = std::isfinite(seen_half(u[1])) ? seen_half(u[1]) : x.fit_err[1];
   const double e_b = std::isfinite(seen_half(u[2])) ? seen_half(u[2]) : x.fit_err[2];
   if (!(h_nu <= 0.5 * v[1]) || u[1].open68[0] || u[1].open68[1]) {
-    x.warn(WarningCode::nu_undetermined,
-           fmt::format("{}: nu = {:.3g}, 68 % interval {}: the data do not determine nu (open, or "
-                       "half-width above half its value)",
-                       x.in.label, v[1], interval_text(u[1].i68, u[1].open68)));
+    x.warn(WarningCode::nu_undetermined, {x.in.label, v[1], interval_text(u[1].i68, u[1].open68)});
   }
   // The Chayes-Chayes-Fisher-Spencer bound: where quenched disorder drives the transition (the
   // packing is the disorder), the finite-size correlation-length exponent obeys nu >= 2/d. A
@@ -131,17 +115,11 @@ void exponent_checks(Context& x) {
   if (x.in.bound_dim > 0 && std::isfinite(e_nu)) {
     const double bound = 2.0 / x.in.bound_dim;
     if (v[1] + 2.0 * e_nu < bound) {
-      x.warn(WarningCode::nu_below_bound,
-             fmt::format("{}: nu = {:.3g} +- {:.2g} lies more than two errors below the bound "
-                         "nu >= 2/d = {:.3g} for transitions in disordered systems (Chayes et al. "
-                         "1986): the headline window is not the critical scaling regime",
-                         x.in.label, v[1], e_nu, bound));
+      x.warn(WarningCode::nu_below_bound, {x.in.label, v[1], e_nu, bound});
     }
   }
   if (!(e_b <= 0.5 * std::max(std::abs(v[2]), 0.5)) || u[2].open68[0] || u[2].open68[1]) {
-    x.warn(WarningCode::beta_over_nu_undetermined,
-           fmt::format("{}: beta/nu = {:.3g} +- {:.2g}: the data do not determine beta/nu",
-                       x.in.label, v[2], e_b));
+    x.warn(WarningCode::beta_over_nu_undetermined, {x.in.label, v[2], e_b});
   }
 }
 
@@ -156,10 +134,7 @@ void systematic_check(Context& x) {
     }
   }
   if (!which.empty()) {
-    x.warn(WarningCode::systematic_dominates,
-           fmt::format("{}: the acceptable windows disagree by more than twice what statistics "
-                       "allows for {}: the scaling form may not hold over the sampled range",
-                       x.in.label, which));
+    x.warn(WarningCode::systematic_dominates, {x.in.label, which});
   }
 }
 
@@ -185,10 +160,7 @@ void drift_check(Context& x) {
   }
   x.out.drift_window = WindowId{f.x_max, f.L_min};
   if (!which.empty()) {
-    x.warn(WarningCode::finite_size_drift,
-           fmt::format("{}: dropping the smallest sizes (L_min = {} -> {}, X_max = {}) moves {}: "
-                       "corrections to scaling pull the headline, which may be biased",
-                       x.in.label, x.h.L_min, f.L_min, x.h.x_max, which));
+    x.warn(WarningCode::finite_size_drift, {x.in.label, x.h.L_min, f.L_min, x.h.x_max, which});
   }
 }
 
@@ -206,11 +178,7 @@ void hh_check(Context& x) {
     }
   }
   if (!which.empty()) {
-    x.warn(WarningCode::hh_disagrees,
-           fmt::format("{}: the Houdayer-Hartmann collapse (no polynomial assumed) disagrees with "
-                       "the headline by more than 2 combined errors ({}): the cubic g may be the "
-                       "wrong shape",
-                       in.label, which));
+    x.warn(WarningCode::hh_disagrees, {in.label, which});
   }
 }
 
@@ -231,11 +199,8 @@ void reference_comparison(Context& x) {
   x.out.reference_comparison = rc;
   if (rc.p_value > 0.05) {
     x.warn(WarningCode::paper_values_indistinguishable,
-           fmt::format("{}: the data do not distinguish the paper's values (Sigma_c = {}, nu = {}, "
-                       "beta/nu = {}) from the headline fit: on the same {} points delta chi2 = "
-                       "{:.2f} for 3 parameters (p = {:.2g})",
-                       in.label, rc.reference[0], rc.reference[1], rc.reference[2], x.sel.size(),
-                       rc.delta_chi2, rc.p_value));
+           {in.label, rc.reference[0], rc.reference[1], rc.reference[2], x.sel.size(),
+            rc.delta_chi2, rc.p_value});
   }
 }
 
@@ -259,18 +224,10 @@ void point_checks(Context& x) {
     }
   }
   if (n_censored > 0) {
-    x.warn(WarningCode::censoring_dominated,
-           fmt::format("{}: {} of the {} points of the headline window are mostly censored "
-                       "(more than half the trials hit gamma_max): {}; their means rest on few "
-                       "events and on the exponential form",
-                       in.label, n_censored, h.selected.size(), censored));
+    x.warn(WarningCode::censoring_dominated, {in.label, n_censored, h.selected.size(), censored});
   }
   if (n_gof >= 2 && n_gof > 0.05 * n_tested) {
-    x.warn(WarningCode::exponential_test_failed,
-           fmt::format("{}: {} of the {} tested points of the headline window fail the "
-                       "exponential test at p < 0.01 (about {:.1f} expected by chance): the "
-                       "mean_mle estimator assumes exponential strains",
-                       in.label, n_gof, n_tested, 0.01 * n_tested));
+    x.warn(WarningCode::exponential_test_failed, {in.label, n_gof, n_tested, 0.01 * n_tested});
   }
 }
 

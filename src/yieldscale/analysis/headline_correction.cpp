@@ -108,12 +108,8 @@ void correction_check(Context& x) {
   if (!moved.empty()) why += fmt::format("{}moves {}", why.empty() ? "" : " and ", moved);
   const auto& cv = r.values;
   x.warn(WarningCode::correction_to_scaling,
-         fmt::format("{}: a leading correction to scaling (1 + c L^-{:g}, c = {:.3g} +- {:.2g}) "
-                     "on the headline window {}; the corrected fit gives Sigma_c = {:.4g} +- "
-                     "{:.2g}, nu = {:.3g} +- {:.2g}, beta/nu = {:.3g} +- {:.2g}: the headline "
-                     "may be biased by corrections to scaling",
-                     x.in.label, cf.omega, cf.c, cf.c_err, why, cv[0].value, cv[0].err, cv[1].value,
-                     cv[1].err, cv[2].value, cv[2].err));
+         {x.in.label, cf.omega, cf.c, cf.c_err, why, cv[0].value, cv[0].err, cv[1].value, cv[1].err,
+          cv[2].value, cv[2].err});
 }
 
 }  // namespace headline_steps

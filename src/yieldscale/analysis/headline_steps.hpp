@@ -30,8 +30,8 @@ struct Context {
   SigmaRange range{};
   std::vector<ScalingPoint> sel{};  // the headline window's points
 
-  void warn(WarningCode code, std::string text) const {
-    warnings.push_back({code, std::move(text)});
+  void warn(WarningCode code, std::initializer_list<WarningArg> args) const {
+    warnings.push_back({code, args});
   }
 };
 

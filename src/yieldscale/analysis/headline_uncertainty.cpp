@@ -149,7 +149,7 @@ void uncertainties(Context& x, const std::array<double, 3>& sys) {
   if (!x.have_boot) {
     x.out.reason =
         "bootstrap switched off (--bootstrap 0): no statistical uncertainty, no interval";
-    x.warn(WarningCode::bootstrap_failed, in.label + ": " + *x.out.reason);
+    x.warn(WarningCode::bootstrap_failed, {in.label, *x.out.reason});
   } else if (!std::isfinite(x.u[0].i68[0])) {
     x.out.reason = fmt::format(
         "the whole procedure gave a headline in only {} of {} bootstrap resamples; the others "
@@ -158,12 +158,10 @@ void uncertainties(Context& x, const std::array<double, 3>& sys) {
         "to determine it, {}",
         in.boot->n_ok, in.boot->n_resamples, what_to_add(in.boot->failures));
     x.out.hint = what_to_add(in.boot->failures);
-    x.warn(WarningCode::bootstrap_failed, in.label + ": " + *x.out.reason);
+    x.warn(WarningCode::bootstrap_failed, {in.label, *x.out.reason});
   } else if (!std::isfinite(x.u[0].i95[0])) {
     x.warn(WarningCode::interval_95_not_determined,
-           fmt::format("{}: the whole procedure gave a headline in {} of {} bootstrap resamples: "
-                       "fewer than 95 %, so there is no 95 % interval",
-                       in.label, in.boot->n_ok, in.boot->n_resamples));
+           {in.label, in.boot->n_ok, in.boot->n_resamples});
   }
 }
 

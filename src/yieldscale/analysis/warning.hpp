@@ -1,8 +1,12 @@
 // The analysis' warnings as codes (docs/analysis-json.md "Warnings"): what a reader must see
-// about an estimate or a point. Counts and the report's logic use the code, never the text; the
-// text is the sentence analysis.json carries.
+// about an estimate or a point. A warning is its code and the values that raised it; its
+// sentence is built from them (warning.cpp holds every sentence). Counts and the report's logic
+// use the code, never the text.
 #pragma once
+#include <cstddef>
+#include <initializer_list>
 #include <string>
+#include <variant>
 #include <vector>
 
 namespace ys::analysis {
@@ -42,11 +46,25 @@ const char* warning_code_name(WarningCode c);
 // True when the warning says the estimate may not describe the data (analysis.json "model").
 bool warning_is_model(WarningCode c);
 
+// One value a warning's sentence is built from: an integer, a real or a text (a label, a list
+// of the values concerned, a reason).
+struct WarningArg {
+  std::variant<long long, double, std::string> v;
+  WarningArg(int x) : v(static_cast<long long>(x)) {}
+  WarningArg(long x) : v(static_cast<long long>(x)) {}
+  WarningArg(unsigned long x) : v(static_cast<long long>(x)) {}
+  WarningArg(double x) : v(x) {}
+  WarningArg(std::string x) : v(std::move(x)) {}
+  WarningArg(const char* x) : v(std::string(x)) {}
+};
+
 struct Warning {
   WarningCode code;
-  std::string text;  // one sentence for a reader, from the values that raised it
+  // The values, in the order the code's sentence takes them (warning.cpp); the first is the
+  // label of what the warning is about ("fss (shear, 2)", "point (shear, 2, 6, 0.14)").
+  std::vector<WarningArg> args;
 
-  const std::string& message() const { return text; }
+  std::string message() const;  // the sentence analysis.json carries
   const char* code_name() const { return warning_code_name(code); }
   bool model() const { return warning_is_model(code); }
 };
@@ -55,7 +73,9 @@ struct Warning {
 struct Diagnostics {
   std::vector<Warning> warnings;
 
-  void add(WarningCode code, std::string text) { warnings.push_back({code, std::move(text)}); }
+  void add(WarningCode code, std::initializer_list<WarningArg> args) {
+    warnings.push_back({code, args});
+  }
   void append(const std::vector<Warning>& w) {
     warnings.insert(warnings.end(), w.begin(), w.end());
   }

@@ -135,5 +135,29 @@ TEST(Analyze, SyntheticCampaignEndToEnd) {
   EXPECT_EQ(nlohmann::json::parse(std::ifstream(dir / "analysis.json")), a);
 }
 
+// Analysis plan v2: the Gaussian-process scaling analysis on the headline window's points is in
+// fss[].gp_scaling, converged, with the truth inside its 95 % Sigma_c interval (a truth that is
+// not the paper's), and the plan's version is recorded.
+TEST(Analyze, GaussianProcessCrossCheckOnTheHeadlineWindow) {
+  const testing::Truth t{0.093, 1.35, 0.6};
+  const std::vector<TrialRecord> recs = testing::synth_records(t, 17);
+  AnalysisOptions opt;
+  opt.bootstrap_resamples = 0;
+  opt.gof_resamples = 0;
+  const nlohmann::json a = analyze(recs, opt);
+  EXPECT_EQ(a.at("analysis_plan"), "2 (2026-12-25)");
+  const auto& f = a.at("fss")[0];
+  ASSERT_TRUE(f.at("headline").at("window").is_object());
+  const auto& g = f.at("gp_scaling");
+  ASSERT_TRUE(g.is_object());
+  EXPECT_TRUE(g.at("converged").get<bool>());
+  EXPECT_EQ(g.at("n_points"), f.at("headline").at("window").at("n_points"));
+  const auto& iv = g.at("profile").at("sigma_c").at("interval_95");
+  ASSERT_TRUE(iv[0].is_number() && iv[1].is_number());
+  EXPECT_LT(iv[0].get<double>(), t.sigma_c);
+  EXPECT_GT(iv[1].get<double>(), t.sigma_c);
+  EXPECT_NE(g.at("points").get<std::string>().find("headline window"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace ys::analysis

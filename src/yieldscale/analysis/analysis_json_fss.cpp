@@ -141,6 +141,7 @@ nlohmann::json to_json(const FssResult& f) {
                         {"headline", nullptr},
                         {"profile", nullptr},
                         {"model_light", nullptr},
+                        {"gp_scaling", nullptr},
                         {"scan", scan_json(f)},
                         {"best", nullptr},
                         {"reference_fit", to_json(f.reference_fit)},
@@ -156,6 +157,11 @@ nlohmann::json to_json(const FssResult& f) {
   out["headline"] = to_json(f.headline);
   if (f.nu_profile) out["nu_profile"] = to_json(*f.nu_profile);
   if (f.model_light) out["model_light"] = to_json(*f.model_light);
+  if (f.gp_scaling) {
+    out["gp_scaling"] = gp_scaling_json(*f.gp_scaling);
+    out["gp_scaling"]["points"] = fmt::format("the headline window (X_max = {}, L >= {})",
+                                              f.profile_window.x_max, f.profile_window.L_min);
+  }
   if (f.choice.headline) out["best"] = to_json(f.scan[*f.choice.headline]);
   if (f.profile) {
     out["profile"] = to_json(*f.profile);

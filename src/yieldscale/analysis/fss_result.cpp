@@ -147,6 +147,26 @@ ProcedureBootstrap run_bootstrap(const Procedure& p, const FssResult& r, double 
   return bootstrap_procedure(in, p.opt.bootstrap_resamples, p.seed);
 }
 
+// The Gaussian-process Sigma_c against the headline's (or, not determined, the profile's)
+// 68 % interval: gp_disagrees when they do not overlap (analysis plan v2).
+void gp_check(const std::string& label, FssResult& r) {
+  if (!r.gp_scaling || !r.gp_scaling->converged) return;
+  const auto& g = r.gp_scaling->sigma_c.i68;
+  const ValueEstimate& v = r.headline.values[0];
+  std::array<double, 2> h = v.u.i68;
+  std::string which = "headline";
+  if (!std::isfinite(h[0]) || !std::isfinite(h[1])) {
+    if (!v.profile) return;
+    h = v.profile->i68;
+    which = "profile-likelihood";
+  }
+  if (!std::isfinite(g[0]) || !std::isfinite(g[1]) || !std::isfinite(h[0]) ||
+      !std::isfinite(h[1]))
+    return;
+  if (g[1] < h[0] || h[1] < g[0])
+    r.warnings.push_back({WarningCode::gp_disagrees, {label, g[0], g[1], which, h[0], h[1]}});
+}
+
 void headline_and_checks(const Procedure& p, FssResult& r, double centre) {
   const auto& pts = p.fp.pts;
   const std::optional<std::size_t> hw = r.choice.headline;
@@ -167,6 +187,10 @@ void headline_and_checks(const Procedure& p, FssResult& r, double centre) {
     profile = profile_likelihood(window_points(pts, h), p.range.lo, p.range.hi, h.fit.chi2);
     r.profile = profile;
     r.profile_window = {h.x_max, h.L_min};
+    GpScalingOptions go;
+    go.sigma_c_lo = p.range.lo;
+    go.sigma_c_hi = p.range.hi;
+    r.gp_scaling = gp_scaling_fit(window_points(pts, h), go);
     for (ScanEntry& e : window_fixed_points(pts, h.x_max, h.L_min, p.so)) {
       if (e.selected != h.selected) hi.other_fixed_points.push_back(std::move(e));
     }
@@ -190,6 +214,7 @@ void headline_and_checks(const Procedure& p, FssResult& r, double centre) {
   hi.bound_dim = r.geometry == "shear" || r.geometry == "periodic_shear" ? r.dim : 0;
   r.headline = estimate_headline(hi, r.warnings);
   hh_warnings(p.label, q, r.warnings);
+  gp_check(p.label, r);
 }
 
 }  // namespace

@@ -12,6 +12,7 @@
 #include "yieldscale/analysis/collapse_quality.hpp"
 #include "yieldscale/analysis/curvature_sigma_c.hpp"
 #include "yieldscale/analysis/fss_scan.hpp"
+#include "yieldscale/analysis/gp_scaling.hpp"
 #include "yieldscale/analysis/headline.hpp"
 #include "yieldscale/analysis/nu_profile.hpp"
 #include "yieldscale/analysis/options.hpp"
@@ -51,6 +52,8 @@ struct FssResult {
   std::optional<ProfileResult> profile;  // on the headline window
   WindowId profile_window;
   std::optional<CurvatureEstimate> model_light;
+  // The Gaussian-process scaling analysis on the headline window's points (analysis plan v2).
+  std::optional<GpScalingResult> gp_scaling;
   std::vector<ScanEntry> scan;
   WindowChoice choice;  // parallel to scan
   std::optional<ReferenceCheck> reference_fit;

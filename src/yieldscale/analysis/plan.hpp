@@ -5,6 +5,6 @@
 
 namespace ys::analysis {
 
-inline constexpr const char* kAnalysisPlanVersion = "1 (2026-12-23)";
+inline constexpr const char* kAnalysisPlanVersion = "2 (2026-12-25)";
 
 }  // namespace ys::analysis

@@ -69,6 +69,9 @@ constexpr CodeInfo kCodes[] = {
      "{}: the model-light Sigma_c (curvature sign change of L = {}, {}, {}) = {:.4g} +- "
      "{:.2g} disagrees with the headline {:.4g} +- {:.2g} by more than two combined "
      "errors"},
+    {W::gp_disagrees, "gp_disagrees", false,
+     "{}: the Gaussian-process scaling analysis (no cubic) puts Sigma_c in [{:.4g}, {:.4g}] "
+     "(68 %), which does not overlap the {} 68 % interval [{:.4g}, {:.4g}]"},
     {W::nu_undetermined, "nu_undetermined", false,
      "{}: nu = {:.3g}, 68 % interval {}: the data do not determine nu (open, or "
      "half-width above half its value)"},

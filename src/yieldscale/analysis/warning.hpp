@@ -29,6 +29,7 @@ enum class WarningCode {
   interval_95_not_determined,
   fit_bootstrap_disagree,
   model_light_disagrees,
+  gp_disagrees,
   nu_undetermined,
   beta_over_nu_undetermined,
   runaway_fits,

@@ -82,7 +82,7 @@ PYBIND11_MODULE(_yieldscale, m) {
           const ys::Params p = params_from(kw);
           ys::protocol::TrialOptions opt;
           opt.snapshot_dir = snapshot_dir;
-          if (!snapshot_dir.empty()) opt.snapshot_writer = &ys::io::snapshot_files();
+          if (!snapshot_dir.empty()) opt.snapshot_writer = &ys::snapshot::snapshot_files();
           opt.snapshot_every = snapshot_every;
           opt.thermo_path = thermo;
           opt.thermo_every = thermo_every;

@@ -26,6 +26,32 @@ DEPENDS = {
 }
 
 
+# Layers inside the analysis room (src/yieldscale/analysis/CMakeLists.txt): a folder may include
+# its own headers and those of the folders below it; the room's root files (the entry points)
+# may include every folder.
+ANALYSIS_LAYERS = ["numerics", "stats", "fit", "procedure", "output"]
+
+
+def analysis_layer_errors(root, src):
+    errors = []
+    include = re.compile(r'^\s*#\s*include\s*"yieldscale/analysis/([a-z_]+)/')
+    base = root / "analysis"
+    for d in sorted(p for p in base.iterdir() if p.is_dir()):
+        if d.name not in ANALYSIS_LAYERS:
+            errors.append(f"{d}: folder '{d.name}' is not in scripts/check_rooms.py ANALYSIS_LAYERS")
+            continue
+        below = set(ANALYSIS_LAYERS[: ANALYSIS_LAYERS.index(d.name) + 1])
+        for f in sorted(d.rglob("*")):
+            if f.suffix not in (".hpp", ".cpp"):
+                continue
+            for n, line in enumerate(f.read_text().splitlines(), 1):
+                m = include.match(line)
+                if m and m.group(1) not in below:
+                    errors.append(f"{f.relative_to(src.parent)}:{n}: analysis/{d.name}/ may not include "
+                                  f"analysis/{m.group(1)}/ (allowed: {', '.join(sorted(below))})")
+    return errors
+
+
 def allowed(room):
     seen, todo = {room}, list(DEPENDS[room])
     while todo:
@@ -54,6 +80,7 @@ def main():
                 if m and m.group(1) not in ok:
                     errors.append(f"{f.relative_to(src.parent)}:{n}: room '{d.name}' may not include "
                                   f"'{m.group(1)}/' (allowed: {', '.join(sorted(ok))})")
+    errors += analysis_layer_errors(root, src)
     for e in errors:
         print(e)
     print(f"check_rooms: {len(errors)} problem(s)")

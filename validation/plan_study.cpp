@@ -30,7 +30,7 @@
 #include <fmt/format.h>
 
 #include "yieldscale/analysis/analyze.hpp"
-#include "yieldscale/analysis/rng.hpp"
+#include "yieldscale/analysis/numerics/rng.hpp"
 #include "yieldscale/campaign/campaign_plan.hpp"
 
 namespace {
@@ -61,7 +61,8 @@ double phi(double z) { return 0.5 * std::erfc(-z / std::sqrt(2.0)); }
 
 // Packing i of size L, the same in every strategy: its strain at every stress.
 std::vector<double> packing(std::uint64_t seed, int L, int i) {
-  analysis::Rng rng(analysis::derive_seed(seed * 1000003 + static_cast<std::uint64_t>(L), i));
+  analysis::ResampleRng rng(
+      analysis::derive_seed(seed * 1000003 + static_cast<std::uint64_t>(L), i));
   const auto normal = [&] {  // Box-Muller
     const double u1 = 1.0 - rng.uniform(), u2 = rng.uniform();
     return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * M_PI * u2);
@@ -87,7 +88,7 @@ std::vector<TrialRecord> records(std::uint64_t seed, const std::map<int, int>& t
         r.L = L;
         r.sigma = kSigmas[k];
         r.trial = i;
-        r.gamma = g[k];
+        r.strain = g[k];
         out.push_back(r);
       }
     }

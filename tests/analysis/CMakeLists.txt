@@ -4,7 +4,7 @@ add_executable(test_analysis
   test_point_correlation.cpp
   test_collapse_quality.cpp
   test_ensemble_stats.cpp
-  test_flow_profile.cpp
+  test_pooled_flow.cpp
   test_fss_scan.cpp
   test_kaplan_meier.cpp
   test_nu_profile.cpp

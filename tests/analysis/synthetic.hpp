@@ -7,10 +7,10 @@
 #include <cstdint>
 #include <vector>
 
-#include "yieldscale/analysis/estimator.hpp"
-#include "yieldscale/analysis/rng.hpp"
-#include "yieldscale/analysis/scaling_fit.hpp"
-#include "yieldscale/analysis/trial_record.hpp"
+#include "yieldscale/analysis/fit/scaling_fit.hpp"
+#include "yieldscale/analysis/numerics/rng.hpp"
+#include "yieldscale/analysis/stats/estimator.hpp"
+#include "yieldscale/analysis/stats/trial_record.hpp"
 
 namespace ys::analysis::testing {
 
@@ -32,7 +32,7 @@ inline ScalingParams truth_params(const Truth& t) { return {t.sigma_c, t.nu, t.b
 
 inline std::vector<TrialRecord> synth_records(const Truth& t, std::uint64_t seed,
                                               const char* geometry = "shear", int dim = 2) {
-  Rng rng(seed);
+  ResampleRng rng(seed);
   const ScalingParams p = truth_params(t);
   std::vector<TrialRecord> out;
   for (int L : t.sizes) {
@@ -46,7 +46,7 @@ inline std::vector<TrialRecord> synth_records(const Truth& t, std::uint64_t seed
         r.L = L;
         r.sigma = sigma;
         r.trial = i;
-        r.gamma = rng.exponential(mean);
+        r.strain = rng.exponential(mean);
         out.push_back(r);
       }
     }
@@ -61,7 +61,7 @@ inline std::vector<ScalingPoint> synth_points(const Truth& t, std::uint64_t seed
   const std::size_t per = static_cast<std::size_t>(t.trials);
   for (std::size_t k = 0; k < recs.size(); k += per) {
     std::vector<double> g;
-    for (std::size_t i = k; i < k + per; ++i) g.push_back(recs[i].gamma);
+    for (std::size_t i = k; i < k + per; ++i) g.push_back(recs[i].strain);
     ScalingPoint q;
     make_scaling_point(recs[k].L, recs[k].sigma,
                        estimate(Estimator::mean_mle, g, std::vector<bool>(per, false)), q);

@@ -39,7 +39,7 @@ TEST(Analyze, TooFewPointsGivesNullSummaryNoThrow) {
       TrialRecord r;
       r.L = 8 + 8 * (k % 2);
       r.sigma = 0.1 + 0.01 * k;
-      r.gamma = 0.1 + 0.05 * i;
+      r.strain = 0.1 + 0.05 * i;
       recs.push_back(r);
     }
   }
@@ -61,7 +61,7 @@ TEST(Analyze, SyntheticCampaignEndToEnd) {
   TrialRecord lone;
   lone.L = 6;
   lone.sigma = 0.14;
-  lone.gamma = 0.3;
+  lone.strain = 0.3;
   recs.push_back(lone);
   recs[0].status = TrialStatus::censored;
   recs[1].status = TrialStatus::failed;

@@ -4,7 +4,7 @@
 #include <numeric>
 #include <set>
 
-#include "yieldscale/analysis/bootstrap.hpp"
+#include "yieldscale/analysis/procedure/bootstrap.hpp"
 
 namespace ys::analysis {
 namespace {
@@ -43,7 +43,7 @@ TEST(Bootstrap, ResamplePairedSharesTheDrawWithinASize) {
   PointTrials unpaired = point(12, 0.12, range(0, 30), 3000.0);
   unpaired.trial_ids.clear();
   pts.push_back(unpaired);
-  Rng rng(7);
+  ResampleRng rng(7);
   std::vector<PointTrials> out;
   resample_paired(pts, rng, out);
   ASSERT_EQ(out.size(), pts.size());
@@ -78,7 +78,7 @@ TEST(Bootstrap, ResamplePairedKeepsTheCorrelation) {
   PointTrials b = a;
   b.sigma = 0.11;
   for (double& g : b.gammas) g *= 1.5;
-  Rng rng(3);
+  ResampleRng rng(3);
   std::vector<PointTrials> out;
   for (int rep = 0; rep < 50; ++rep) {
     resample_paired({a, b}, rng, out);
@@ -89,4 +89,13 @@ TEST(Bootstrap, ResamplePairedKeepsTheCorrelation) {
 }
 
 }  // namespace
+// The analysis's stream seeds are core's splitmix64 (one seed mixer), the same numbers the
+// analysis drew before (every committed bootstrap depends on them): the old formula's values.
+TEST(DeriveSeed, IsCoreSplitmixWithTheOldValues) {
+  EXPECT_EQ(derive_seed(20240601ULL, 0), 0x068765767c3cf2f8ULL);
+  EXPECT_EQ(derive_seed(20240601ULL, 7), 0x4a0f3eb4e87b92d7ULL);
+  EXPECT_EQ(derive_seed(1ULL, 123456789ULL), 0x9cbd107fc7dd20b0ULL);
+  EXPECT_EQ(derive_seed(9223372036854775813ULL, 3), 0x39d296e2ad6189c5ULL);
+}
+
 }  // namespace ys::analysis

@@ -1,8 +1,8 @@
 #include <gtest/gtest.h>
 
 #include "synthetic.hpp"
-#include "yieldscale/analysis/collapse_quality.hpp"
-#include "yieldscale/analysis/nu_j.hpp"
+#include "yieldscale/analysis/fit/collapse_quality.hpp"
+#include "yieldscale/analysis/stats/nu_j.hpp"
 
 namespace ys::analysis {
 namespace {

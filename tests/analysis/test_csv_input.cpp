@@ -38,7 +38,7 @@ TEST(CsvInput, ReadsColumnsInAnyOrder) {
   ASSERT_EQ(r.size(), 3u);
   EXPECT_EQ(r[0].L, 10);
   EXPECT_DOUBLE_EQ(r[0].sigma, 0.1);
-  EXPECT_DOUBLE_EQ(r[0].gamma, 0.5);
+  EXPECT_DOUBLE_EQ(r[0].strain, 0.5);
   EXPECT_EQ(r[0].status, TrialStatus::ms);
   EXPECT_EQ(r[0].trial, 0);
   EXPECT_EQ(r[1].status, TrialStatus::censored);
@@ -97,7 +97,7 @@ TEST(CsvInput, UnknownColumnsAreIgnoredWithOneNote) {
   const auto r = read_trials_csv(p, notes);
   ASSERT_EQ(r.size(), 2u);
   EXPECT_EQ(r[0].dim, 2) << "the BOM is not part of the first column's name";
-  EXPECT_DOUBLE_EQ(r[1].gamma, 0.7);
+  EXPECT_DOUBLE_EQ(r[1].strain, 0.7);
   const std::string n = notes.str();
   EXPECT_NE(n.find("ignoring 2 columns that the analysis does not use: steps_shear, wall_s"),
             std::string::npos)

@@ -3,9 +3,9 @@
 #include <cmath>
 #include <vector>
 
-#include "yieldscale/analysis/ensemble_stats.hpp"
-#include "yieldscale/analysis/exponential_gof.hpp"
-#include "yieldscale/analysis/rng.hpp"
+#include "yieldscale/analysis/numerics/rng.hpp"
+#include "yieldscale/analysis/stats/ensemble_stats.hpp"
+#include "yieldscale/analysis/stats/exponential_gof.hpp"
 
 namespace ys::analysis {
 namespace {
@@ -54,7 +54,7 @@ TEST(EnsembleStats, RobustMleErrorFormula) {
 // (mixture, CV > 1) distribution the robust one matches the sample sd/sqrt(N) and the Fisher one
 // is off by the CV.
 TEST(EnsembleStats, RobustMleErrorTracksTheSpreadNotTheModel) {
-  Rng rng(11);
+  ResampleRng rng(11);
   const int n = 4000;
   std::vector<double> expo(n), peaked(n), broad(n);
   for (int i = 0; i < n; ++i) {
@@ -86,7 +86,7 @@ TEST(EnsembleStats, RobustMleErrorTracksTheSpreadNotTheModel) {
 // Exponential samples of mean 1 censored at 2 (13.5% censored): the censored MLE recovers the
 // mean; the naive mean of min(g, 2) is biased to E[min(g, 2)] = 1 - e^-2 = 0.865.
 TEST(EnsembleStats, CensoredMleRecoversMeanNaiveIsBiasedLow) {
-  Rng rng(7);
+  ResampleRng rng(7);
   const int draws = 400, n = 200;
   double sum_mle = 0, sum2_mle = 0, sum_naive = 0;
   int within = 0;
@@ -114,7 +114,7 @@ TEST(EnsembleStats, CensoredMleRecoversMeanNaiveIsBiasedLow) {
 }
 
 TEST(ExponentialGof, AcceptsExponentialRejectsUniform) {
-  Rng rng(11);
+  ResampleRng rng(11);
   std::vector<double> e(300), u(300);
   for (auto& x : e) x = rng.exponential(2.0);
   for (auto& x : u) x = 0.5 + rng.uniform();

@@ -1,7 +1,7 @@
 #include <gtest/gtest.h>
 
 #include "synthetic.hpp"
-#include "yieldscale/analysis/fss_scan.hpp"
+#include "yieldscale/analysis/fit/fss_scan.hpp"
 
 namespace ys::analysis {
 namespace {

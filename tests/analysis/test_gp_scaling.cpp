@@ -12,11 +12,11 @@
 #include <iostream>
 #include <vector>
 
-#include "yieldscale/analysis/estimator.hpp"
-#include "yieldscale/analysis/gp_scaling.hpp"
-#include "yieldscale/analysis/point_correlation.hpp"
-#include "yieldscale/analysis/rng.hpp"
-#include "yieldscale/analysis/scaling_fit.hpp"
+#include "yieldscale/analysis/fit/gp_scaling.hpp"
+#include "yieldscale/analysis/fit/point_correlation.hpp"
+#include "yieldscale/analysis/fit/scaling_fit.hpp"
+#include "yieldscale/analysis/numerics/rng.hpp"
+#include "yieldscale/analysis/stats/estimator.hpp"
 
 using namespace ys::analysis;
 
@@ -55,7 +55,7 @@ std::vector<int> iota_ids(int n) {
 }
 
 std::vector<ScalingPoint> gp_points(const GpTruth& t, std::uint64_t seed) {
-  Rng rng(seed);
+  ResampleRng rng(seed);
   std::vector<ScalingPoint> pts;
   for (int L : t.sizes) {
     std::vector<double> packing(static_cast<std::size_t>(t.trials));
@@ -261,7 +261,7 @@ TEST(GpScaling, RecoversTruthWithCorrelatedPoints) {
 TEST(GpScaling, NuggetFindsNoiseTheErrorsMiss) {
   const GpTruth t{0.14, 2.2, 0.35, tanh_f};
   std::vector<ScalingPoint> pts = gp_points(t, 21);
-  Rng rng(77);
+  ResampleRng rng(77);
   for (auto& q : pts) {  // Box-Muller
     const double u1 = 1.0 - rng.uniform(), u2 = rng.uniform();
     q.y += 0.12 * std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * M_PI * u2);

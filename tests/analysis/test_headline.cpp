@@ -2,7 +2,7 @@
 
 #include "synthetic.hpp"
 #include "yieldscale/analysis/analyze.hpp"
-#include "yieldscale/analysis/headline.hpp"
+#include "yieldscale/analysis/procedure/headline.hpp"
 
 namespace ys::analysis {
 namespace {

@@ -5,11 +5,11 @@
 #include <cmath>
 
 #include "synthetic.hpp"
-#include "yieldscale/analysis/bootstrap.hpp"
-#include "yieldscale/analysis/curvature_sigma_c.hpp"
-#include "yieldscale/analysis/fss_scan.hpp"
-#include "yieldscale/analysis/headline.hpp"
-#include "yieldscale/analysis/profile_likelihood.hpp"
+#include "yieldscale/analysis/fit/fss_scan.hpp"
+#include "yieldscale/analysis/fit/profile_likelihood.hpp"
+#include "yieldscale/analysis/procedure/bootstrap.hpp"
+#include "yieldscale/analysis/procedure/curvature_sigma_c.hpp"
+#include "yieldscale/analysis/procedure/headline.hpp"
 
 namespace ys::analysis {
 namespace {
@@ -168,7 +168,7 @@ TEST(Curvature, ExponentialTrialsGiveAnIntervalNearTheTruth) {
     if (pts.empty() || pts.back().L != r.L || pts.back().sigma != r.sigma) {
       pts.push_back({r.L, r.sigma, {}, {}, {}, {}, 0});
     }
-    pts.back().gammas.push_back(r.gamma);
+    pts.back().gammas.push_back(r.strain);
     pts.back().censored.push_back(false);
     pts.back().trial_ids.push_back(r.trial);
   }

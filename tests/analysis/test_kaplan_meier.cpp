@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "yieldscale/analysis/kaplan_meier.hpp"
+#include "yieldscale/analysis/stats/kaplan_meier.hpp"
 
 namespace ys::analysis {
 namespace {

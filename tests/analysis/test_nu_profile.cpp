@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "synthetic.hpp"
-#include "yieldscale/analysis/nu_profile.hpp"
+#include "yieldscale/analysis/fit/nu_profile.hpp"
 
 namespace ys::analysis {
 namespace {

@@ -8,12 +8,12 @@
 #include <set>
 #include <vector>
 
-#include "yieldscale/analysis/bootstrap.hpp"
-#include "yieldscale/analysis/ensemble_stats.hpp"
-#include "yieldscale/analysis/estimator.hpp"
-#include "yieldscale/analysis/point_correlation.hpp"
-#include "yieldscale/analysis/rng.hpp"
-#include "yieldscale/analysis/scaling_fit.hpp"
+#include "yieldscale/analysis/fit/point_correlation.hpp"
+#include "yieldscale/analysis/fit/scaling_fit.hpp"
+#include "yieldscale/analysis/numerics/rng.hpp"
+#include "yieldscale/analysis/procedure/bootstrap.hpp"
+#include "yieldscale/analysis/stats/ensemble_stats.hpp"
+#include "yieldscale/analysis/stats/estimator.hpp"
 
 using namespace ys::analysis;
 
@@ -26,7 +26,7 @@ struct Pair {
   std::vector<bool> ca, cb;
 };
 
-Pair draw_pair(Rng& rng, int n, double c, double mean_a, double mean_b, double cap) {
+Pair draw_pair(ResampleRng& rng, int n, double c, double mean_a, double mean_b, double cap) {
   Pair p;
   for (int i = 0; i < n; ++i) {
     const double x = rng.exponential(1.0);
@@ -78,7 +78,7 @@ std::vector<double> solve(std::vector<double> A, std::vector<double> b) {
 // censored exponential MLE and for the plain mean.
 TEST(PointCorrelation, InfluenceCorrelationMatchesTheEstimatorsCorrelation) {
   for (const Estimator est : {Estimator::mean_mle, Estimator::mean}) {
-    Rng rng(42);
+    ResampleRng rng(42);
     const int reps = 3000, n = 200;
     double sa = 0, sb = 0, saa = 0, sbb = 0, sab = 0, rho_infl = 0;
     for (int r = 0; r < reps; ++r) {
@@ -129,7 +129,7 @@ TEST(PointCorrelation, PairsOnlySharedPackings) {
 // The fit's chi2 is r^T C^-1 r with C = D R D block-diagonal by size, computed here by solving
 // the linear system directly; points without influences stay independent.
 TEST(PointCorrelation, Chi2IsTheGeneralisedChi2) {
-  Rng rng(7);
+  ResampleRng rng(7);
   std::vector<ScalingPoint> pts;
   const int n = 60;
   for (int L : {8, 16}) {
@@ -227,7 +227,7 @@ TEST(PointCorrelation, ResampleDrawSlotsPairTheSameTrial) {
     }
     pts.push_back(p);
   }
-  Rng rng(3);
+  ResampleRng rng(3);
   std::vector<PointTrials> out;
   resample_paired(pts, rng, out);
   std::map<int, int> trial_of_slot;
@@ -246,7 +246,7 @@ TEST(PointCorrelation, ResampleDrawSlotsPairTheSameTrial) {
 
 // Shrinkage: scale s multiplies every correlation; s = 0 is the independent fit exactly.
 TEST(PointCorrelation, ScaleShrinksTheCorrelations) {
-  Rng rng(11);
+  ResampleRng rng(11);
   const int n = 80;
   std::vector<std::vector<double>> g(2);
   for (int t = 0; t < n; ++t) {
@@ -303,7 +303,7 @@ TEST(PointCorrelation, PackingSetsDoNotPair) {
     p.packing_set = set;
     pts.push_back(p);
   }
-  Rng rng(5);
+  ResampleRng rng(5);
   std::vector<PointTrials> out;
   resample_paired(pts, rng, out);
   EXPECT_EQ(out[1].packing_set, 1);

@@ -4,7 +4,7 @@
 #include <cstdio>
 
 #include "synthetic.hpp"
-#include "yieldscale/analysis/scaling_fit.hpp"
+#include "yieldscale/analysis/fit/scaling_fit.hpp"
 
 namespace ys::analysis {
 namespace {

@@ -9,7 +9,7 @@
 #include <gsl/gsl_matrix.h>
 
 #include "synthetic.hpp"
-#include "yieldscale/analysis/trial_plan.hpp"
+#include "yieldscale/analysis/fit/trial_plan.hpp"
 
 namespace ys::analysis {
 namespace {

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "yieldscale/analysis/window_rule.hpp"
+#include "yieldscale/analysis/procedure/window_rule.hpp"
 
 namespace ys::analysis {
 namespace {

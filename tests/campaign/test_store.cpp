@@ -162,7 +162,7 @@ TEST(TrialRecords, FillsGeometryStatusGammaAndMicroFields) {
   EXPECT_EQ(recs[0].L, 4);
   EXPECT_EQ(recs[0].sigma, 0.2);
   EXPECT_EQ(recs[0].trial, 0);
-  EXPECT_EQ(recs[0].gamma, r["gamma_ms"].get<double>());
+  EXPECT_EQ(recs[0].strain, r["gamma_ms"].get<double>());
   EXPECT_EQ(recs[0].status,
             r["status"] == "ms" ? analysis::TrialStatus::ms : analysis::TrialStatus::censored);
   EXPECT_EQ(recs[0].fields,

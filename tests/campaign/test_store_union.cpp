@@ -86,12 +86,12 @@ TEST(StoreUnion, CombinesStoresThatDifferOnlyInTheTimeStepAndTheSeed) {
   const auto b = load_trial_records(dir / "b.db");
   // Each store's packings are their own set (other seed or time step: other packings).
   for (std::size_t i = 0; i < 6; ++i) {
-    EXPECT_EQ(u.records[i].gamma, a[i].gamma);
+    EXPECT_EQ(u.records[i].strain, a[i].strain);
     EXPECT_EQ(u.records[i].packing_set, 0);
   }
   for (std::size_t i = 0; i < 3; ++i) {
     EXPECT_EQ(u.records[6 + i].L, 6);
-    EXPECT_EQ(u.records[6 + i].gamma, b[i].gamma);
+    EXPECT_EQ(u.records[6 + i].strain, b[i].strain);
     EXPECT_EQ(u.records[6 + i].packing_set, 1);
   }
   ASSERT_EQ(u.sources.size(), 2u);

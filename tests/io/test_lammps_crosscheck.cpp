@@ -1,6 +1,6 @@
 // Cross-check of the engine against LAMMPS (label lammps). Skips (GTEST_SKIP) if lmp is not on
 // PATH. The packing (the MS packing of the preparation stage, and the same packing compressed by
-// 2 % in y so that the per-grain net forces are large) is exported with io::write_lammps_data.
+// 2 % in y so that the per-grain net forces are large) is exported with snapshot::write_lammps_data.
 //  * Forces, `run 0`: the per-atom forces compared are the engine kernel's (the ShearSim the
 //    packing is loaded into evaluates them with contact/pair_kernel.hpp, passes A and B, as in a
 //    trial), at every vector width this CPU runs and with both pass-A paths (fused, batched:
@@ -53,7 +53,7 @@ struct LmpResult {
   std::array<double, 6> virial{};  // W_xx, yy, zz, xy, xz, yz = P * vol
 };
 
-// LAMMPS type of particle i (1 small, 2 large, 3 wall, 4 plate), as io::write_lammps_data
+// LAMMPS type of particle i (1 small, 2 large, 3 wall, 4 plate), as snapshot::write_lammps_data
 // assigns them.
 template <int D>
 int lammps_type(const System<D>& sys, std::size_t i) {
@@ -124,7 +124,7 @@ LmpResult run_lammps(const System<D>& sys, const dynamics::Plate<D>& plate, doub
                      const std::string& tag) {
   const fs::path dir = fs::temp_directory_path() / ("ys_lammps_" + tag);
   fs::create_directories(dir);
-  io::write_lammps_data<D>((dir / "pk.data").string(), sys, plate);
+  snapshot::write_lammps_data<D>((dir / "pk.data").string(), sys, plate);
   std::ofstream in(dir / "in.check");
   // A wall-free cell (periodic_shear) is a triclinic box periodic in y too, its y edge tilted.
   in << "units lj\ndimension " << D << "\nboundary p " << (sys.box.sheared ? "p" : "f")
@@ -308,7 +308,7 @@ void trajectory(int L) {
   const std::string tag = fmt::format("traj{}d_L{}", D, L);
   const fs::path dir = fs::temp_directory_path() / ("ys_lammps_" + tag);
   fs::create_directories(dir);
-  io::write_lammps_data<D>((dir / "pk.data").string(), start, *sim.plate());
+  snapshot::write_lammps_data<D>((dir / "pk.data").string(), start, *sim.plate());
 
   // Per-type drag and the plate's per-atom share of its mass, drag and load.
   std::array<double, 5> drag{};

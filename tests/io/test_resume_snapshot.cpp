@@ -31,17 +31,17 @@ void resume_matches(int L) {
   std::filesystem::create_directories(dir);
   protocol::TrialOptions opt;
   opt.snapshot_dir = dir.string();
-  opt.snapshot_writer = &io::snapshot_files();
+  opt.snapshot_writer = &snapshot::snapshot_files();
   const auto full = protocol::run_trial(p, opt);
   ASSERT_EQ(full.outcome, protocol::Outcome::ms);
   const std::string stem = protocol::snapshot_stem(p, dir.string());
   for (const char* f : {"_initial.extxyz", "_initial.data", "_final.extxyz", "_final.data"})
     EXPECT_TRUE(std::filesystem::exists(stem + f)) << f;
-  const auto k = io::read_snapshot(stem + "_initial.extxyz");
+  const auto k = snapshot::read_snapshot(stem + "_initial.extxyz");
   const auto resumed = protocol::shear(p, k, protocol::TrialOptions{});
   EXPECT_EQ(comparable(resumed), comparable(full));
   EXPECT_EQ(resumed.strain_ms, full.strain_ms);  // bitwise
-  const auto fin = io::read_snapshot(stem + "_final.extxyz");
+  const auto fin = snapshot::read_snapshot(stem + "_final.extxyz");
   EXPECT_EQ(fin.plate_y, full.y_final);
   std::filesystem::remove_all(dir);
 }

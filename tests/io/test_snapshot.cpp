@@ -74,9 +74,9 @@ void round_trip(int dim, int L) {
   const Params p = params_for(dim, L);
   const fs::path f1 = tmp(fmt::format("rt{}d_1.extxyz", dim));
   const fs::path f2 = tmp(fmt::format("rt{}d_2.extxyz", dim));
-  io::write_extxyz(f1.string(), k, p);
+  snapshot::write_extxyz(f1.string(), k, p);
   nlohmann::json params;
-  const auto back = io::read_snapshot(f1.string(), &params);
+  const auto back = snapshot::read_snapshot(f1.string(), &params);
   EXPECT_EQ(back.dim, k.dim);
   EXPECT_EQ(back.L, k.L);
   EXPECT_TRUE(same_bits(back.pos, k.pos));
@@ -87,7 +87,7 @@ void round_trip(int dim, int L) {
   EXPECT_DOUBLE_EQ(params["sigma"].get<double>(), 0.0875);
   EXPECT_EQ(params["drag_scaling"].get<std::string>(), "mass");
   EXPECT_EQ(params["dim"].get<int>(), dim);
-  io::write_extxyz(f2.string(), back, p);
+  snapshot::write_extxyz(f2.string(), back, p);
   EXPECT_EQ(slurp(f1), slurp(f2));
   // Header as OVITO expects.
   std::istringstream in(slurp(f1));
@@ -162,7 +162,7 @@ TEST(Snapshot, RoundTrip2D) { round_trip(2, 6); }
 TEST(Snapshot, ShortestNumbers) {
   const auto k = random_packing(2, 6, 5);
   const fs::path f = tmp("short.extxyz");
-  io::write_extxyz(f.string(), k, params_for(2, 6));
+  snapshot::write_extxyz(f.string(), k, params_for(2, 6));
   const std::string t = slurp(f);
   EXPECT_NE(t.find(" 0.7 "), std::string::npos);
   EXPECT_EQ(t.find("0.69999999999999996"), std::string::npos);
@@ -175,13 +175,13 @@ TEST(Snapshot, MultiFrameAndOldFormat) {
   const auto k = random_packing(2, 6, 13);
   const Params p = params_for(2, 6);
   const fs::path one = tmp("one.extxyz"), two = tmp("two.extxyz"), old = tmp("old.extxyz");
-  io::write_extxyz(one.string(), k, p);
+  snapshot::write_extxyz(one.string(), k, p);
   const std::string frame = slurp(one);
   {
     std::ofstream out(two, std::ios::binary);
     out << frame << frame;
   }
-  const auto back = io::read_snapshot(two.string());
+  const auto back = snapshot::read_snapshot(two.string());
   EXPECT_TRUE(same_bits(back.pos, k.pos));
   // The older formats: no masses column (v2), and no class column either (v1).
   for (const bool no_class : {false, true}) {
@@ -207,7 +207,7 @@ TEST(Snapshot, MultiFrameAndOldFormat) {
       std::ofstream out(old, std::ios::binary);
       out << text;
     }
-    const auto back_old = io::read_snapshot(old.string());
+    const auto back_old = snapshot::read_snapshot(old.string());
     EXPECT_TRUE(same_bits(back_old.pos, k.pos)) << (no_class ? "v1" : "v2");
   }
 }
@@ -217,7 +217,7 @@ TEST(Snapshot, RoundTrip3D) { round_trip(3, 4); }
 TEST(Snapshot, ForceColumnSumsToZero) {
   auto k = random_packing(2, 6, 7);
   const fs::path f = tmp("forces.extxyz");
-  io::write_extxyz(f.string(), k, params_for(2, 6));
+  snapshot::write_extxyz(f.string(), k, params_for(2, 6));
   std::istringstream in(slurp(f));
   std::string line;
   std::getline(in, line);
@@ -245,7 +245,7 @@ void expect_error(const std::string& text, const std::string& needle) {
     out << text;
   }
   try {
-    (void)io::read_snapshot(f.string());
+    (void)snapshot::read_snapshot(f.string());
     ADD_FAILURE() << "no error for: " << needle;
   } catch (const io::ConfigError& e) {
     const std::string msg = e.what();
@@ -257,7 +257,7 @@ void expect_error(const std::string& text, const std::string& needle) {
 TEST(Snapshot, MalformedFilesNameFileAndLine) {
   const auto k = random_packing(2, 6, 9);
   const fs::path f = tmp("good.extxyz");
-  io::write_extxyz(f.string(), k, params_for(2, 6));
+  snapshot::write_extxyz(f.string(), k, params_for(2, 6));
   const std::string good = slurp(f);
   const auto nl1 = good.find('\n'), nl2 = good.find('\n', nl1 + 1), nl3 = good.find('\n', nl2 + 1);
   const std::string header = good.substr(0, nl2 + 1);
@@ -278,7 +278,7 @@ TEST(Snapshot, MalformedFilesNameFileAndLine) {
   std::string cols = header + "small 0.5 1 2 0\n";
   expect_error(cols, ":3: 5 columns");
   try {
-    (void)io::read_snapshot(tmp("does_not_exist.extxyz").string());
+    (void)snapshot::read_snapshot(tmp("does_not_exist.extxyz").string());
     ADD_FAILURE();
   } catch (const io::ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("does_not_exist"), std::string::npos);
@@ -288,7 +288,7 @@ TEST(Snapshot, MalformedFilesNameFileAndLine) {
 TEST(Snapshot, LammpsDataLayout) {
   const auto k = random_packing(2, 6, 11);
   const fs::path f = tmp("pk.data");
-  io::write_lammps_data(f.string(), k, params_for(2, 6));
+  snapshot::write_lammps_data(f.string(), k, params_for(2, 6));
   const std::string t = slurp(f);
   // 36 grains + 4 wall + 4 plate particles (spacing 6/4 = 1.5 <= the default 1.8)
   EXPECT_NE(t.find("\n44 atoms\n4 atom types\n"), std::string::npos);

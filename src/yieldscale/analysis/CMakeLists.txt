@@ -1,41 +1,47 @@
-# Ensemble analysis and finite-size scaling (docs/protocol.md "Ensemble analysis").
+# Ensemble analysis and finite-size scaling (docs/protocol.md "Ensemble analysis"), in layers
+# (scripts/check_rooms.py enforces them): numerics/ (GSL guards, Levenberg-Marquardt, weighted
+# least squares, the resampling RNG) <- stats/ (one point: estimators, censoring, the exponential
+# test, microstructure, nu_J, the trial record) <- fit/ (the scaling fits, correlation, profiles,
+# the GP analysis, the window scan, the trial planner) <- procedure/ (the plan's procedure: window
+# rule, bootstrap, headline, warnings, the typed result) <- output/ (analysis.json); the room's
+# entry points (analyze, write_analysis, csv_input) at its root.
 add_library(ys_analysis STATIC
-  csv_input.cpp
-  headline.cpp
-  headline_checks.cpp
-  headline_correction.cpp
-  headline_uncertainty.cpp
-  window_rule.cpp
-  analysis_json.cpp
-  analysis_json_fss.cpp
-  analysis_json_headline.cpp
+  numerics/gsl_errors.cpp
+  numerics/lm_fit.cpp
+  numerics/weighted_lsq.cpp
+  stats/ensemble_stats.cpp
+  stats/estimator.cpp
+  stats/exponential_gof.cpp
+  stats/pooled_flow.cpp
+  stats/kaplan_meier.cpp
+  stats/micro.cpp
+  stats/nu_j.cpp
+  fit/collapse_quality.cpp
+  fit/fss_scan.cpp
+  fit/gp_scaling.cpp
+  fit/nu_profile.cpp
+  fit/point_correlation.cpp
+  fit/profile_likelihood.cpp
+  fit/reference_check.cpp
+  fit/scaling_fit.cpp
+  fit/trial_plan.cpp
+  procedure/bootstrap.cpp
+  procedure/curvature_sigma_c.cpp
+  procedure/fss_result.cpp
+  procedure/headline.cpp
+  procedure/headline_checks.cpp
+  procedure/headline_correction.cpp
+  procedure/headline_uncertainty.cpp
+  procedure/nu_profile_block.cpp
+  procedure/points.cpp
+  procedure/warning.cpp
+  procedure/window_rule.cpp
+  output/analysis_json.cpp
+  output/analysis_json_fss.cpp
+  output/analysis_json_headline.cpp
+  output/gp_scaling_json.cpp
   analyze.cpp
-  bootstrap.cpp
-  collapse_quality.cpp
-  ensemble_stats.cpp
-  estimator.cpp
-  exponential_gof.cpp
-  fss_result.cpp
-  flow_profile.cpp
-  fss_scan.cpp
-  gsl_errors.cpp
-  kaplan_meier.cpp
-  lm_fit.cpp
-  micro.cpp
-  nu_j.cpp
-  nu_profile.cpp
-  nu_profile_block.cpp
-  points.cpp
-  point_correlation.cpp
-  profile_likelihood.cpp
-  gp_scaling.cpp
-  gp_scaling_json.cpp
-  curvature_sigma_c.cpp
-  scaling_fit.cpp
-  trial_plan.cpp
-  reference_check.cpp
-  weighted_lsq.cpp
-  warning.cpp
+  csv_input.cpp
   write_analysis.cpp)
 target_compile_features(ys_analysis PUBLIC cxx_std_20)
 target_include_directories(ys_analysis PUBLIC ${PROJECT_SOURCE_DIR}/src)

@@ -6,9 +6,9 @@
 #include <set>
 #include <stdexcept>
 
-#include "yieldscale/analysis/analysis_json.hpp"
-#include "yieldscale/analysis/estimator.hpp"
-#include "yieldscale/analysis/rng.hpp"
+#include "yieldscale/analysis/numerics/rng.hpp"
+#include "yieldscale/analysis/output/analysis_json.hpp"
+#include "yieldscale/analysis/stats/estimator.hpp"
 #include "yieldscale/core/version.hpp"
 
 namespace ys::analysis {

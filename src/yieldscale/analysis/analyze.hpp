@@ -5,9 +5,9 @@
 #include <string>
 #include <vector>
 
-#include "yieldscale/analysis/analysis_result.hpp"
-#include "yieldscale/analysis/options.hpp"
-#include "yieldscale/analysis/trial_record.hpp"
+#include "yieldscale/analysis/procedure/analysis_result.hpp"
+#include "yieldscale/analysis/procedure/options.hpp"
+#include "yieldscale/analysis/stats/trial_record.hpp"
 
 namespace ys::analysis {
 

@@ -222,12 +222,12 @@ TrialRecord read_row(const Row& row) {
   // An MS trial's strain may be slightly negative (a plate that settled backwards; the
   // campaign store keeps such trials), a censored trial's is where it was stopped, >= 0.
   if (r.status == TrialStatus::failed) {
-    r.gamma = to_real(fields[c.gamma]).value_or(std::nan(""));
+    r.strain = to_real(fields[c.gamma]).value_or(std::nan(""));
   } else {
     const auto g = to_real(fields[c.gamma]);
     if (!g || !std::isfinite(*g) || (r.status == TrialStatus::censored && *g < 0.0))
       throw row.bad(c.gamma, "finite real (>= 0 when censored)");
-    r.gamma = *g;
+    r.strain = *g;
   }
   if (c.geom != kNone) {
     r.geometry = fields[c.geom];

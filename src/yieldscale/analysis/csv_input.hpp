@@ -23,7 +23,7 @@
 #include <string>
 #include <vector>
 
-#include "yieldscale/analysis/trial_record.hpp"
+#include "yieldscale/analysis/stats/trial_record.hpp"
 
 namespace ys::analysis {
 

@@ -15,7 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "yieldscale/analysis/analyze.hpp"
-#include "yieldscale/analysis/trial_record.hpp"
+#include "yieldscale/analysis/stats/trial_record.hpp"
 
 namespace ys::campaign {
 

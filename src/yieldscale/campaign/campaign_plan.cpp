@@ -31,7 +31,7 @@ using PointTrials = std::map<std::pair<int, double>, std::map<int, double>>;
 PointTrials group_trials(const std::vector<TrialRecord>& records) {
   PointTrials out;
   for (const auto& r : records)
-    if (r.status != TrialStatus::failed) out[{r.L, r.sigma}][r.trial] = r.gamma;
+    if (r.status != TrialStatus::failed) out[{r.L, r.sigma}][r.trial] = r.strain;
   return out;
 }
 

@@ -15,8 +15,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "yieldscale/analysis/trial_plan.hpp"
-#include "yieldscale/analysis/trial_record.hpp"
+#include "yieldscale/analysis/fit/trial_plan.hpp"
+#include "yieldscale/analysis/stats/trial_record.hpp"
 
 namespace ys::campaign {
 

@@ -27,7 +27,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "yieldscale/analysis/trial_record.hpp"
+#include "yieldscale/analysis/stats/trial_record.hpp"
 #include "yieldscale/protocol/checkpoint.hpp"
 #include "yieldscale/protocol/trial.hpp"
 

@@ -14,7 +14,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "yieldscale/analysis/trial_record.hpp"
+#include "yieldscale/analysis/stats/trial_record.hpp"
 
 namespace ys::campaign {
 

@@ -42,16 +42,16 @@ std::vector<analysis::TrialRecord> load_trial_records(Store& store, const std::s
     r.sigma = row.key.sigma;
     r.trial = row.key.trial;
     r.status = status_of(row.status);
-    r.gamma = row.gamma_ms.value_or(std::nan(""));
+    r.strain = row.gamma_ms.value_or(std::nan(""));
     // An MS or censored trial's strain is its datum: NULL (a NaN stored, or an edited row) or an
     // infinity would poison every statistic of its point (it hung the Kaplan-Meier estimate).
-    if (r.status != analysis::TrialStatus::failed && !std::isfinite(r.gamma))
+    if (r.status != analysis::TrialStatus::failed && !std::isfinite(r.strain))
       throw io::ConfigError(fmt::format(
           "{}: trial (L {}, Sigma {}, trial {}) has status '{}' but gamma_ms = {} (a finite "
           "strain is required; the row is damaged or was edited: delete it and rerun `campaign "
           "run` to redo that trial)",
           db_path, r.L, r.sigma, r.trial, row.status,
-          row.gamma_ms ? fmt::format("{}", r.gamma) : std::string("NULL")));
+          row.gamma_ms ? fmt::format("{}", r.strain) : std::string("NULL")));
     // The result's JSON text: the microstructure and flow profile as the analysis reads them.
     nlohmann::json result;
     try {

@@ -51,7 +51,7 @@ int trial_command(const std::vector<std::string>& args) {
     if (k == "output") output = v;
     if (k == "snapshot-dir") {
       opt.snapshot_dir = v;
-      opt.snapshot_writer = &io::snapshot_files();
+      opt.snapshot_writer = &snapshot::snapshot_files();
     }
     if (k == "from-snapshot") from_snapshot = v;
     if (k == "snapshot-every") opt.snapshot_every = steps(k, v, 0);
@@ -69,7 +69,7 @@ int trial_command(const std::vector<std::string>& args) {
   std::string snapshot_geometry;
   if (!from_snapshot.empty()) {
     nlohmann::json snap_params;
-    snapshot = io::read_snapshot(from_snapshot, &snap_params);
+    snapshot = snapshot::read_snapshot(from_snapshot, &snap_params);
     p.dim = snapshot->dim;
     p.L = snapshot->L;
     if (snap_params.is_object() && snap_params.contains("geometry") &&

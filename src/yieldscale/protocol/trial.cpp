@@ -189,7 +189,8 @@ TrialResult shear_g(const G& geo, const Params& p, const Packing& k, const Trial
   const std::string stem = opt.snapshot_dir.empty() ? "" : snapshot_stem(p, opt.snapshot_dir);
   const SnapshotWriter* snaps = opt.snapshot_writer;
   if (!stem.empty() && !snaps)
-    throw io::ConfigError("snapshot_dir is set but no snapshot writer (io::snapshot_files())");
+    throw io::ConfigError(
+        "snapshot_dir is set but no snapshot writer (snapshot::snapshot_files())");
   if (opt.measure) r.micro_initial = measure_state<G>(sim, p);
   if (!stem.empty()) {
     if (sim.plate())  // the stored packing, rebuilt with its plate lattice

@@ -82,7 +82,7 @@ struct FrameInfo {
 };
 
 // Writes a trial's snapshot files. The writers live in the snapshot room above this one
-// (snapshot/trial_files.hpp: io::snapshot_files(), extended XYZ + LAMMPS data), so the trial
+// (snapshot/trial_files.hpp: snapshot::snapshot_files(), extended XYZ + LAMMPS data), so the trial
 // says what to write through this interface. A null plate: the geometry has none.
 class SnapshotWriter {
  public:
@@ -120,7 +120,7 @@ struct TrialOptions {
   std::string snapshot_dir;
   long snapshot_every = 0;
   const SnapshotWriter* snapshot_writer =
-      nullptr;  // needed with snapshot_dir (io::snapshot_files())
+      nullptr;  // needed with snapshot_dir (snapshot::snapshot_files())
   std::string thermo_path;
   long thermo_every = 100;
   std::function<void(const Checkpoint&)> checkpoint;

@@ -10,10 +10,10 @@
 #include "yieldscale/measure/contacts_rattlers.hpp"
 #include "yieldscale/snapshot/common.hpp"
 
-namespace ys::io {
+namespace ys::snapshot {
 namespace {
 
-using snapshot_detail::real;
+using detail::real;
 
 constexpr const char* kProperties =
     "species:S:1:radius:R:1:masses:R:1:pos:R:3:velo:R:3:force:R:3:kind:I:1:class:S:1";
@@ -24,7 +24,7 @@ constexpr const char* kPropertiesV1 = "species:S:1:radius:R:1:pos:R:3:velo:R:3:f
 
 std::string params_fields(const Params& p) {
   std::string s;
-  const nlohmann::json j = params_to_json(p);
+  const nlohmann::json j = io::params_to_json(p);
   for (const auto& [key, v] : j.items()) {
     if (key == "dim" || key == "L") continue;  // written from the packing itself
     s += ' ';
@@ -33,7 +33,8 @@ std::string params_fields(const Params& p) {
     if (v.is_string()) {
       const std::string str = v.get<std::string>();
       if (str.find_first_of("\"\n") != std::string::npos)
-        throw ConfigError(fmt::format("snapshot: parameter {} = '{}' cannot be written", key, str));
+        throw io::ConfigError(
+            fmt::format("snapshot: parameter {} = '{}' cannot be written", key, str));
       s += '"' + str + '"';
     } else if (v.is_number_integer()) {
       s += std::to_string(v.get<long long>());
@@ -116,7 +117,7 @@ std::string render(const System<D>& sys, const dynamics::Plate<D>* plate, const 
 }
 
 [[noreturn]] void fail(const std::string& path, std::size_t line, const std::string& what) {
-  throw ConfigError(fmt::format("{}:{}: {}", path, line, what));
+  throw io::ConfigError(fmt::format("{}:{}: {}", path, line, what));
 }
 
 // key=value tokens of the comment line; values may be "quoted".
@@ -176,7 +177,7 @@ template <int D>
 void write_extxyz(const std::string& path, const System<D>& sys, const dynamics::Plate<D>* plate,
                   const Params& p, const std::string& outcome, bool append,
                   const protocol::FrameInfo& at) {
-  snapshot_detail::write_text(path, render(sys, plate, p, outcome, sys.force, at), append);
+  detail::write_text(path, render(sys, plate, p, outcome, sys.force, at), append);
 }
 
 void write_extxyz(const std::string& path, const protocol::Packing& k, const Params& p) {
@@ -190,17 +191,17 @@ void write_extxyz(const std::string& path, const protocol::Packing& k, const Par
         f[q.j] += q.f;
         f[q.i] -= q.f;
       }
-    snapshot_detail::write_text(
+    detail::write_text(
         path, render(sys, b.plate ? &*b.plate : nullptr, p, to_string(k.prep.outcome), f, {}));
   };
   if (k.dim == 2) go.template operator()<2>();
   else if (k.dim == 3) go.template operator()<3>();
-  else throw ConfigError(fmt::format("snapshot '{}': dim {} is not 2 or 3", path, k.dim));
+  else throw io::ConfigError(fmt::format("snapshot '{}': dim {} is not 2 or 3", path, k.dim));
 }
 
 protocol::Packing read_snapshot(const std::string& path, nlohmann::json* params) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw ConfigError(fmt::format("cannot open snapshot '{}'", path));
+  if (!in) throw io::ConfigError(fmt::format("cannot open snapshot '{}'", path));
   std::string line;
   if (!std::getline(in, line)) fail(path, 1, "empty file (expected the particle count)");
   const long n =
@@ -311,4 +312,4 @@ template void write_extxyz<2>(const std::string&, const System<2>&, const dynami
 template void write_extxyz<3>(const std::string&, const System<3>&, const dynamics::Plate<3>*,
                               const Params&, const std::string&, bool, const protocol::FrameInfo&);
 
-}  // namespace ys::io
+}  // namespace ys::snapshot

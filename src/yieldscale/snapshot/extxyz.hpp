@@ -33,7 +33,7 @@
 #include "yieldscale/io/params.hpp"
 #include "yieldscale/protocol/trial.hpp"
 
-namespace ys::io {
+namespace ys::snapshot {
 
 // The System as it is (velocities and forces as stored in sys). outcome: the stage outcome the
 // snapshot belongs to ("ms", "censored", "failed", "running"); read_snapshot restores it as
@@ -69,4 +69,4 @@ extern template void write_extxyz<3>(const std::string&, const System<3>&,
                                      const dynamics::Plate<3>*, const Params&, const std::string&,
                                      bool, const protocol::FrameInfo&);
 
-}  // namespace ys::io
+}  // namespace ys::snapshot

@@ -6,12 +6,12 @@
 #include "yieldscale/measure/packing_fraction.hpp"
 #include "yieldscale/snapshot/common.hpp"
 
-namespace ys::io {
+namespace ys::snapshot {
 
 template <int D>
 void write_lammps_data(const std::string& path, const System<D>& sys,
                        const dynamics::Plate<D>* plate) {
-  using snapshot_detail::real;
+  using detail::real;
   const double L = sys.box.L;
   double dmin = 0.0;
   for (std::size_t i = 0; i < sys.n_grains; ++i)
@@ -38,7 +38,7 @@ void write_lammps_data(const std::string& path, const System<D>& sys,
   out += D == 3 ? fmt::format("0 {} zlo zhi\n", real(L)) : std::string("-0.5 0.5 zlo zhi\n");
   if (box.sheared) {
     if (box.tilt_z != 0.0)
-      throw ConfigError(fmt::format(
+      throw io::ConfigError(fmt::format(
           "LAMMPS data '{}': the cell's y edge has a z tilt ({}), which a LAMMPS triclinic box "
           "cannot hold (its b vector lies in the xy plane)",
           path, real(box.tilt_z)));
@@ -70,7 +70,7 @@ void write_lammps_data(const std::string& path, const System<D>& sys,
     out += fmt::format("{} {} {} {} 0 0 0\n", i + 1, real(v[0]), real(v[1]),
                        D == 3 ? real(v[D == 3 ? 2 : 0]) : std::string("0"));
   }
-  snapshot_detail::write_text(path, out);
+  detail::write_text(path, out);
 }
 
 void write_lammps_data(const std::string& path, const protocol::Packing& k, const Params& p) {
@@ -83,11 +83,11 @@ void write_lammps_data(const std::string& path, const protocol::Packing& k, cons
   } else if (k.dim == 3) {
     go.template operator()<3>();
   } else {
-    throw ConfigError(fmt::format("LAMMPS data '{}': dim {} is not 2 or 3", path, k.dim));
+    throw io::ConfigError(fmt::format("LAMMPS data '{}': dim {} is not 2 or 3", path, k.dim));
   }
 }
 
 template void write_lammps_data<2>(const std::string&, const System<2>&, const dynamics::Plate<2>*);
 template void write_lammps_data<3>(const std::string&, const System<3>&, const dynamics::Plate<3>*);
 
-}  // namespace ys::io
+}  // namespace ys::snapshot

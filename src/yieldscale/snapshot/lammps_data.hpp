@@ -19,7 +19,7 @@
 #include "yieldscale/io/params.hpp"
 #include "yieldscale/protocol/trial.hpp"
 
-namespace ys::io {
+namespace ys::snapshot {
 
 // plate: null for a geometry without one (riverbed).
 template <int D>
@@ -39,4 +39,4 @@ extern template void write_lammps_data<2>(const std::string&, const System<2>&,
 extern template void write_lammps_data<3>(const std::string&, const System<3>&,
                                           const dynamics::Plate<3>*);
 
-}  // namespace ys::io
+}  // namespace ys::snapshot

@@ -3,7 +3,7 @@
 #include "yieldscale/snapshot/extxyz.hpp"
 #include "yieldscale/snapshot/lammps_data.hpp"
 
-namespace ys::io {
+namespace ys::snapshot {
 namespace {
 
 class SnapshotFiles final : public protocol::SnapshotWriter {
@@ -48,4 +48,4 @@ const protocol::SnapshotWriter& snapshot_files() {
   return files;
 }
 
-}  // namespace ys::io
+}  // namespace ys::snapshot

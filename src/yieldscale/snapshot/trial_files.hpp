@@ -4,8 +4,8 @@
 #pragma once
 #include "yieldscale/protocol/trial.hpp"
 
-namespace ys::io {
+namespace ys::snapshot {
 
 const protocol::SnapshotWriter& snapshot_files();
 
-}  // namespace ys::io
+}  // namespace ys::snapshot

@@ -32,23 +32,29 @@ DEPENDS = {
 ANALYSIS_LAYERS = ["numerics", "stats", "fit", "procedure", "output"]
 
 
+def include_errors(d, include, ok, src, what):
+    """The lines of d's sources that include (by the pattern's group 1) something not in ok."""
+    errors = []
+    for f in sorted(d.rglob("*")):
+        if f.suffix not in (".hpp", ".cpp", ".h", ".cc"):
+            continue
+        for n, line in enumerate(f.read_text().splitlines(), 1):
+            m = include.match(line)
+            if m and m.group(1) not in ok:
+                errors.append(f"{f.relative_to(src.parent)}:{n}: {what} may not include "
+                              f"'{m.group(1)}/' (allowed: {', '.join(sorted(ok))})")
+    return errors
+
+
 def analysis_layer_errors(root, src):
     errors = []
     include = re.compile(r'^\s*#\s*include\s*"yieldscale/analysis/([a-z_]+)/')
-    base = root / "analysis"
-    for d in sorted(p for p in base.iterdir() if p.is_dir()):
+    for d in sorted(p for p in (root / "analysis").iterdir() if p.is_dir()):
         if d.name not in ANALYSIS_LAYERS:
             errors.append(f"{d}: folder '{d.name}' is not in scripts/check_rooms.py ANALYSIS_LAYERS")
             continue
         below = set(ANALYSIS_LAYERS[: ANALYSIS_LAYERS.index(d.name) + 1])
-        for f in sorted(d.rglob("*")):
-            if f.suffix not in (".hpp", ".cpp"):
-                continue
-            for n, line in enumerate(f.read_text().splitlines(), 1):
-                m = include.match(line)
-                if m and m.group(1) not in below:
-                    errors.append(f"{f.relative_to(src.parent)}:{n}: analysis/{d.name}/ may not include "
-                                  f"analysis/{m.group(1)}/ (allowed: {', '.join(sorted(below))})")
+        errors += include_errors(d, include, below, src, f"analysis/{d.name}/")
     return errors
 
 
@@ -71,15 +77,7 @@ def main():
         if d.name not in DEPENDS:
             errors.append(f"{d}: room '{d.name}' is not in scripts/check_rooms.py DEPENDS")
             continue
-        ok = allowed(d.name)
-        for f in sorted(d.rglob("*")):
-            if f.suffix not in (".hpp", ".cpp", ".h", ".cc"):
-                continue
-            for n, line in enumerate(f.read_text().splitlines(), 1):
-                m = include.match(line)
-                if m and m.group(1) not in ok:
-                    errors.append(f"{f.relative_to(src.parent)}:{n}: room '{d.name}' may not include "
-                                  f"'{m.group(1)}/' (allowed: {', '.join(sorted(ok))})")
+        errors += include_errors(d, include, allowed(d.name), src, f"room '{d.name}'")
     errors += analysis_layer_errors(root, src)
     for e in errors:
         print(e)

@@ -31,20 +31,10 @@ struct Noise {
 void fill_block(const std::vector<ScalingPoint>& pts, const std::vector<std::size_t>& idx,
                 Noise& out) {
   const std::size_t m = idx.size(), n = pts.size();
-  gsl_matrix* R = gsl_matrix_alloc(m, m);
   bool any = false;
-  for (std::size_t a = 0; a < m; ++a) {
-    gsl_matrix_set(R, a, a, 1.0);
-    for (std::size_t b = 0; b < a; ++b) {
-      const PointInfluence& ia = *pts[idx[a]].infl;
-      const PointInfluence& ib = *pts[idx[b]].infl;
-      const double s = ia.scale == ib.scale ? ia.scale : std::sqrt(ia.scale * ib.scale);
-      const double r = s * influence_correlation(ia, ib);
-      any = any || r != 0.0;
-      gsl_matrix_set(R, a, b, r);
-      gsl_matrix_set(R, b, a, r);
-    }
-  }
+  std::vector<double> rv = size_correlation(pts, idx, any);
+  gsl_matrix_view rm = gsl_matrix_view_array(rv.data(), m, m);
+  gsl_matrix* R = &rm.matrix;
   gsl_matrix* F = gsl_matrix_alloc(m, m);
   gsl_matrix_memcpy(F, R);
   const bool pd = gsl_linalg_cholesky_decomp1(F) == GSL_SUCCESS;
@@ -57,7 +47,6 @@ void fill_block(const std::vector<ScalingPoint>& pts, const std::vector<std::siz
           out.n[idx[a] * n + idx[b]] = gsl_matrix_get(R, a, b) * pts[idx[a]].e * pts[idx[b]].e;
   }
   gsl_matrix_free(F);
-  gsl_matrix_free(R);
 }
 
 Noise make_noise(const std::vector<ScalingPoint>& pts) {
@@ -385,14 +374,7 @@ void fill_profile(Profile1D& p, const std::vector<double>& f, double f_min) {
   p.delta.resize(f.size());
   for (std::size_t j = 0; j < f.size(); ++j)
     p.delta[j] = std::isfinite(f[j]) ? std::max(0.0, 2.0 * (f[j] - f_min)) : kNaN;
-  const Crossing c68 = profile_crossing(p.x, p.delta, 1.0);
-  const Crossing c95 = profile_crossing(p.x, p.delta, 3.841458820694124);
-  p.i68 = {c68.lo, c68.hi};
-  p.i95 = {c95.lo, c95.hi};
-  p.open_lo68 = c68.open_lo;
-  p.open_hi68 = c68.open_hi;
-  p.open_lo95 = c95.open_lo;
-  p.open_hi95 = c95.open_hi;
+  set_profile_intervals(p);
 }
 
 void profiles(const Problem& pr, NmResult& best, GpScalingResult& r) {

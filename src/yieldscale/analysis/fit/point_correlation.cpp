@@ -61,6 +61,25 @@ double influence_correlation(const PointInfluence& a, const PointInfluence& b) {
   return den > 0.0 ? sab / den : 0.0;
 }
 
+std::vector<double> size_correlation(const std::vector<ScalingPoint>& pts,
+                                     const std::vector<std::size_t>& idx, bool& any) {
+  const std::size_t m = idx.size();
+  std::vector<double> r(m * m, 0.0);
+  any = false;
+  for (std::size_t a = 0; a < m; ++a) {
+    r[a * m + a] = 1.0;
+    for (std::size_t b = 0; b < a; ++b) {
+      const PointInfluence& ia = *pts[idx[a]].infl;
+      const PointInfluence& ib = *pts[idx[b]].infl;
+      const double s = ia.scale == ib.scale ? ia.scale : std::sqrt(ia.scale * ib.scale);
+      const double x = s * influence_correlation(ia, ib);
+      any = any || x != 0.0;
+      r[a * m + b] = r[b * m + a] = x;
+    }
+  }
+  return r;
+}
+
 Whitening::Whitening(const std::vector<ScalingPoint>& pts) {
   std::map<int, std::vector<std::size_t>> by_size;
   for (std::size_t i = 0; i < pts.size(); ++i)
@@ -69,20 +88,10 @@ Whitening::Whitening(const std::vector<ScalingPoint>& pts) {
   for (auto& [L, idx] : by_size) {
     const std::size_t m = idx.size();
     if (m < 2) continue;
-    gsl_matrix* R = gsl_matrix_alloc(m, m);
     bool correlated = false;
-    for (std::size_t a = 0; a < m; ++a) {
-      gsl_matrix_set(R, a, a, 1.0);
-      for (std::size_t b = 0; b < a; ++b) {
-        const PointInfluence& ia = *pts[idx[a]].infl;
-        const PointInfluence& ib = *pts[idx[b]].infl;
-        const double s = ia.scale == ib.scale ? ia.scale : std::sqrt(ia.scale * ib.scale);
-        const double r = s * influence_correlation(ia, ib);
-        correlated = correlated || r != 0.0;
-        gsl_matrix_set(R, a, b, r);
-        gsl_matrix_set(R, b, a, r);
-      }
-    }
+    std::vector<double> rv = size_correlation(pts, idx, correlated);
+    gsl_matrix_view rm = gsl_matrix_view_array(rv.data(), m, m);
+    gsl_matrix* R = &rm.matrix;
     if (correlated) {
       if (gsl_linalg_cholesky_decomp1(R) == GSL_SUCCESS) {
         Block blk;
@@ -95,7 +104,6 @@ Whitening::Whitening(const std::vector<ScalingPoint>& pts) {
         ++n_not_pd_;
       }
     }
-    gsl_matrix_free(R);
   }
 }
 

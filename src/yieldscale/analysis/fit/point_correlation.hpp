@@ -50,6 +50,12 @@ std::shared_ptr<const PointInfluence> point_influence(Estimator est,
 // R_ab of two points (0 when either has no spread or their packing sets differ).
 double influence_correlation(const PointInfluence& a, const PointInfluence& b);
 
+// The correlation matrix of the points `idx` of one size (each has an influence), row-major
+// m x m with a unit diagonal: each pair's influence correlation times their scales (the
+// geometric mean where they differ). `any`: an off-diagonal is not zero.
+std::vector<double> size_correlation(const std::vector<ScalingPoint>& pts,
+                                     const std::vector<std::size_t>& idx, bool& any);
+
 // L_R^-1 of the points' correlation, block by size. Default: the identity.
 class Whitening {
  public:

@@ -78,14 +78,7 @@ void fill_profile(Profile1D& p) {
   });
   if (it == p.delta.end() || !std::isfinite(*it)) return;
   p.best = p.x[static_cast<std::size_t>(it - p.delta.begin())];
-  const Crossing c68 = profile_crossing(p.x, p.delta, 1.0);
-  const Crossing c95 = profile_crossing(p.x, p.delta, 3.841458820694124);
-  p.i68 = {c68.lo, c68.hi};
-  p.i95 = {c95.lo, c95.hi};
-  p.open_lo68 = c68.open_lo;
-  p.open_hi68 = c68.open_hi;
-  p.open_lo95 = c95.open_lo;
-  p.open_hi95 = c95.open_hi;
+  set_profile_intervals(p);
 }
 
 std::size_t n_sizes(const std::vector<ScalingPoint>& pts) {
@@ -125,6 +118,17 @@ Crossing profile_crossing(const std::vector<double>& x, const std::vector<double
     c.hi = x[j] + (x[j + 1] - x[j]) * (level - d0) / (d1 - d0);
   }
   return c;
+}
+
+void set_profile_intervals(Profile1D& p) {
+  const Crossing c68 = profile_crossing(p.x, p.delta, 1.0);
+  const Crossing c95 = profile_crossing(p.x, p.delta, 3.841458820694124);
+  p.i68 = {c68.lo, c68.hi};
+  p.i95 = {c95.lo, c95.hi};
+  p.open_lo68 = c68.open_lo;
+  p.open_hi68 = c68.open_hi;
+  p.open_lo95 = c95.open_lo;
+  p.open_hi95 = c95.open_hi;
 }
 
 ProfileResult profile_likelihood(const std::vector<ScalingPoint>& pts, double sc_lo, double sc_hi,

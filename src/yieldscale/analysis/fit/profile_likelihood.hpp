@@ -58,4 +58,7 @@ struct Crossing {
 Crossing profile_crossing(const std::vector<double>& x, const std::vector<double>& delta,
                           double level);
 
+// p's 68 % (delta <= 1) and 95 % (delta <= 3.84) intervals and open sides from its x and delta.
+void set_profile_intervals(Profile1D& p);
+
 }  // namespace ys::analysis

@@ -10,7 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "yieldscale/analysis/flow_profile.hpp"
+#include "yieldscale/analysis/stats/pooled_flow.hpp"
 #include "yieldscale/io/key_table.hpp"
 #include "yieldscale/protocol/flow_profile.hpp"
 #include "yieldscale/protocol/trial.hpp"

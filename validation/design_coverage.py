@@ -36,6 +36,10 @@ def run_one(yieldscale, design, shape, truth, seed):
                            for k in ("sigma_c", "interval_68", "interval_95")}}
     if h.get("window"):
         rec["window"] = [h["window"]["x_max"], h["window"]["L_min"]]
+    gp = fss.get("gp_scaling") or {}  # analysis plan v2's cross-check, on the headline window
+    rec["gp"] = None if not gp.get("converged") else {
+        k: {"value": gp.get(k), "interval_68": gp["profile"][k]["interval_68"],
+            "interval_95": gp["profile"][k]["interval_95"]} for k in KEYS}
     for k in KEYS:
         u = h.get(k)
         rec[k] = None if not u else {key: u.get(key) for key in (
@@ -52,8 +56,8 @@ def table(runs, label):
     lines = [f"### {label}", "",
              "| shape | value | runs | with 68 % interval | 68 % holds truth | with 95 % | 95 % holds truth "
              "| status measured / interval / bounded / not determined | profile 68 % / 95 % hold truth "
-             "| headline, else profile: 68 % / 95 % hold truth |",
-             "|---|---|---|---|---|---|---|---|---|---|"]
+             "| headline, else profile: 68 % / 95 % hold truth | Gaussian process 68 % / 95 % hold truth |",
+             "|---|---|---|---|---|---|---|---|---|---|---|"]
     for shape in sorted({r["shape"] for r in runs}):
         rs = [r for r in runs if r["shape"] == shape and "error" not in r]
         for k in KEYS:
@@ -69,18 +73,22 @@ def table(runs, label):
             # the headline's interval where it has one, else the profile's (a candidate rule)
             e68 = sum(inside(u.get("interval_68") or u.get("profile_interval_68"), t) for u in us)
             e95 = sum(inside(u.get("interval_95") or u.get("profile_interval_95"), t) for u in us)
+            gps = [(r.get("gp") or {}).get(k) or {} for r in rs]
+            g68 = sum(inside(g.get("interval_68"), t) for g in gps)
+            g95 = sum(inside(g.get("interval_95"), t) for g in gps)
+            gcol = (f"{g68}/{len(rs)} / {g95}/{len(rs)}" if any("gp" in r for r in rs) else "-")
             lines.append(f"| {shape} | {k} | {len(rs)} | {len(w68)} | "
                          f"{sum(inside(u['interval_68'], t) for u in w68)}/{len(w68)} | {len(w95)} | "
                          f"{sum(inside(u['interval_95'], t) for u in w95)}/{len(w95)} | "
                          f"{' / '.join(map(str, st))} | {p68}/{len(rs)} / {p95}/{len(rs)} | "
-                         f"{e68}/{len(rs)} / {e95}/{len(rs)} |")
+                         f"{e68}/{len(rs)} / {e95}/{len(rs)} | {gcol} |")
         ml = [r["model_light"] for r in rs]
         t = rs[0]["truth"]["sigma_c"] if rs else None
         lines.append(f"| {shape} | sigma_c (model-light) | {len(rs)} | "
                      f"{sum(bool(m['interval_68']) for m in ml)} | "
                      f"{sum(inside(m['interval_68'], t) for m in ml)}/{sum(bool(m['interval_68']) for m in ml)} | "
                      f"{sum(bool(m['interval_95']) for m in ml)} | "
-                     f"{sum(inside(m['interval_95'], t) for m in ml)}/{sum(bool(m['interval_95']) for m in ml)} | | | |")
+                     f"{sum(inside(m['interval_95'], t) for m in ml)}/{sum(bool(m['interval_95']) for m in ml)} | | | | |")
     ok = [r for r in runs if "error" not in r and r.get("bootstrap")]
     if ok:
         n_ok = sorted(r["bootstrap"]["n_ok"] for r in ok)
